@@ -2,12 +2,22 @@
 //!
 //! The Model/Data split follows Pinocchio: a `Model` never changes after loading; the
 //! dynamics crate's `Data` owns every buffer the algorithms write.
+//!
+//! Load with [`Model::from_urdf_file`] / [`Model::from_urdf_str`] (see [`urdf`] for the URDF
+//! conventions and the choices made for missing values); build test trees with
+//! [`random_tree_urdf`].
 
+pub mod error;
 pub mod model;
+pub mod random;
 pub mod scalar;
+pub mod urdf;
 
+pub use error::{ModelError, ModelWarning};
 pub use model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
-    Placement, Shape,
+    Placement, Shape, rpy_to_rotation,
 };
+pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
+pub use urdf::Loaded;

@@ -51,11 +51,20 @@ pub enum JointType<T: Scalar> {
     /// Root only: welded to the world (nq 0, nv 0).
     Fixed,
     /// Rotation about the unit `axis` (joint frame), with position limits (nq 1, nv 1).
-    Revolute { axis: Vector3<T> },
+    Revolute {
+        /// Unit rotation axis in the joint frame.
+        axis: Vector3<T>,
+    },
     /// Rotation about the unit `axis` (joint frame), no position limits (nq 1, nv 1).
-    Continuous { axis: Vector3<T> },
+    Continuous {
+        /// Unit rotation axis in the joint frame.
+        axis: Vector3<T>,
+    },
     /// Translation along the unit `axis` (joint frame) (nq 1, nv 1).
-    Prismatic { axis: Vector3<T> },
+    Prismatic {
+        /// Unit translation axis in the joint frame.
+        axis: Vector3<T>,
+    },
 }
 
 impl<T: Scalar> JointType<T> {
@@ -98,15 +107,36 @@ pub struct JointLimits<T: Scalar> {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape<T: Scalar> {
     /// Sphere of `radius` (m) centred at the origin.
-    Sphere { radius: T },
+    Sphere {
+        /// Radius (m).
+        radius: T,
+    },
     /// Box with `half_extents` (m) along x, y, z.
-    Cuboid { half_extents: Vector3<T> },
+    Cuboid {
+        /// Half extents along x, y, z (m).
+        half_extents: Vector3<T>,
+    },
     /// Cylinder of `radius` and `length` (m) along the shape's z axis, centred.
-    Cylinder { radius: T, length: T },
+    Cylinder {
+        /// Radius (m).
+        radius: T,
+        /// Full length along z (m).
+        length: T,
+    },
     /// Capsule: a segment of `length` (m) along z, centred, swept by `radius`.
-    Capsule { radius: T, length: T },
+    Capsule {
+        /// Radius of the swept sphere (m).
+        radius: T,
+        /// Length of the core segment along z (m), caps excluded.
+        length: T,
+    },
     /// A mesh file, resolved relative to the URDF (not used by contact; kept for reference).
-    Mesh { path: String, scale: Vector3<T> },
+    Mesh {
+        /// Resolved file path (or the unresolved URI).
+        path: String,
+        /// Per-axis scale from `<mesh scale>` (1 1 1 when absent).
+        scale: Vector3<T>,
+    },
 }
 
 /// A collision primitive attached to a body.
@@ -180,3 +210,333 @@ pub struct Model<T: Scalar> {
 
 /// Lunar surface gravity (m/s²), the paper's setting.
 pub const LUNAR_GRAVITY: f64 = 1.633;
+
+/// URDF fixed-axis roll–pitch–yaw to a rotation matrix: `R = Rz(yaw) · Ry(pitch) · Rx(roll)`
+/// (URDF spec, `<origin rpy>`: roll about x, then pitch about y, then yaw about z, all about the
+/// fixed parent axes).
+#[inline]
+pub fn rpy_to_rotation<T: Scalar>(rpy: &Vector3<T>) -> Matrix3<T> {
+    let (sr, cr) = rpy.x.sin_cos();
+    let (sp, cp) = rpy.y.sin_cos();
+    let (sy, cy) = rpy.z.sin_cos();
+    Matrix3::new(
+        cy * cp,
+        cy * sp * sr - sy * cr,
+        cy * sp * cr + sy * sr,
+        sy * cp,
+        sy * sp * sr + cy * cr,
+        sy * sp * cr - cy * sr,
+        -sp,
+        cp * sr,
+        cp * cr,
+    )
+}
+
+#[inline]
+fn cast_v3<T: Scalar, U: Scalar>(v: &Vector3<T>) -> Vector3<U> {
+    v.map(|x| U::of(x.val()))
+}
+
+#[inline]
+fn cast_m3<T: Scalar, U: Scalar>(m: &Matrix3<T>) -> Matrix3<U> {
+    m.map(|x| U::of(x.val()))
+}
+
+impl<T: Scalar> Placement<T> {
+    /// A placement from its rotation and translation.
+    #[inline]
+    pub fn new(rotation: Matrix3<T>, translation: Vector3<T>) -> Self {
+        Self {
+            rotation,
+            translation,
+        }
+    }
+
+    /// The identity placement.
+    #[inline]
+    pub fn identity() -> Self {
+        Self::new(Matrix3::identity(), Vector3::zeros())
+    }
+
+    /// A URDF `<origin xyz rpy>` as a placement `parent_from_child` (see [`rpy_to_rotation`]).
+    #[inline]
+    pub fn from_xyz_rpy(xyz: &Vector3<T>, rpy: &Vector3<T>) -> Self {
+        Self::new(rpy_to_rotation(rpy), *xyz)
+    }
+
+    /// Composition `a_from_c = self (a_from_b) * b_from_c`.
+    #[inline]
+    pub fn compose(&self, b_from_c: &Self) -> Self {
+        Self::new(
+            self.rotation * b_from_c.rotation,
+            self.rotation * b_from_c.translation + self.translation,
+        )
+    }
+
+    /// Inverse: `b_from_a` from `a_from_b`.
+    #[inline]
+    pub fn inverse(&self) -> Self {
+        let rt = self.rotation.transpose();
+        Self::new(rt, -(rt * self.translation))
+    }
+
+    /// Maps a point of frame b into frame a: `R p + t`.
+    #[inline]
+    pub fn act(&self, p_b: &Vector3<T>) -> Vector3<T> {
+        self.rotation * p_b + self.translation
+    }
+
+    /// Maps a free vector of frame b into frame a: `R v`.
+    #[inline]
+    pub fn rotate(&self, v_b: &Vector3<T>) -> Vector3<T> {
+        self.rotation * v_b
+    }
+
+    /// Converts the scalar type through `f64` (`U::of(x.val())`).
+    #[inline]
+    pub fn cast<U: Scalar>(&self) -> Placement<U> {
+        Placement::new(cast_m3(&self.rotation), cast_v3(&self.translation))
+    }
+}
+
+impl<T: Scalar> Default for Placement<T> {
+    /// The identity placement.
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl<T: Scalar> core::ops::Mul for Placement<T> {
+    type Output = Placement<T>;
+    /// `a_from_b * b_from_c = a_from_c`.
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        self.compose(&rhs)
+    }
+}
+
+impl<T: Scalar> Inertia<T> {
+    /// The zero inertia (a massless body; com at the origin).
+    #[inline]
+    pub fn zero() -> Self {
+        Self {
+            mass: T::zero(),
+            com: Vector3::zeros(),
+            inertia_com: Matrix3::zeros(),
+        }
+    }
+
+    /// The same inertia expressed in frame a, given `a_from_b` (self is expressed in b).
+    #[inline]
+    pub fn transformed(&self, a_from_b: &Placement<T>) -> Self {
+        let r = a_from_b.rotation;
+        Self {
+            mass: self.mass,
+            com: a_from_b.act(&self.com),
+            inertia_com: r * self.inertia_com * r.transpose(),
+        }
+    }
+
+    /// The combined inertia of two rigidly attached bodies expressed in the same frame
+    /// (mass-weighted com, parallel-axis theorem `I + m(|d|²E − d dᵀ)` about the new com).
+    pub fn merged(&self, other: &Self) -> Self {
+        let mass = self.mass + other.mass;
+        if mass.val() <= 0.0 {
+            return Self::zero();
+        }
+        let com = (self.com * self.mass + other.com * other.mass) / mass;
+        let shift =
+            |m: T, d: Vector3<T>| (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m;
+        let inertia_com = self.inertia_com
+            + other.inertia_com
+            + shift(self.mass, self.com - com)
+            + shift(other.mass, other.com - com);
+        Self {
+            mass,
+            com,
+            inertia_com,
+        }
+    }
+
+    /// Converts the scalar type through `f64`.
+    #[inline]
+    pub fn cast<U: Scalar>(&self) -> Inertia<U> {
+        Inertia {
+            mass: U::of(self.mass.val()),
+            com: cast_v3(&self.com),
+            inertia_com: cast_m3(&self.inertia_com),
+        }
+    }
+}
+
+impl<T: Scalar> JointType<T> {
+    /// The unit axis of a 1-dof joint, `None` for the root joints.
+    #[inline]
+    pub fn axis(&self) -> Option<Vector3<T>> {
+        match self {
+            JointType::Revolute { axis }
+            | JointType::Continuous { axis }
+            | JointType::Prismatic { axis } => Some(*axis),
+            JointType::FreeFlyer | JointType::Fixed => None,
+        }
+    }
+
+    /// Converts the scalar type through `f64`.
+    pub fn cast<U: Scalar>(&self) -> JointType<U> {
+        match self {
+            JointType::FreeFlyer => JointType::FreeFlyer,
+            JointType::Fixed => JointType::Fixed,
+            JointType::Revolute { axis } => JointType::Revolute {
+                axis: cast_v3(axis),
+            },
+            JointType::Continuous { axis } => JointType::Continuous {
+                axis: cast_v3(axis),
+            },
+            JointType::Prismatic { axis } => JointType::Prismatic {
+                axis: cast_v3(axis),
+            },
+        }
+    }
+}
+
+impl<T: Scalar> JointLimits<T> {
+    /// No limits: ±∞ positions, +∞ velocity and effort, zero damping and friction.
+    pub fn unbounded() -> Self {
+        let inf = T::of(f64::INFINITY);
+        Self {
+            lower: -inf,
+            upper: inf,
+            velocity: inf,
+            effort: inf,
+            damping: T::zero(),
+            friction: T::zero(),
+        }
+    }
+
+    /// Converts the scalar type through `f64`.
+    pub fn cast<U: Scalar>(&self) -> JointLimits<U> {
+        JointLimits {
+            lower: U::of(self.lower.val()),
+            upper: U::of(self.upper.val()),
+            velocity: U::of(self.velocity.val()),
+            effort: U::of(self.effort.val()),
+            damping: U::of(self.damping.val()),
+            friction: U::of(self.friction.val()),
+        }
+    }
+}
+
+impl<T: Scalar> Shape<T> {
+    /// Converts the scalar type through `f64`.
+    pub fn cast<U: Scalar>(&self) -> Shape<U> {
+        let c = |x: T| U::of(x.val());
+        match self {
+            Shape::Sphere { radius } => Shape::Sphere { radius: c(*radius) },
+            Shape::Cuboid { half_extents } => Shape::Cuboid {
+                half_extents: cast_v3(half_extents),
+            },
+            Shape::Cylinder { radius, length } => Shape::Cylinder {
+                radius: c(*radius),
+                length: c(*length),
+            },
+            Shape::Capsule { radius, length } => Shape::Capsule {
+                radius: c(*radius),
+                length: c(*length),
+            },
+            Shape::Mesh { path, scale } => Shape::Mesh {
+                path: path.clone(),
+                scale: cast_v3(scale),
+            },
+        }
+    }
+}
+
+impl<T: Scalar> Collision<T> {
+    /// Converts the scalar type through `f64`.
+    pub fn cast<U: Scalar>(&self) -> Collision<U> {
+        Collision {
+            link: self.link.clone(),
+            shape: self.shape.cast(),
+            body_from_shape: self.body_from_shape.cast(),
+        }
+    }
+}
+
+impl<T: Scalar> Frame<T> {
+    /// Converts the scalar type through `f64`.
+    pub fn cast<U: Scalar>(&self) -> Frame<U> {
+        Frame {
+            name: self.name.clone(),
+            body: self.body,
+            body_from_frame: self.body_from_frame.cast(),
+        }
+    }
+}
+
+impl<T: Scalar> Body<T> {
+    /// Converts the scalar type through `f64`.
+    pub fn cast<U: Scalar>(&self) -> Body<U> {
+        Body {
+            name: self.name.clone(),
+            parent: self.parent,
+            joint_name: self.joint_name.clone(),
+            joint: self.joint.cast(),
+            parent_from_joint: self.parent_from_joint.cast(),
+            inertia: self.inertia.cast(),
+            idx_q: self.idx_q,
+            idx_v: self.idx_v,
+            limits: self.limits.cast(),
+            collisions: self.collisions.iter().map(Collision::cast).collect(),
+        }
+    }
+}
+
+impl<T: Scalar> Model<T> {
+    /// Converts every number to another scalar type through `f64` (`U::of(x.val())`).
+    pub fn cast<U: Scalar>(&self) -> Model<U> {
+        Model {
+            name: self.name.clone(),
+            base: self.base,
+            bodies: self.bodies.iter().map(Body::cast).collect(),
+            frames: self.frames.iter().map(Frame::cast).collect(),
+            joint_names: self.joint_names.clone(),
+            nq: self.nq,
+            nv: self.nv,
+            gravity: cast_v3(&self.gravity),
+        }
+    }
+
+    /// Number of bodies (root included).
+    #[inline]
+    pub fn nbodies(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// Sum of all body masses (kg), merged fixed links included.
+    pub fn total_mass(&self) -> T {
+        self.bodies
+            .iter()
+            .fold(T::zero(), |m, b| m + b.inertia.mass)
+    }
+
+    /// Index of the body whose (movable) URDF link is `name`.
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    /// Index in `frames` of the URDF link `name` (any link, merged or not).
+    pub fn frame_index(&self, name: &str) -> Option<usize> {
+        self.frames.iter().position(|f| f.name == name)
+    }
+
+    /// Index of the body carried by the URDF joint `joint_name` (`"root"` gives body 0).
+    pub fn joint_index(&self, joint_name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.joint_name == joint_name)
+    }
+
+    /// The same model with another gravity vector (world frame, m/s²).
+    pub fn with_gravity(mut self, g: Vector3<T>) -> Self {
+        self.gravity = g;
+        self
+    }
+}

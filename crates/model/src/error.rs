@@ -1,0 +1,211 @@
+//! Loader errors ([`ModelError`]) and non-fatal findings ([`ModelWarning`]).
+//!
+//! Every message names the offending URDF element (link, joint or file) so that a user can find
+//! it in the file without a debugger.
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// Why a URDF could not be turned into a [`Model`](crate::Model).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// The URDF file could not be read.
+    #[error("cannot read URDF file `{}`: {source}", path.display())]
+    Io {
+        /// The path that was opened.
+        path: PathBuf,
+        /// The underlying I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// `urdf-rs` rejected the document (malformed XML, missing required element or attribute).
+    #[error("malformed URDF{}: {message}", origin_suffix(origin))]
+    Parse {
+        /// The file name, if the document came from a file.
+        origin: Option<PathBuf>,
+        /// The urdf-rs message.
+        message: String,
+    },
+    /// The robot has no `<link>` element.
+    #[error("URDF robot `{robot}` has no <link> elements")]
+    NoLinks {
+        /// The `<robot name>`.
+        robot: String,
+    },
+    /// Two `<link>` elements share a name.
+    #[error("link `{link}` is defined twice")]
+    DuplicateLink {
+        /// The repeated link name.
+        link: String,
+    },
+    /// Two `<joint>` elements share a name.
+    #[error("joint `{joint}` is defined twice")]
+    DuplicateJoint {
+        /// The repeated joint name.
+        joint: String,
+    },
+    /// A joint's `<parent link>` or `<child link>` names no `<link>`.
+    #[error("joint `{joint}` names undefined {role} link `{link}`")]
+    UnknownLink {
+        /// The joint.
+        joint: String,
+        /// `"parent"` or `"child"`.
+        role: &'static str,
+        /// The undefined link name.
+        link: String,
+    },
+    /// A link is the child of two joints.
+    #[error("link `{link}` has two parents: it is the child of joints `{first}` and `{second}`")]
+    MultipleParents {
+        /// The link.
+        link: String,
+        /// The first joint naming it as child.
+        first: String,
+        /// The second joint naming it as child.
+        second: String,
+    },
+    /// More than one link has no parent joint.
+    #[error("URDF has {} root links (links without a parent joint): {}", roots.len(), roots.join(", "))]
+    MultipleRoots {
+        /// The parentless links, in URDF order.
+        roots: Vec<String>,
+    },
+    /// The joints form a closed loop.
+    #[error("kinematic cycle through link `{link}` and joint `{joint}`")]
+    Cycle {
+        /// A link on the cycle.
+        link: String,
+        /// The joint whose child is `link`.
+        joint: String,
+    },
+    /// An `<inertial>` with a mass that is zero, negative or not finite.
+    #[error("link `{link}` has invalid mass {mass} (must be finite and > 0)")]
+    InvalidMass {
+        /// The link.
+        link: String,
+        /// The mass read.
+        mass: f64,
+    },
+    /// An `<inertia>` tensor that is not symmetric positive definite.
+    #[error(
+        "link `{link}` has an inertia tensor that is not positive definite (smallest eigenvalue {min_eigenvalue:e})"
+    )]
+    InertiaNotPositiveDefinite {
+        /// The link.
+        link: String,
+        /// The smallest eigenvalue of the 3×3 tensor.
+        min_eigenvalue: f64,
+    },
+    /// A joint type the model cannot represent (`planar`, `floating`, `spherical`).
+    #[error(
+        "joint `{joint}` has unsupported type `{kind}` (supported: revolute, continuous, prismatic, fixed; a floating base is chosen with BaseKind::Floating)"
+    )]
+    UnsupportedJoint {
+        /// The joint.
+        joint: String,
+        /// The URDF type attribute.
+        kind: String,
+    },
+    /// A movable joint whose `<axis xyz>` is the zero vector.
+    #[error("joint `{joint}` has a zero axis")]
+    ZeroAxis {
+        /// The joint.
+        joint: String,
+    },
+    /// `<limit lower>` greater than `<limit upper>`.
+    #[error("joint `{joint}` has lower limit {lower} > upper limit {upper}")]
+    LimitOrder {
+        /// The joint.
+        joint: String,
+        /// The lower limit read.
+        lower: f64,
+        /// The upper limit read.
+        upper: f64,
+    },
+    /// A negative or NaN velocity/effort limit, damping or friction.
+    #[error("joint `{joint}` has invalid {what} {value}")]
+    InvalidLimit {
+        /// The joint.
+        joint: String,
+        /// Which attribute (`"velocity"`, `"effort"`, `"damping"`, `"friction"`, ...).
+        what: &'static str,
+        /// The value read.
+        value: f64,
+    },
+    /// A NaN or infinite number where a finite one is required.
+    #[error("{element} has a non-finite {what}")]
+    NonFinite {
+        /// The element, e.g. ``joint `j1` `` or ``link `l2` ``.
+        element: String,
+        /// Which quantity, e.g. `"origin xyz"`.
+        what: &'static str,
+    },
+    /// A collision primitive with a non-positive or non-finite dimension.
+    #[error("link `{link}` has an invalid collision geometry: {reason}")]
+    InvalidGeometry {
+        /// The link.
+        link: String,
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+fn origin_suffix(origin: &Option<PathBuf>) -> String {
+    match origin {
+        Some(p) => format!(" in `{}`", p.display()),
+        None => String::new(),
+    }
+}
+
+/// A non-fatal finding while loading; the model is still usable.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ModelWarning {
+    /// A collision `<mesh>` whose file does not exist (the `Shape::Mesh` is kept anyway).
+    MissingMesh {
+        /// The link declaring the mesh.
+        link: String,
+        /// The resolved path (or the unresolved URI, e.g. `package://...`).
+        path: String,
+    },
+    /// A revolute or prismatic joint without `<limit>`: treated as unbounded.
+    MissingLimit {
+        /// The joint.
+        joint: String,
+    },
+    /// A movable body whose whole subtree is massless: its joint has zero inertia, so forward
+    /// dynamics (ABA) is singular.
+    MasslessSubtree {
+        /// The body (its URDF link).
+        body: String,
+        /// The joint carrying it.
+        joint: String,
+    },
+    /// Principal moments violating the triangle inequality `a + b ≥ c` (not a physical body).
+    InertiaTriangleInequality {
+        /// The link.
+        link: String,
+    },
+}
+
+impl fmt::Display for ModelWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelWarning::MissingMesh { link, path } => {
+                write!(f, "link `{link}`: collision mesh file `{path}` not found")
+            }
+            ModelWarning::MissingLimit { joint } => {
+                write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
+            }
+            ModelWarning::MasslessSubtree { body, joint } => write!(
+                f,
+                "body `{body}` (joint `{joint}`) and its subtree are massless: forward dynamics is singular"
+            ),
+            ModelWarning::InertiaTriangleInequality { link } => write!(
+                f,
+                "link `{link}`: principal moments of inertia violate the triangle inequality"
+            ),
+        }
+    }
+}
