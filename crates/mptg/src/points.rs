@@ -1,0 +1,211 @@
+//! The six main points `ftr0` of 3M-DRL Algorithm 1 and their validation.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Culprit, MptgError};
+use crate::ik::LegGeometry;
+use crate::spline::FootSpline;
+
+/// Number of main points in 3M-DRL Algorithm 1 (`ftr0 ∈ R^{6×3}`).
+pub const N_MAIN_POINTS: usize = 6;
+
+/// Largest spacing (s) of the spline samples checked by [`MainPoints::validate`].
+pub const VALIDATION_DT: f64 = 1e-3;
+
+/// Fewest spline samples checked by [`MainPoints::validate`] (per period).
+pub const MIN_VALIDATION_SAMPLES: usize = 1000;
+
+/// One main point `(t_i, x_i, z_i)`: the foot position in the thigh-joint frame (x forward,
+/// z up, m) at time `t_i` (s) within the period (a row of `ftr0`, 3M-DRL Algorithm 1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MainPoint {
+    /// Time within the period (s), in `[0, T)`.
+    pub t: f64,
+    /// Foot x, forward (m).
+    pub x: f64,
+    /// Foot z, up (m); negative below the thigh joint.
+    pub z: f64,
+}
+
+/// The main points of one jump cycle and its period (3M-DRL Algorithm 1, `ftr0` and `T`):
+/// initial posture, lowest squat, bounce (takeoff, legs extended), flight (legs retracted),
+/// pre-landing (legs extended to meet the ground), back to the initial posture.
+///
+/// TOML form (`period` in s, one `[[point]]` table per main point, unknown keys rejected):
+///
+/// ```toml
+/// period = 3.0
+/// [[point]]
+/// t = 0.0
+/// x = 0.0
+/// z = -0.25
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MainPoints {
+    /// The period `T` (s) of the cyclic trajectory.
+    pub period: f64,
+    /// The main points in time order (TOML key `point`).
+    #[serde(rename = "point", default)]
+    pub points: Vec<MainPoint>,
+}
+
+impl MainPoints {
+    /// The documented default lunar jump for the A1; identical to `assets/mptg/default.toml`
+    /// (see the comments there for the reasoning behind every number).
+    pub fn default_a1() -> Self {
+        let p = |t, x, z| MainPoint { t, x, z };
+        Self {
+            period: 3.0,
+            points: vec![
+                p(0.00, 0.00, -0.25),  // 1 initial posture (≈ nominal stand, z = −0.2486)
+                p(0.40, 0.00, -0.18),  // 2 lowest squat
+                p(0.65, -0.04, -0.33), // 3 bounce: extended at takeoff, foot behind → forward push
+                p(0.90, 0.00, -0.24),  // 4 flight: retracting right after liftoff
+                p(2.30, 0.03, -0.31),  // 5 pre-landing: extended, foot slightly ahead
+                p(2.80, 0.00, -0.25),  // 6 back to the initial posture
+            ],
+        }
+    }
+
+    /// Parses the TOML form; `origin` is a file name for messages.
+    fn parse(text: &str, origin: &str) -> Result<Self, MptgError> {
+        let points: Self = toml::from_str(text).map_err(|e| MptgError::Toml {
+            origin: origin.to_string(),
+            message: e.to_string(),
+        })?;
+        points.validate_structure()?;
+        Ok(points)
+    }
+
+    /// Parses main points from TOML text and checks their structure
+    /// ([`MainPoints::validate_structure`]; geometry is checked by [`MainPoints::validate`] or
+    /// [`Mptg::new`](crate::Mptg::new)).
+    pub fn from_toml_str(text: &str) -> Result<Self, MptgError> {
+        Self::parse(text, "<string>")
+    }
+
+    /// Reads and parses a TOML file (see [`MainPoints::from_toml_str`]); errors name the file.
+    pub fn from_toml_file(path: impl AsRef<Path>) -> Result<Self, MptgError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| MptgError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, &format!("`{}`", path.display()))
+    }
+
+    /// The TOML form (no comments).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).expect("MainPoints always serialises")
+    }
+
+    /// Structural checks, in this order: the period is finite and > 0; exactly
+    /// [`N_MAIN_POINTS`] points; every field finite; every time in `[0, T)`; times strictly
+    /// increasing. Errors name the 1-based point.
+    pub fn validate_structure(&self) -> Result<(), MptgError> {
+        if !(self.period.is_finite() && self.period > 0.0) {
+            return Err(MptgError::BadPeriod {
+                period: self.period,
+            });
+        }
+        if self.points.len() != N_MAIN_POINTS {
+            return Err(MptgError::PointCount {
+                expected: N_MAIN_POINTS,
+                found: self.points.len(),
+            });
+        }
+        for (i, p) in self.points.iter().enumerate() {
+            for (field, value) in [("t", p.t), ("x", p.x), ("z", p.z)] {
+                if !value.is_finite() {
+                    return Err(MptgError::NonFinite {
+                        index: i + 1,
+                        field,
+                        value,
+                    });
+                }
+            }
+        }
+        for (i, p) in self.points.iter().enumerate() {
+            if !(0.0..self.period).contains(&p.t) {
+                return Err(MptgError::TimeOutOfRange {
+                    index: i + 1,
+                    t: p.t,
+                    period: self.period,
+                });
+            }
+        }
+        for i in 1..self.points.len() {
+            if self.points[i].t <= self.points[i - 1].t {
+                return Err(MptgError::TimesNotIncreasing {
+                    index: i + 1,
+                    t: self.points[i].t,
+                    previous: self.points[i - 1].t,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Full validation against a leg: [`MainPoints::validate_structure`], then every main
+    /// point within reach ([`LegGeometry::reach_with_margin`]) and within the joint limits, then
+    /// every spline sample on a grid of spacing ≤ [`VALIDATION_DT`] (at least
+    /// [`MIN_VALIDATION_SAMPLES`] per period, starting at t = 0) within reach and limits. The
+    /// first failure is reported (main points in order, then samples in time order).
+    pub fn validate(&self, geometry: &LegGeometry) -> Result<(), MptgError> {
+        self.validated_spline(geometry).map(|_| ())
+    }
+
+    /// [`MainPoints::validate`] returning the f64 spline.
+    pub(crate) fn validated_spline(
+        &self,
+        geometry: &LegGeometry,
+    ) -> Result<FootSpline<f64>, MptgError> {
+        self.validate_structure()?;
+        for (i, p) in self.points.iter().enumerate() {
+            check_pose(
+                geometry,
+                p.x,
+                p.z,
+                Culprit::Point {
+                    index: i + 1,
+                    t: p.t,
+                },
+            )?;
+        }
+        let spline = FootSpline::<f64>::from_main_points(self)?;
+        let n = validation_samples(self.period);
+        for k in 0..n {
+            let t = self.period * k as f64 / n as f64;
+            let (x, z) = spline.position(t);
+            check_pose(geometry, x, z, Culprit::Sample { t })?;
+        }
+        Ok(spline)
+    }
+}
+
+/// Number of validation samples for a period.
+fn validation_samples(period: f64) -> usize {
+    MIN_VALIDATION_SAMPLES.max((period / VALIDATION_DT).ceil() as usize)
+}
+
+/// Reach (with margin) and joint-limit check of one foot position.
+fn check_pose(geometry: &LegGeometry, x: f64, z: f64, at: Culprit) -> Result<(), MptgError> {
+    let distance = x.hypot(z);
+    let (min, max) = geometry.reach_with_margin();
+    if !(distance >= min && distance <= max) {
+        return Err(MptgError::OutOfReach {
+            at,
+            x,
+            z,
+            distance,
+            min,
+            max,
+        });
+    }
+    let (thigh, knee) = geometry.ik_at((x, z), at)?;
+    geometry.check_limits(thigh, knee, at)
+}

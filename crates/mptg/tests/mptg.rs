@@ -1,0 +1,154 @@
+//! The generator: samples, joint targets, phase, and exact derivatives w.r.t. main points.
+
+use lunar_mptg::{FootSpline, LegGeometry, MainPoints, Mptg, N_JOINTS};
+use num_dual::Dual64;
+
+#[test]
+fn default_builds_and_stays_within_limits() {
+    let m = Mptg::default_a1().unwrap();
+    let g = m.geometry();
+    let samples = m.sample(3000);
+    assert_eq!(samples.len(), 3000);
+    assert!((samples[1].t - samples[0].t - 1e-3).abs() < 1e-12);
+    for s in &samples {
+        assert!(
+            s.thigh >= g.thigh_limits.0 && s.thigh <= g.thigh_limits.1,
+            "{s:?}"
+        );
+        assert!(
+            s.knee >= g.knee_limits.0 && s.knee <= g.knee_limits.1,
+            "{s:?}"
+        );
+        let (x, z) = g.fk(s.thigh, s.knee);
+        assert!((x - s.x).abs() < 1e-12 && (z - s.z).abs() < 1e-12);
+    }
+    assert!(m.sample(0).is_empty());
+}
+
+#[test]
+fn joint_targets_layout_and_cycle() {
+    let m = Mptg::default_a1().unwrap();
+    let t = 0.8;
+    let q = m.joint_targets(t);
+    assert_eq!(q.len(), N_JOINTS);
+    let (thigh, knee) = m.leg_angles(t);
+    for leg in 0..4 {
+        assert_eq!(q[3 * leg], 0.0, "hip roll");
+        assert_eq!(q[3 * leg + 1], thigh);
+        assert_eq!(q[3 * leg + 2], knee);
+    }
+    // Cyclic.
+    let t2 = t + 2.0 * m.period();
+    let t3 = t - 3.0 * m.period();
+    for k in 0..N_JOINTS {
+        assert!((m.joint_targets(t2)[k] - q[k]).abs() < 1e-9);
+        assert!((m.joint_targets(t3)[k] - q[k]).abs() < 1e-9);
+    }
+    // At t = 0 close to the nominal pose (0, 0.9, −1.8).
+    let q0 = m.joint_targets(0.0);
+    assert!(
+        (q0[1] - 0.9).abs() < 0.01 && (q0[2] + 1.8).abs() < 0.01,
+        "{q0:?}"
+    );
+}
+
+#[test]
+fn phase_in_unit_interval() {
+    let m = Mptg::default_a1().unwrap();
+    let t_period = m.period();
+    assert_eq!(m.phase(0.0), 0.0);
+    assert!((m.phase(0.75 * t_period) - 0.75).abs() < 1e-12);
+    assert!((m.phase(-0.25 * t_period) - 0.75).abs() < 1e-12);
+    assert_eq!(m.phase(t_period), 0.0);
+    for t in [-1e-17, -1e-300, 7.0 * t_period, -5.0 * t_period] {
+        let p = m.phase(t);
+        assert!((0.0..1.0).contains(&p), "{t}: {p}");
+    }
+}
+
+/// Thigh angle at time `t` as a function of main point `i`'s time, with Dual64.
+fn thigh_dual(mp: &MainPoints, i: usize, t: f64) -> Dual64 {
+    let g = LegGeometry::a1();
+    let mut times: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.t)).collect();
+    times[i] = Dual64::new(mp.points[i].t, 1.0);
+    let x: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.x)).collect();
+    let z: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.z)).collect();
+    let s = FootSpline::new(Dual64::from_re(mp.period), &times, &x, &z).unwrap();
+    s.angles(&g, Dual64::from_re(t)).unwrap().0
+}
+
+fn thigh_f64(mp: &MainPoints, t: f64) -> f64 {
+    let s = FootSpline::<f64>::from_main_points(mp).unwrap();
+    s.angles(&LegGeometry::a1(), t).unwrap().0
+}
+
+#[test]
+fn dual_derivative_wrt_main_point_time_matches_finite_differences() {
+    let mp = MainPoints::default_a1();
+    for (i, t) in [(2, 0.55), (2, 0.8), (3, 1.5), (4, 2.6), (1, 2.95), (5, 0.2)] {
+        let d = thigh_dual(&mp, i, t);
+        assert!((d.re - thigh_f64(&mp, t)).abs() < 1e-14);
+        let h = 1e-6;
+        let mut plus = mp.clone();
+        plus.points[i].t += h;
+        let mut minus = mp.clone();
+        minus.points[i].t -= h;
+        let fd = (thigh_f64(&plus, t) - thigh_f64(&minus, t)) / (2.0 * h);
+        assert!(
+            (d.eps - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+            "point {}, t {t}: dual {} vs fd {fd}",
+            i + 1,
+            d.eps
+        );
+        assert!(d.eps.abs() > 1e-6, "nontrivial derivative");
+    }
+}
+
+#[test]
+fn dual_derivative_wrt_coordinate_and_period() {
+    // d(knee)/d(z_3) and d(x)/dT through the same generic path.
+    let mp = MainPoints::default_a1();
+    let g = LegGeometry::a1();
+    let t = 0.6;
+    let times: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.t)).collect();
+    let x: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.x)).collect();
+    let mut z: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.z)).collect();
+    z[2] = Dual64::new(mp.points[2].z, 1.0);
+    let s = FootSpline::new(Dual64::from_re(mp.period), &times, &x, &z).unwrap();
+    let knee = s.angles(&g, Dual64::from_re(t)).unwrap().1;
+    let h = 1e-6;
+    let f = |dz: f64| {
+        let mut m = mp.clone();
+        m.points[2].z += dz;
+        FootSpline::<f64>::from_main_points(&m)
+            .unwrap()
+            .angles(&g, t)
+            .unwrap()
+            .1
+    };
+    let fd = (f(h) - f(-h)) / (2.0 * h);
+    assert!(
+        (knee.eps - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+        "{} vs {fd}",
+        knee.eps
+    );
+
+    let times: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.t)).collect();
+    let z: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.z)).collect();
+    let s = FootSpline::new(Dual64::new(mp.period, 1.0), &times, &x, &z).unwrap();
+    let xv = s.position(Dual64::from_re(2.9)).0;
+    let fx = |dp: f64| {
+        let mut m = mp.clone();
+        m.period += dp;
+        FootSpline::<f64>::from_main_points(&m)
+            .unwrap()
+            .position(2.9)
+            .0
+    };
+    let fd = (fx(h) - fx(-h)) / (2.0 * h);
+    assert!(
+        (xv.eps - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+        "{} vs {fd}",
+        xv.eps
+    );
+}

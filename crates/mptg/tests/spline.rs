@@ -1,0 +1,127 @@
+//! Periodic cubic spline: interpolation, C² across the seam, wrapping, generic scalars.
+
+use lunar_mptg::{FootSpline, MainPoints, MptgError, PeriodicSpline};
+
+fn default_splines() -> (MainPoints, FootSpline<f64>) {
+    let mp = MainPoints::default_a1();
+    let s = FootSpline::from_main_points(&mp).unwrap();
+    (mp, s)
+}
+
+#[test]
+fn passes_through_the_main_points() {
+    let (mp, s) = default_splines();
+    for p in &mp.points {
+        let (x, z) = s.position(p.t);
+        assert!(
+            (x - p.x).abs() <= 1e-12 && (z - p.z).abs() <= 1e-12,
+            "{p:?}: {x} {z}"
+        );
+    }
+}
+
+#[test]
+fn c2_at_the_seam_and_at_every_knot() {
+    let (mp, s) = default_splines();
+    let period = mp.period;
+    let eps = 1e-12;
+    for sp in [&s.x, &s.z] {
+        // Seam: t → T⁻ (last segment) and t → 0⁻ (negative t) vs t = 0 (first segment).
+        let b = sp.eval(0.0);
+        for u in [sp.eval(period - eps), sp.eval(-eps), sp.eval(period)] {
+            assert!((u.value - b.value).abs() <= 1e-9, "{u:?} {b:?}");
+            assert!((u.d1 - b.d1).abs() <= 1e-9, "{u:?} {b:?}");
+            assert!((u.d2 - b.d2).abs() <= 1e-9, "{u:?} {b:?}");
+        }
+        assert_eq!(sp.value(period), sp.value(0.0));
+        // Every interior knot too.
+        for p in &mp.points[1..] {
+            let l = sp.eval(p.t - eps);
+            let r = sp.eval(p.t);
+            assert!((l.value - r.value).abs() <= 1e-9, "knot {p:?}: {l:?} {r:?}");
+            assert!((l.d1 - r.d1).abs() <= 1e-9, "knot {p:?}: {l:?} {r:?}");
+            assert!((l.d2 - r.d2).abs() <= 1e-9, "knot {p:?}: {l:?} {r:?}");
+        }
+    }
+}
+
+#[test]
+fn seam_exact_one_sided_limits() {
+    // A spline whose first knot is not at 0: the wrap segment spans the seam; its polynomial
+    // is the same on both sides, so compare the derivatives analytically through finite
+    // differences of the value (second-order central difference).
+    let t = [0.3, 0.9, 1.4, 2.0];
+    let y = [1.0, -0.5, 0.25, 2.0];
+    let s = PeriodicSpline::new(2.5, &t, &y).unwrap();
+    for k in [-3i32, -1, 0, 1, 7] {
+        let a = s.eval(2.5 * k as f64);
+        let b = s.eval(0.0);
+        assert!((a.value - b.value).abs() <= 1e-12);
+        assert!((a.d1 - b.d1).abs() <= 1e-9);
+        assert!((a.d2 - b.d2).abs() <= 1e-9);
+    }
+    // Derivatives are consistent with the value (central differences).
+    for i in 0..50 {
+        let tt = -1.0 + 0.1 * i as f64;
+        let h = 1e-5;
+        let fd1 = (s.value(tt + h) - s.value(tt - h)) / (2.0 * h);
+        let fd2 = (s.d1(tt + h) - s.d1(tt - h)) / (2.0 * h);
+        assert!((fd1 - s.d1(tt)).abs() < 1e-6, "t {tt}");
+        assert!((fd2 - s.d2(tt)).abs() < 1e-4, "t {tt}");
+    }
+    for (i, ti) in t.iter().enumerate() {
+        assert!((s.value(*ti) - y[i]).abs() <= 1e-12);
+        assert!((s.value(*ti - 2.5) - y[i]).abs() <= 1e-12);
+    }
+}
+
+#[test]
+fn reproduces_a_sine_closely() {
+    // A periodic spline through samples of sin(2πt/T) converges to it (O(h⁴)).
+    let period = 2.0;
+    let n = 40;
+    let t: Vec<f64> = (0..n).map(|i| period * i as f64 / n as f64).collect();
+    let y: Vec<f64> = t
+        .iter()
+        .map(|t| (std::f64::consts::TAU * t / period).sin())
+        .collect();
+    let s = PeriodicSpline::new(period, &t, &y).unwrap();
+    for i in 0..997 {
+        let tt = -3.0 + 0.00731 * i as f64;
+        let exact = (std::f64::consts::TAU * tt / period).sin();
+        assert!((s.value(tt) - exact).abs() < 1e-5, "t {tt}");
+    }
+}
+
+#[test]
+fn constructor_errors() {
+    let ok_t = [0.0, 0.5, 1.0];
+    let y = [0.0, 1.0, 0.0];
+    assert!(matches!(
+        PeriodicSpline::new(0.0, &ok_t, &y),
+        Err(MptgError::BadPeriod { .. })
+    ));
+    assert!(matches!(
+        PeriodicSpline::new(1.0, &ok_t, &y),
+        Err(MptgError::TimeOutOfRange { index: 3, .. })
+    ));
+    assert!(matches!(
+        PeriodicSpline::new(2.0, &[0.0, 0.5, 0.5], &y),
+        Err(MptgError::TimesNotIncreasing { index: 3, .. })
+    ));
+    assert!(matches!(
+        PeriodicSpline::new(2.0, &[0.0], &[1.0]),
+        Err(MptgError::PointCount { found: 1, .. })
+    ));
+    assert!(matches!(
+        PeriodicSpline::new(2.0, &ok_t, &[1.0, 2.0]),
+        Err(MptgError::LengthMismatch { .. })
+    ));
+    assert!(matches!(
+        PeriodicSpline::new(2.0, &ok_t, &[0.0, f64::NAN, 1.0]),
+        Err(MptgError::NonFinite { index: 2, .. })
+    ));
+    // Two knots work (both neighbours are the same knot).
+    let s = PeriodicSpline::<f64>::new(2.0, &[0.0, 1.0], &[0.0, 1.0]).unwrap();
+    assert!((s.value(1.0) - 1.0).abs() < 1e-15 && s.value(0.5) > 0.0);
+}
