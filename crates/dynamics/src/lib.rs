@@ -1,1 +1,38 @@
-//! placeholder
+//! Lunar Leap pipeline stage 2: rigid-body dynamics on a [`lunar_model::Model`].
+//!
+//! Pinocchio-style Model/Data split: the immutable `Model<T>` describes the tree, a
+//! [`Data<T>`] owns every buffer, and each algorithm is a free function
+//! `alg(&model, &mut data, q, v, ...)` that never allocates. Algorithms follow Featherstone,
+//! *Rigid Body Dynamics Algorithms* (RBDA, 2008); each cites its table/equation.
+//!
+//! Conventions (Pinocchio): floating base `q = [x y z qx qy qz qw, joints]`,
+//! `v = [linear, angular (base frame), joint rates]`; spatial vectors are `[angular; linear]`
+//! (see [`spatial`]). Generic over `T: Scalar` (f64, Dual64, DualSVec64<N>, Dual2_64).
+
+pub mod aba;
+pub mod centroidal;
+pub mod check;
+pub mod configuration;
+pub mod crba;
+pub mod data;
+pub mod energy;
+pub mod jacobian;
+pub mod joint;
+pub mod kinematics;
+pub mod rnea;
+pub mod spatial;
+pub mod testing;
+
+pub use aba::aba;
+pub use centroidal::{Centroidal, centroidal_momentum};
+pub use check::{StateError, check_state};
+pub use configuration::{difference, integrate, neutral, random_configuration};
+pub use crba::crba;
+pub use data::Data;
+pub use energy::{kinetic_energy, potential_energy};
+pub use jacobian::frame_jacobian;
+pub use kinematics::{
+    forward_kinematics, forward_kinematics_placements, frame_placement, frame_velocity,
+};
+pub use rnea::{gravity_torques, nonlinear_effects, rnea};
+pub use spatial::{ArticulatedInertia, Force, Motion, PlacementExt, SpatialInertia};
