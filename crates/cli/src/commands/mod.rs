@@ -1,0 +1,5 @@
+//! One module per top-level subcommand.
+
+pub mod common;
+pub mod model;
+pub mod sim;

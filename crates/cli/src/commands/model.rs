@@ -1,0 +1,314 @@
+//! `lunar-leap model ...`: inspect a URDF and evaluate its dynamics at a given state.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use clap::{Subcommand, ValueEnum};
+use lunar_model::{BaseKind, JointType, LUNAR_GRAVITY, Model, Shape};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// `model` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum ModelCommand {
+    /// Links, joints (type, axis, limits), nq, nv, total mass, collision shapes.
+    Inspect {
+        /// The URDF file.
+        urdf: PathBuf,
+        /// Print JSON instead of text.
+        #[arg(long)]
+        json: bool,
+        /// Floating or fixed base.
+        #[arg(long, value_enum, default_value_t = Base::Floating)]
+        base: Base,
+    },
+    /// Mass matrix, nonlinear effects, ABA accelerations and energy at a state {q, v, tau}.
+    Dynamics {
+        /// The URDF file.
+        urdf: PathBuf,
+        /// JSON file with `q` (nq), `v` (nv) and `tau` (nv); our coordinate order.
+        #[arg(long)]
+        state: PathBuf,
+        /// Floating or fixed base.
+        #[arg(long, value_enum, default_value_t = Base::Floating)]
+        base: Base,
+        /// Gravity magnitude along −z (m/s²); default lunar.
+        #[arg(long, default_value_t = LUNAR_GRAVITY, allow_negative_numbers = true)]
+        gravity: f64,
+    },
+}
+
+/// The base joint, as chosen on the command line.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Base {
+    /// 6-dof free flyer.
+    Floating,
+    /// Welded to the world.
+    Fixed,
+}
+
+impl From<Base> for BaseKind {
+    fn from(b: Base) -> Self {
+        match b {
+            Base::Floating => BaseKind::Floating,
+            Base::Fixed => BaseKind::Fixed,
+        }
+    }
+}
+
+/// Run one `model` subcommand.
+pub fn run(cmd: ModelCommand) -> Result<()> {
+    match cmd {
+        ModelCommand::Inspect { urdf, json, base } => inspect(&urdf, json, base.into()),
+        ModelCommand::Dynamics {
+            urdf,
+            state,
+            base,
+            gravity,
+        } => dynamics(&urdf, &state, base.into(), gravity),
+    }
+}
+
+/// Load a URDF, printing its warnings to stderr.
+pub fn load(urdf: &Path, base: BaseKind) -> Result<Model<f64>> {
+    let loaded = Model::from_urdf_file(urdf, base)
+        .with_context(|| format!("cannot load URDF {}", urdf.display()))?;
+    for w in &loaded.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(loaded.model)
+}
+
+#[derive(Debug, Serialize)]
+struct JointJson {
+    name: String,
+    body: String,
+    parent: Option<String>,
+    #[serde(rename = "type")]
+    kind: &'static str,
+    axis: Option<[f64; 3]>,
+    idx_q: usize,
+    idx_v: usize,
+    lower: Option<f64>,
+    upper: Option<f64>,
+    velocity: Option<f64>,
+    effort: Option<f64>,
+    damping: f64,
+    friction: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct ShapeJson {
+    link: String,
+    body: String,
+    shape: String,
+    translation: [f64; 3],
+}
+
+#[derive(Debug, Serialize)]
+struct InspectJson {
+    name: String,
+    base: &'static str,
+    nq: usize,
+    nv: usize,
+    nbodies: usize,
+    total_mass: f64,
+    joint_names: Vec<String>,
+    links: Vec<String>,
+    joints: Vec<JointJson>,
+    collision_shapes: Vec<ShapeJson>,
+}
+
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+fn arr(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+fn describe_shape(s: &Shape<f64>) -> String {
+    match s {
+        Shape::Sphere { radius } => format!("sphere r={radius}"),
+        Shape::Cuboid { half_extents: h } => {
+            format!("box {}x{}x{}", 2.0 * h.x, 2.0 * h.y, 2.0 * h.z)
+        }
+        Shape::Cylinder { radius, length } => format!("cylinder r={radius} l={length}"),
+        Shape::Capsule { radius, length } => format!("capsule r={radius} l={length}"),
+        Shape::Mesh { path, .. } => format!("mesh {path}"),
+    }
+}
+
+fn inspect_json(model: &Model<f64>) -> InspectJson {
+    let mut joints = Vec::new();
+    let mut shapes = Vec::new();
+    for body in &model.bodies {
+        let (kind, axis) = match body.joint {
+            JointType::FreeFlyer => ("free_flyer", None),
+            JointType::Fixed => ("fixed", None),
+            JointType::Revolute { axis } => ("revolute", Some(arr(&axis))),
+            JointType::Continuous { axis } => ("continuous", Some(arr(&axis))),
+            JointType::Prismatic { axis } => ("prismatic", Some(arr(&axis))),
+        };
+        let l = &body.limits;
+        joints.push(JointJson {
+            name: body.joint_name.clone(),
+            body: body.name.clone(),
+            parent: body.parent.map(|p| model.bodies[p].name.clone()),
+            kind,
+            axis,
+            idx_q: body.idx_q,
+            idx_v: body.idx_v,
+            lower: finite(l.lower),
+            upper: finite(l.upper),
+            velocity: finite(l.velocity),
+            effort: finite(l.effort),
+            damping: l.damping,
+            friction: l.friction,
+        });
+        for c in &body.collisions {
+            shapes.push(ShapeJson {
+                link: c.link.clone(),
+                body: body.name.clone(),
+                shape: describe_shape(&c.shape),
+                translation: arr(&c.body_from_shape.translation),
+            });
+        }
+    }
+    InspectJson {
+        name: model.name.clone(),
+        base: match model.base {
+            BaseKind::Floating => "floating",
+            BaseKind::Fixed => "fixed",
+        },
+        nq: model.nq,
+        nv: model.nv,
+        nbodies: model.bodies.len(),
+        total_mass: model.total_mass(),
+        joint_names: model.joint_names.clone(),
+        links: model.frames.iter().map(|f| f.name.clone()).collect(),
+        joints,
+        collision_shapes: shapes,
+    }
+}
+
+fn inspect(urdf: &Path, json: bool, base: BaseKind) -> Result<()> {
+    let model = load(urdf, base)?;
+    let info = inspect_json(&model);
+    if json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+        return Ok(());
+    }
+    println!("robot {}  ({} base)", info.name, info.base);
+    println!(
+        "nq {}  nv {}  bodies {}  total mass {:.6} kg",
+        info.nq, info.nv, info.nbodies, info.total_mass
+    );
+    println!("links ({}): {}", info.links.len(), info.links.join(", "));
+    println!("joints (body order):");
+    let fmt = |x: Option<f64>| x.map_or("-".to_string(), |x| format!("{x:.5}"));
+    for j in &info.joints {
+        let axis = j.axis.map_or("-".to_string(), |a| {
+            format!("[{:.3} {:.3} {:.3}]", a[0], a[1], a[2])
+        });
+        println!(
+            "  {:<22} {:<10} axis {:<22} q[{}] v[{}] limits [{}, {}] vel {} effort {}",
+            j.name,
+            j.kind,
+            axis,
+            j.idx_q,
+            j.idx_v,
+            fmt(j.lower),
+            fmt(j.upper),
+            fmt(j.velocity),
+            fmt(j.effort)
+        );
+    }
+    println!("collision shapes ({}):", info.collision_shapes.len());
+    for s in &info.collision_shapes {
+        println!("  {:<20} on body {:<12} {}", s.link, s.body, s.shape);
+    }
+    Ok(())
+}
+
+/// The state file of `model dynamics`. Entries may be `null` (or the non-standard `NaN`,
+/// `Infinity` tokens Python writes): they load as NaN so `check_state` can name the index.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StateJson {
+    q: Vec<Option<f64>>,
+    v: Vec<Option<f64>>,
+    tau: Vec<Option<f64>>,
+}
+
+fn nan_for_null(x: &[Option<f64>]) -> Vec<f64> {
+    x.iter().map(|v| v.unwrap_or(f64::NAN)).collect()
+}
+
+/// A state vector triple in our coordinate order.
+#[derive(Debug)]
+struct State {
+    q: Vec<f64>,
+    v: Vec<f64>,
+    tau: Vec<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct EnergyJson {
+    kinetic: f64,
+    potential: f64,
+    total: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct DynamicsJson {
+    joint_names: Vec<String>,
+    mass_matrix: Vec<Vec<f64>>,
+    nonlinear_effects: Vec<f64>,
+    qdd_aba: Vec<f64>,
+    energy: EnergyJson,
+}
+
+fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+    if !gravity.is_finite() {
+        bail!("--gravity must be finite, got {gravity}");
+    }
+    let model = load(urdf, base)?.with_gravity(Vector3::new(0.0, 0.0, -gravity));
+    let text = std::fs::read_to_string(state)
+        .with_context(|| format!("cannot read state file {}", state.display()))?;
+    let text = text
+        .replace("-Infinity", "null")
+        .replace("Infinity", "null")
+        .replace("NaN", "null");
+    let s: StateJson = serde_json::from_str(&text)
+        .with_context(|| format!("state file {} is not {{q, v, tau}} JSON", state.display()))?;
+    let s = State {
+        q: nan_for_null(&s.q),
+        v: nan_for_null(&s.v),
+        tau: nan_for_null(&s.tau),
+    };
+    lunar_dynamics::check_state(&model, &s.q, &s.v, &s.tau)
+        .with_context(|| format!("bad state in {}", state.display()))?;
+
+    let mut data = lunar_dynamics::Data::new(&model);
+    let m = lunar_dynamics::crba(&model, &mut data, &s.q).clone();
+    let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
+    let qdd = lunar_dynamics::aba(&model, &mut data, &s.q, &s.v, &s.tau, &[]).clone();
+    let kinetic = lunar_dynamics::kinetic_energy(&model, &mut data, &s.q, &s.v);
+    let potential = lunar_dynamics::potential_energy(&model, &mut data, &s.q);
+    let out = DynamicsJson {
+        joint_names: model.joint_names.clone(),
+        mass_matrix: (0..model.nv)
+            .map(|i| (0..model.nv).map(|j| m[(i, j)]).collect())
+            .collect(),
+        nonlinear_effects: nle.iter().copied().collect(),
+        qdd_aba: qdd.iter().copied().collect(),
+        energy: EnergyJson {
+            kinetic,
+            potential,
+            total: kinetic + potential,
+        },
+    };
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}

@@ -1,0 +1,683 @@
+//! [`World<T>`]: model + dynamics data + terrain + settings + state, stepped by [`World::step`].
+//!
+//! `step` never allocates (all buffers are sized in [`World::new`]) and is transactional: the
+//! next state is computed into scratch buffers and committed only if every entry is finite; on
+//! error `q`, `v` and `t` are unchanged. Generic over [`Scalar`]: a rollout in `Dual64` carries
+//! exact derivatives through contact.
+
+use lunar_dynamics::{Data, Force, PlacementExt};
+use lunar_model::{Model, Scalar, Shape};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Vector3};
+
+use crate::actuation::Actuation;
+use crate::contact::{Contact, FootState, contact_force};
+use crate::error::{SimError, first_non_finite};
+use crate::settings::{Integrator, SimSettings, name_matches};
+use crate::terrain::Terrain;
+
+/// A collision primitive reduced to contact probes (body-frame spheres or points).
+#[derive(Clone, Debug)]
+pub struct Primitive<T: Scalar> {
+    /// Body index.
+    pub body: usize,
+    /// URDF link that declared it.
+    pub link: String,
+    /// Foot index when this is a foot sphere.
+    pub foot: Option<usize>,
+    /// Probe centres, body frame (m).
+    pub points: Vec<Vector3<T>>,
+    /// Probe radius (m): sphere/capsule radius, 0 for box corners and cylinder rim points.
+    pub radius: T,
+    /// Bounding sphere centre, body frame (primal, m).
+    pub bound_center: Vector3<f64>,
+    /// Bounding sphere radius (m).
+    pub bound_radius: f64,
+}
+
+/// Summary of one step (primal values).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepInfo {
+    /// Time after the step (s).
+    pub time: f64,
+    /// Number of contact points with a positive normal force.
+    pub contacts: usize,
+    /// Feet with a positive normal force.
+    pub feet_in_contact: usize,
+    /// Contact points on non-foot primitives ("nontactile contact"; > 1 means a fall).
+    pub nontactile_contacts: usize,
+    /// Sum of normal forces (N).
+    pub normal_force_total: f64,
+    /// Deepest penetration among the contacts (m, 0 without contact).
+    pub max_penetration: f64,
+}
+
+/// Mechanical energy split (J).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Energy<T: Scalar> {
+    /// Kinetic energy.
+    pub kinetic: T,
+    /// Gravitational potential energy (zero at z = 0).
+    pub potential: T,
+}
+
+/// The simulated world.
+#[derive(Debug)]
+pub struct World<T: Scalar> {
+    model: Model<T>,
+    data: Data<T>,
+    terrain: Terrain,
+    settings: SimSettings,
+    actuation: Actuation<T>,
+    primitives: Vec<Primitive<T>>,
+    feet: Vec<FootState<T>>,
+    contacts: Vec<Contact<T>>,
+    q: DVector<T>,
+    v: DVector<T>,
+    steps: u64,
+    // scratch
+    q_next: DVector<T>,
+    v_next: DVector<T>,
+    tau: DVector<T>,
+    k_diag: DVector<T>,
+    d_diag: DVector<T>,
+    rhs: DVector<T>,
+    mat: DMatrix<T>,
+    /// Parent of each velocity coordinate in the kinematic tree (nv; `usize::MAX` at a root):
+    /// the branch-induced sparsity pattern of the mass matrix (Featherstone 2008, §6.5).
+    dof_parent: Vec<usize>,
+    /// Point Jacobian scratch (3×nv).
+    jac: Matrix3xX<T>,
+    fext: Vec<Force<T>>,
+    last: StepInfo,
+}
+
+impl<T: Scalar> World<T> {
+    /// Builds a world; the model's gravity is replaced by `settings.gravity`. The state starts
+    /// at the model's neutral configuration (identity base at the origin, joints 0).
+    pub fn new(mut model: Model<T>, settings: SimSettings) -> Result<Self, SimError> {
+        settings.validate()?;
+        model.gravity = Vector3::new(T::zero(), T::zero(), T::of(-settings.gravity_magnitude()));
+        let data = Data::new(&model);
+        let terrain = Terrain::new(&settings.terrain);
+        let actuation = Actuation::new(&model, &settings.actuation)?;
+        let mut primitives = Vec::new();
+        let mut feet = Vec::new();
+        for (bi, body) in model.bodies.iter().enumerate() {
+            for col in &body.collisions {
+                let x = &col.body_from_shape;
+                let at = |p: Vector3<T>| x.rotation * p + x.translation;
+                let (points, radius, local_bound): (Vec<Vector3<T>>, T, f64) = match &col.shape {
+                    Shape::Sphere { radius } => (vec![at(Vector3::zeros())], *radius, radius.val()),
+                    Shape::Capsule { radius, length } => {
+                        let h = *length * T::of(0.5);
+                        (
+                            vec![
+                                at(Vector3::new(T::zero(), T::zero(), h)),
+                                at(Vector3::new(T::zero(), T::zero(), -h)),
+                            ],
+                            *radius,
+                            radius.val() + h.val(),
+                        )
+                    }
+                    Shape::Cuboid { half_extents: e } => {
+                        let mut pts = Vec::with_capacity(8);
+                        for s in 0..8 {
+                            let sg = |bit: usize| if s & bit == 0 { T::one() } else { -T::one() };
+                            pts.push(at(Vector3::new(e.x * sg(1), e.y * sg(2), e.z * sg(4))));
+                        }
+                        (pts, T::zero(), e.norm().val())
+                    }
+                    Shape::Cylinder { radius, length } => {
+                        let n = settings.contact.cylinder_rim_points;
+                        let h = *length * T::of(0.5);
+                        let mut pts = Vec::with_capacity(2 * n);
+                        for side in [h, -h] {
+                            for k in 0..n {
+                                let a = T::of(std::f64::consts::TAU * k as f64 / n as f64);
+                                pts.push(at(Vector3::new(
+                                    *radius * a.cos(),
+                                    *radius * a.sin(),
+                                    side,
+                                )));
+                            }
+                        }
+                        (
+                            pts,
+                            T::zero(),
+                            (radius.val().powi(2) + h.val().powi(2)).sqrt(),
+                        )
+                    }
+                    Shape::Mesh { .. } => continue,
+                };
+                let is_foot = matches!(col.shape, Shape::Sphere { .. })
+                    && settings
+                        .foot_links
+                        .iter()
+                        .any(|p| name_matches(p, &col.link));
+                let foot = if is_foot {
+                    feet.push(FootState {
+                        link: col.link.clone(),
+                        primitive: primitives.len(),
+                        in_contact: false,
+                        normal_force: T::zero(),
+                        penetration: T::zero(),
+                    });
+                    Some(feet.len() - 1)
+                } else {
+                    None
+                };
+                let c = x.translation;
+                primitives.push(Primitive {
+                    body: bi,
+                    link: col.link.clone(),
+                    foot,
+                    points,
+                    radius,
+                    bound_center: Vector3::new(c.x.val(), c.y.val(), c.z.val()),
+                    bound_radius: local_bound,
+                });
+            }
+        }
+        let max_contacts: usize = primitives.iter().map(|p| p.points.len()).sum::<usize>()
+            * terrain.max_hits_per_probe().max(1);
+        let (nq, nv, nb) = (model.nq, model.nv, model.bodies.len());
+        let dof_parent = dof_parents(&model);
+        let mut q = DVector::zeros(nq);
+        if matches!(model.bodies[0].joint, lunar_model::JointType::FreeFlyer) {
+            q[6] = T::one();
+        }
+        Ok(World {
+            data,
+            terrain,
+            settings,
+            actuation,
+            primitives,
+            feet,
+            contacts: Vec::with_capacity(max_contacts),
+            q_next: q.clone(),
+            q,
+            v: DVector::zeros(nv),
+            steps: 0,
+            v_next: DVector::zeros(nv),
+            tau: DVector::zeros(nv),
+            k_diag: DVector::zeros(nv),
+            d_diag: DVector::zeros(nv),
+            rhs: DVector::zeros(nv),
+            mat: DMatrix::zeros(nv, nv),
+            dof_parent,
+            jac: Matrix3xX::zeros(nv),
+            fext: vec![Force::zero(); nb],
+            last: StepInfo::default(),
+            model,
+        })
+    }
+
+    /// The model (gravity set from the settings).
+    pub fn model(&self) -> &Model<T> {
+        &self.model
+    }
+    /// Dynamics buffers (placements etc. of the last step's start state).
+    pub fn data(&self) -> &Data<T> {
+        &self.data
+    }
+    /// Settings.
+    pub fn settings(&self) -> &SimSettings {
+        &self.settings
+    }
+    /// Terrain.
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+    /// Actuation table (gains may be changed through [`World::actuation_mut`]).
+    pub fn actuation(&self) -> &Actuation<T> {
+        &self.actuation
+    }
+    /// Mutable actuation table (per-joint `kp`, `kd`, `effort`).
+    pub fn actuation_mut(&mut self) -> &mut Actuation<T> {
+        &mut self.actuation
+    }
+    /// Collision primitives as contact probes.
+    pub fn primitives(&self) -> &[Primitive<T>] {
+        &self.primitives
+    }
+    /// Foot sensors of the last step.
+    pub fn feet(&self) -> &[FootState<T>] {
+        &self.feet
+    }
+    /// Contacts of the last step (evaluated at the step's start state).
+    pub fn contacts(&self) -> &[Contact<T>] {
+        &self.contacts
+    }
+    /// Summary of the last step.
+    pub fn last_step(&self) -> StepInfo {
+        self.last
+    }
+    /// Configuration `q` (nq).
+    pub fn q(&self) -> &DVector<T> {
+        &self.q
+    }
+    /// Velocity `v` (nv).
+    pub fn v(&self) -> &DVector<T> {
+        &self.v
+    }
+    /// Simulation time (s) = steps · dt.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.settings.dt
+    }
+    /// Number of steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Current joint positions (the actuated coordinates, `model.joint_names` order) into `out`.
+    pub fn joint_positions(&self, out: &mut [T]) {
+        for (j, &iq) in self.actuation.idx_q.iter().enumerate() {
+            out[j] = self.q[iq];
+        }
+    }
+
+    /// Sets the state (and resets time to `time`). Rejects wrong lengths and non-finite
+    /// entries; the free-flyer quaternion is normalised.
+    pub fn set_state(&mut self, q: &[T], v: &[T], time: f64) -> Result<(), SimError> {
+        if q.len() != self.model.nq {
+            return Err(SimError::Dimension {
+                what: "q",
+                expected: self.model.nq,
+                got: q.len(),
+            });
+        }
+        if v.len() != self.model.nv {
+            return Err(SimError::Dimension {
+                what: "v",
+                expected: self.model.nv,
+                got: v.len(),
+            });
+        }
+        if let Some(index) = first_non_finite(q) {
+            return Err(SimError::NonFinite {
+                what: "state q",
+                index,
+                time,
+            });
+        }
+        if let Some(index) = first_non_finite(v) {
+            return Err(SimError::NonFinite {
+                what: "state v",
+                index,
+                time,
+            });
+        }
+        self.q.copy_from_slice(q);
+        self.v.copy_from_slice(v);
+        if matches!(
+            self.model.bodies[0].joint,
+            lunar_model::JointType::FreeFlyer
+        ) {
+            let n = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
+            for k in 3..7 {
+                self.q[k] /= n;
+            }
+        }
+        self.steps = (time / self.settings.dt).round() as u64;
+        Ok(())
+    }
+
+    /// Recomputes `data` placements and velocities at the current state (after a step `data`
+    /// holds the step's start state).
+    pub fn update_kinematics(&mut self) {
+        lunar_dynamics::forward_kinematics(
+            &self.model,
+            &mut self.data,
+            self.q.as_slice(),
+            self.v.as_slice(),
+        );
+    }
+
+    /// Kinetic and gravitational potential energy of the current state.
+    pub fn energy(&mut self) -> Energy<T> {
+        let kinetic = lunar_dynamics::kinetic_energy(
+            &self.model,
+            &mut self.data,
+            self.q.as_slice(),
+            self.v.as_slice(),
+        );
+        let potential =
+            lunar_dynamics::potential_energy(&self.model, &mut self.data, self.q.as_slice());
+        Energy { kinetic, potential }
+    }
+
+    /// Advances one step with PD position targets `targets` (one per actuated joint, rad).
+    /// Allocation-free. On error the state is unchanged.
+    pub fn step(&mut self, targets: &[T]) -> Result<StepInfo, SimError> {
+        let time = self.time();
+        let nj = self.actuation.len();
+        if targets.len() != nj {
+            return Err(SimError::Dimension {
+                what: "targets",
+                expected: nj,
+                got: targets.len(),
+            });
+        }
+        if let Some(index) = first_non_finite(targets) {
+            return Err(SimError::NonFinite {
+                what: "target",
+                index,
+                time,
+            });
+        }
+        if let Some(index) = first_non_finite(self.q.as_slice()) {
+            return Err(SimError::NonFinite {
+                what: "state q",
+                index,
+                time,
+            });
+        }
+        if let Some(index) = first_non_finite(self.v.as_slice()) {
+            return Err(SimError::NonFinite {
+                what: "state v",
+                index,
+                time,
+            });
+        }
+        let dt = T::of(self.settings.dt);
+        let (model, data) = (&self.model, &mut self.data);
+        let (q, v) = (self.q.as_slice(), self.v.as_slice());
+        lunar_dynamics::forward_kinematics(model, data, q, v);
+        let info = detect(
+            &self.terrain,
+            &self.settings,
+            data,
+            &self.primitives,
+            &mut self.feet,
+            &mut self.contacts,
+            time + self.settings.dt,
+        );
+        self.tau.fill(T::zero());
+        self.k_diag.fill(T::zero());
+        self.d_diag.fill(T::zero());
+        self.actuation.compute(
+            q,
+            v,
+            targets,
+            self.tau.as_mut_slice(),
+            self.k_diag.as_mut_slice(),
+            self.d_diag.as_mut_slice(),
+        );
+        match self.settings.integrator {
+            Integrator::SemiImplicitEuler => {
+                for f in self.fext.iter_mut() {
+                    *f = Force::zero();
+                }
+                for c in &self.contacts {
+                    let x = &data.world_from_body[c.body];
+                    let r = c.point - x.translation;
+                    let lin = x.rotation.transpose() * c.force;
+                    let ang = x.rotation.transpose() * r.cross(&c.force);
+                    let f = &mut self.fext[c.body];
+                    f.linear += lin;
+                    f.angular += ang;
+                }
+                let qdd = lunar_dynamics::aba(model, data, q, v, self.tau.as_slice(), &self.fext);
+                for i in 0..self.v_next.len() {
+                    self.v_next[i] = v[i] + dt * qdd[i];
+                }
+            }
+            Integrator::ImplicitDamping => {
+                lunar_dynamics::crba(model, data, q);
+                self.mat.copy_from(&data.mass_matrix);
+                lunar_dynamics::nonlinear_effects(model, data, q, v);
+                let dt2 = dt * dt;
+                for i in 0..self.rhs.len() {
+                    self.rhs[i] = self.tau[i] - data.nle[i] - dt * self.k_diag[i] * v[i];
+                    self.mat[(i, i)] += dt * self.d_diag[i] + dt2 * self.k_diag[i];
+                }
+                for c in &self.contacts {
+                    point_jacobian(model, data, c.body, &c.point, &mut self.jac);
+                    let w: Matrix3<T> = c.damping * dt + c.stiffness * dt2;
+                    // v_c = J v; rhs += Jᵀ (f − dt·K·v_c); mat += Jᵀ W J
+                    let mut vc = Vector3::zeros();
+                    for i in 0..self.jac.ncols() {
+                        vc += self.jac.column(i) * v[i];
+                    }
+                    let g = c.force - c.stiffness * vc * dt;
+                    add_jt_w_j(&self.jac, &w, &g, &mut self.mat, &mut self.rhs);
+                }
+                if !ltl_solve_in_place(&mut self.mat, &self.dof_parent, &mut self.rhs) {
+                    return Err(SimError::Singular { time });
+                }
+                for i in 0..self.v_next.len() {
+                    self.v_next[i] = v[i] + dt * self.rhs[i];
+                }
+            }
+        }
+        lunar_dynamics::integrate(
+            model,
+            q,
+            self.v_next.as_slice(),
+            dt,
+            self.q_next.as_mut_slice(),
+        );
+        if let Some(index) = first_non_finite(self.v_next.as_slice()) {
+            return Err(SimError::NonFinite {
+                what: "next v",
+                index,
+                time,
+            });
+        }
+        if let Some(index) = first_non_finite(self.q_next.as_slice()) {
+            return Err(SimError::NonFinite {
+                what: "next q",
+                index,
+                time,
+            });
+        }
+        std::mem::swap(&mut self.q, &mut self.q_next);
+        std::mem::swap(&mut self.v, &mut self.v_next);
+        self.steps += 1;
+        self.last = info;
+        Ok(info)
+    }
+}
+
+/// Contact detection and forces at the current FK state; fills `contacts` and `feet`.
+fn detect<T: Scalar>(
+    terrain: &Terrain,
+    settings: &SimSettings,
+    data: &Data<T>,
+    primitives: &[Primitive<T>],
+    feet: &mut [FootState<T>],
+    contacts: &mut Vec<Contact<T>>,
+    time: f64,
+) -> StepInfo {
+    contacts.clear();
+    for f in feet.iter_mut() {
+        f.in_contact = false;
+        f.normal_force = T::zero();
+        f.penetration = T::zero();
+    }
+    let cs = &settings.contact;
+    let margin = cs.margin;
+    let mut info = StepInfo {
+        time,
+        ..StepInfo::default()
+    };
+    for (pi, prim) in primitives.iter().enumerate() {
+        let x = &data.world_from_body[prim.body];
+        let rv = x.rotation.map(|e| e.val());
+        let tv = x.translation.map(|e| e.val());
+        let bc = rv * prim.bound_center + tv;
+        if !terrain.may_touch(&bc, prim.bound_radius, margin) {
+            continue;
+        }
+        let ov = &data.ov[prim.body];
+        for p in &prim.points {
+            let pw = x.act_point(p);
+            terrain.probe(&pw, prim.radius, margin, |hit| {
+                if hit.depth <= T::zero() {
+                    return;
+                }
+                let vel = ov.linear + ov.angular.cross(&hit.point);
+                let cf = contact_force(cs, hit.depth, &hit.normal, &vel);
+                if cf.normal_force <= T::zero() || contacts.len() == contacts.capacity() {
+                    return;
+                }
+                contacts.push(Contact {
+                    body: prim.body,
+                    primitive: pi,
+                    foot: prim.foot,
+                    feature: hit.feature,
+                    point: hit.point,
+                    normal: hit.normal,
+                    force: cf.force,
+                    normal_force: cf.normal_force,
+                    depth: hit.depth,
+                    stiffness: cf.stiffness,
+                    damping: cf.damping,
+                });
+                info.contacts += 1;
+                info.normal_force_total += cf.normal_force.val();
+                info.max_penetration = info.max_penetration.max(hit.depth.val());
+                match prim.foot {
+                    Some(fi) => {
+                        let f = &mut feet[fi];
+                        f.in_contact = true;
+                        f.normal_force += cf.normal_force;
+                        if hit.depth > f.penetration {
+                            f.penetration = hit.depth;
+                        }
+                    }
+                    None => info.nontactile_contacts += 1,
+                }
+            });
+        }
+    }
+    info.feet_in_contact = feet.iter().filter(|f| f.in_contact).count();
+    info
+}
+
+/// 3×nv Jacobian of the world velocity of the world point `p` fixed to body `b`
+/// (requires FK and CRBA — `data.os` — at the current q).
+fn point_jacobian<T: Scalar>(
+    model: &Model<T>,
+    data: &Data<T>,
+    b: usize,
+    p: &Vector3<T>,
+    jac: &mut Matrix3xX<T>,
+) {
+    jac.fill(T::zero());
+    let mut i = Some(b);
+    while let Some(k) = i {
+        let body = &model.bodies[k];
+        match body.joint {
+            lunar_model::JointType::FreeFlyer => {
+                let x = &data.world_from_body[k];
+                let r = p - x.translation;
+                for a in 0..3 {
+                    let col = x.rotation.column(a).into_owned();
+                    jac.column_mut(body.idx_v + a).copy_from(&col);
+                    jac.column_mut(body.idx_v + 3 + a).copy_from(&col.cross(&r));
+                }
+            }
+            lunar_model::JointType::Fixed => {}
+            _ => {
+                let s = &data.os[k];
+                let col = s.linear + s.angular.cross(p);
+                jac.column_mut(body.idx_v).copy_from(&col);
+            }
+        }
+        i = body.parent;
+    }
+}
+
+/// `mat += Jᵀ W J` (lower triangle only, all the solver reads), `rhs += Jᵀ g` for a 3×nv `J`
+/// (skipping its zero columns).
+fn add_jt_w_j<T: Scalar>(
+    jac: &Matrix3xX<T>,
+    w: &Matrix3<T>,
+    g: &Vector3<T>,
+    mat: &mut DMatrix<T>,
+    rhs: &mut DVector<T>,
+) {
+    let n = jac.ncols();
+    for a in 0..n {
+        let ja = jac.fixed_view::<3, 1>(0, a);
+        if ja.iter().all(|x| x.val() == 0.0) {
+            continue;
+        }
+        rhs[a] += ja.dot(g);
+        let wa = w.transpose() * ja; // (Jᵀ W)_a = (Wᵀ J_a)ᵀ
+        for b in 0..=a {
+            let jb = jac.fixed_view::<3, 1>(0, b);
+            mat[(a, b)] += wa.dot(&jb);
+        }
+    }
+}
+
+/// Parent of each velocity coordinate (`usize::MAX` for none): within a multi-dof joint the
+/// previous coordinate, else the last coordinate of the nearest ancestor with dofs.
+fn dof_parents<T: Scalar>(model: &Model<T>) -> Vec<usize> {
+    let mut parent = vec![usize::MAX; model.nv];
+    let mut last = vec![usize::MAX; model.bodies.len()];
+    for (k, body) in model.bodies.iter().enumerate() {
+        let up = body.parent.map_or(usize::MAX, |p| last[p]);
+        let n = body.joint.nv();
+        for d in 0..n {
+            parent[body.idx_v + d] = if d == 0 { up } else { body.idx_v + d - 1 };
+        }
+        last[k] = if n > 0 { body.idx_v + n - 1 } else { up };
+    }
+    parent
+}
+
+/// Solves `A x = b` in place for the symmetric positive-definite `A` whose sparsity follows the
+/// tree `parent` (mass matrix plus contact terms `JᵀWJ`, which only couple coordinates on one
+/// root path): the LTL factorisation `A = LᵀL` of Featherstone (2008, Table 6.3), which visits
+/// only ancestor pairs, then `Lᵀy = b`, `Lx = y`. Reads the lower triangle; overwrites it with
+/// `L`; `b` becomes `x`. Returns false if `A` is not positive definite.
+fn ltl_solve_in_place<T: Scalar>(a: &mut DMatrix<T>, parent: &[usize], b: &mut DVector<T>) -> bool {
+    let n = a.nrows();
+    for k in (0..n).rev() {
+        let d = a[(k, k)];
+        if d.val() <= 0.0 || !d.val().is_finite() {
+            return false;
+        }
+        let l = d.sqrt();
+        a[(k, k)] = l;
+        let mut i = parent[k];
+        while i != usize::MAX {
+            a[(k, i)] /= l;
+            i = parent[i];
+        }
+        let mut i = parent[k];
+        while i != usize::MAX {
+            let lki = a[(k, i)];
+            let mut j = i;
+            while j != usize::MAX {
+                let lkj = a[(k, j)];
+                a[(i, j)] -= lki * lkj;
+                j = parent[j];
+            }
+            i = parent[i];
+        }
+    }
+    // Lᵀ y = b: y_k = b_k / L_kk, then remove L_ki y_k from the ancestors' rows.
+    for k in (0..n).rev() {
+        b[k] /= a[(k, k)];
+        let yk = b[k];
+        let mut i = parent[k];
+        while i != usize::MAX {
+            b[i] -= a[(k, i)] * yk;
+            i = parent[i];
+        }
+    }
+    // L x = y: x_k = (y_k − Σ_{i ancestor of k} L_ki x_i) / L_kk, roots first.
+    for k in 0..n {
+        let mut s = b[k];
+        let mut i = parent[k];
+        while i != usize::MAX {
+            s -= a[(k, i)] * b[i];
+            i = parent[i];
+        }
+        b[k] = s / a[(k, k)];
+    }
+    true
+}
