@@ -55,18 +55,20 @@ pub struct MainPoints {
 
 impl MainPoints {
     /// The documented default lunar jump for the A1; identical to `assets/mptg/default.toml`
-    /// (see the comments there for the reasoning behind every number).
+    /// (see the comments there for the reasoning behind every number). Tuned so that MPTG
+    /// alone jumps open loop in `lunar-env`'s plane task (with its PD gains and velocity
+    /// feedforward): apex ≈ 0.95 m, ≈ 1.09 m per jump, 20 jumps without a fall.
     pub fn default_a1() -> Self {
         let p = |t, x, z| MainPoint { t, x, z };
         Self {
-            period: 3.0,
+            period: 2.8909,
             points: vec![
-                p(0.00, 0.00, -0.25),  // 1 initial posture (≈ nominal stand, z = −0.2486)
-                p(0.40, 0.00, -0.18),  // 2 lowest squat
-                p(0.65, -0.04, -0.33), // 3 bounce: extended at takeoff, foot behind → forward push
-                p(0.90, 0.00, -0.24),  // 4 flight: retracting right after liftoff
-                p(2.30, 0.03, -0.31),  // 5 pre-landing: extended, foot slightly ahead
-                p(2.80, 0.00, -0.25),  // 6 back to the initial posture
+                p(0.0000, 0.0000, -0.2500), // 1 initial posture (≈ nominal stand, z = −0.2486)
+                p(0.4994, -0.0025, -0.1820), // 2 squat (the spline's bottom comes earlier, deeper)
+                p(0.6365, -0.0583, -0.3452), // 3 bounce: extended, feet behind → forward push
+                p(0.8322, 0.0009, -0.2308), // 4 flight: back to mid-length soon after liftoff
+                p(1.6797, 0.0425, -0.3215), // 5 pre-landing: extended, feet ahead to brake
+                p(2.7471, 0.0000, -0.2500), // 6 back to the initial posture
             ],
         }
     }

@@ -9,7 +9,7 @@ fn default_builds_and_stays_within_limits() {
     let g = m.geometry();
     let samples = m.sample(3000);
     assert_eq!(samples.len(), 3000);
-    assert!((samples[1].t - samples[0].t - 1e-3).abs() < 1e-12);
+    assert!((samples[1].t - samples[0].t - m.period() / 3000.0).abs() < 1e-12);
     for s in &samples {
         assert!(
             s.thigh >= g.thigh_limits.0 && s.thigh <= g.thigh_limits.1,

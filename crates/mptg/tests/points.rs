@@ -34,8 +34,9 @@ fn default_is_a_lunar_jump() {
     assert!(p[3].z > p[2].z, "retracted in flight");
     assert!(p[4].z < p[3].z, "extended before landing");
     assert_eq!((p[5].x, p[5].z), (p[0].x, p[0].z), "back to initial");
-    // Long flight: from takeoff (point 3) to the end of the cycle ≥ a 1 m lunar flight.
-    let flight = 2.0 * (2.0 * 1.0 / lunar_model::LUNAR_GRAVITY).sqrt();
+    // Long flight: from takeoff (point 3) to the end of the cycle ≥ the lunar flight of the
+    // measured open-loop jump (trunk rise ≈ 0.6 m from takeoff to apex, see default.toml).
+    let flight = 2.0 * (2.0 * 0.6 / lunar_model::LUNAR_GRAVITY).sqrt();
     assert!(
         mp.period - p[2].t >= flight,
         "{} < {flight}",
@@ -207,6 +208,8 @@ fn main_point_beyond_a_joint_limit() {
 fn spline_sample_out_of_reach() {
     // Main points all reachable, but the spline overshoots between them.
     let mut mp = base();
+    mp.points[1].t = 0.30;
+    mp.points[4].t = 2.3;
     mp.points[2] = MainPoint {
         t: 0.45,
         x: -0.04,
@@ -274,7 +277,7 @@ fn toml_errors_name_the_file_and_key() {
     let text = std::fs::read_to_string(default_toml_path()).unwrap();
 
     // Unknown key inside a point.
-    let bad = text.replacen("x = -0.04", "x = -0.04\nspeed = 2.0", 1);
+    let bad = text.replacen("\nx = 0.0\n", "\nx = 0.0\nspeed = 2.0\n", 1);
     let path = dir.join("unknown_key.toml");
     std::fs::write(&path, &bad).unwrap();
     let e = MainPoints::from_toml_file(&path).unwrap_err();
@@ -290,12 +293,12 @@ fn toml_errors_name_the_file_and_key() {
     assert!(e.to_string().contains("gravity"), "{e}");
 
     // Wrong type names the key.
-    let bad = text.replacen("period = 3.0", "period = \"long\"", 1);
+    let bad = text.replacen("\nperiod = ", "\nperiod = \"long\" # ", 1);
     let e = MainPoints::from_toml_str(&bad).unwrap_err();
     assert!(e.to_string().contains("period"), "{e}");
 
     // Missing key.
-    let bad = text.replacen("z = -0.33", "", 1);
+    let bad = text.replacen("\nz = -0.25\n", "\n", 1);
     let e = MainPoints::from_toml_str(&bad).unwrap_err();
     assert!(e.to_string().contains("`z`"), "{e}");
 

@@ -1,0 +1,26 @@
+//! Lunar Leap environments: the [`Env`] trait, Pendulum (the learner's known-answer task)
+//! and the jump tasks of 3M-DRL ([`JumpEnv`]: `plane`, `platform`) with their stage machine
+//! ([`stage`]), rewards ([`reward`]) and jump metrics ([`metrics`]).
+
+pub mod env;
+pub mod error;
+pub mod jump;
+pub mod metrics;
+pub mod pendulum;
+pub mod reward;
+pub mod settings;
+pub mod stage;
+pub mod state;
+
+pub use env::{Env, InfoEntry, Transition, check_action};
+pub use error::EnvError;
+pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};
+pub use metrics::{JumpMetrics, JumpRecord, JumpTracker, PlatformCheckpoints, Stats, TrackSample};
+pub use pendulum::Pendulum;
+pub use reward::{
+    GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,
+    RewardSettings, StageWeights, TermScales,
+};
+pub use settings::{ActionMode, JumpSettings, PlatformSettings, Task};
+pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
+pub use state::{N_FEET, N_JOINTS, RobotState};

@@ -1,0 +1,331 @@
+//! Settings of the jump tasks ([`JumpSettings`], TOML, `validate()`).
+//!
+//! Every field has a default; a TOML file only lists what it changes. Unknown keys are
+//! rejected. Example (the platform task, 0.8 m ahead, generic reward):
+//!
+//! ```toml
+//! task = "platform"
+//! control_dt = 0.02
+//! action_bound = 0.3
+//! [platform]
+//! distance = 0.8
+//! [reward]
+//! kind = "generic"
+//! ```
+
+use std::path::Path;
+
+use lunar_mptg::MainPoints;
+use lunar_sim::{ActuationSettings, BoxSpec, JointGains, SimSettings};
+use serde::{Deserialize, Serialize};
+
+use crate::error::EnvError;
+use crate::reward::RewardSettings;
+use crate::stage::StageSettings;
+
+/// The two jumping tasks of 3M-DRL.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Task {
+    /// Continuous periodic jumping on flat ground.
+    #[default]
+    Plane,
+    /// Jump onto a box ahead, off it again, and keep jumping on the ground (Table 3).
+    Platform,
+}
+
+impl Task {
+    /// `plane` or `platform`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Task::Plane => "plane",
+            Task::Platform => "platform",
+        }
+    }
+}
+
+/// The platform of the `platform` task: an axis-aligned box on the ground, centred on y = 0.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlatformSettings {
+    /// Horizontal distance (m) from the trunk's start position to the platform's near edge
+    /// (along +x). Default 0.8 m.
+    pub distance: f64,
+    /// Extent along x (m). Default 1 m (the paper's 1 m box).
+    pub length: f64,
+    /// Extent along y (m). Default 1 m.
+    pub width: f64,
+    /// Height (m). Default 1 m.
+    pub height: f64,
+    /// A surface within this (m) of the top counts as the platform, within it of 0 as the
+    /// ground (checkpoints). Default 0.05 m.
+    pub tolerance: f64,
+    /// Ground jumps after jumping off that make the "kept jumping" checkpoint. Default 2.
+    pub ground_jumps_after: usize,
+}
+
+impl Default for PlatformSettings {
+    fn default() -> Self {
+        Self {
+            distance: 0.8,
+            length: 1.0,
+            width: 1.0,
+            height: 1.0,
+            tolerance: 0.05,
+            ground_jumps_after: 2,
+        }
+    }
+}
+
+impl PlatformSettings {
+    /// The box, for a trunk starting at x = `x0`.
+    pub fn box_spec(&self, x0: f64) -> BoxSpec {
+        BoxSpec::platform(
+            x0 + self.distance + 0.5 * self.length,
+            0.0,
+            self.length,
+            self.width,
+            self.height,
+        )
+    }
+}
+
+/// How a policy action becomes PD targets (3M-DRL eq. 8 or the ablation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ActionMode {
+    /// `target = a_MPTG(t) + action_bound · action` (eq. 8: the policy learns a residual).
+    #[default]
+    Residual,
+    /// No MPTG (the ablation): `target = mid + half · action`, the action mapped linearly
+    /// onto each joint's URDF range `[lower, upper]` (`mid`, `half` its centre and half-width).
+    NoMptg,
+}
+
+/// Everything that defines a jump task (TOML; see the module doc).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct JumpSettings {
+    /// Which task. Default `plane`.
+    pub task: Task,
+    /// Control period (s): one `step` holds the action this long. Default 0.02 s (50 Hz).
+    /// Must be a whole number of physics steps (`sim.dt`, default 1 ms).
+    pub control_dt: f64,
+    /// Residual bound (rad): action 1 adds this much to the MPTG target. Default 0.3 rad.
+    pub action_bound: f64,
+    /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
+    pub action_mode: ActionMode,
+    /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
+    /// (zero target velocity), so the target passed to it is `q* + (Kd/Kp)·q̇*`, which makes it
+    /// `τ = Kp·(q* − q) + Kd·(q̇* − q̇)` with `q̇*` the prior's velocity (central difference over
+    /// one physics step). Without it the damping alone lags the 0.15 s MPTG push by
+    /// `Kd·q̇/Kp ≈ 0.16 rad`. Residual mode only. Default true.
+    pub velocity_feedforward: bool,
+    /// Episode time limit (s) → `truncated`. Default 20 s.
+    pub time_limit: f64,
+    /// A step with more than this many non-foot contact points is a fall → `terminated`
+    /// (3M-DRL: "more than one"). Default 1.
+    pub fall_contacts: usize,
+    /// Before t = 0 the robot stands on the MPTG initial posture for this long (s) so that the
+    /// episode starts at rest on the ground. Default 0.3 s.
+    pub settle_time: f64,
+    /// The feet start this far (m) above the ground before settling. Default 2 mm.
+    pub spawn_clearance: f64,
+    /// Uniform joint-angle noise (rad, ± this) at reset, drawn from the seed. Default 0.
+    pub init_noise: f64,
+    /// The MPTG main points (TOML table `[main_points]`, the format of `assets/mptg/`).
+    /// Default [`MainPoints::default_a1`].
+    pub main_points: MainPoints,
+    /// Stage machine thresholds.
+    pub stages: StageSettings,
+    /// Platform (used by the `platform` task only).
+    pub platform: PlatformSettings,
+    /// Reward and its weights.
+    pub reward: RewardSettings,
+    /// The simulator: lunar gravity, 1 ms step, contact, PD gains ([`JumpSettings::default`]
+    /// sets the jump gains, see [`jump_actuation`]). The terrain is built by the task (the
+    /// platform box is added for `platform`).
+    pub sim: SimSettings,
+}
+
+/// Proportional gain of the jump tasks (N·m/rad), every joint. Tuned together with the default
+/// main points (`examples/tune_mptg.rs`, book chapter "Jumping with MPTG").
+pub const JUMP_KP: f64 = 105.0;
+/// Derivative gain of the jump tasks (N·m·s/rad), every joint: about three times the drop
+/// protocol's, which damps the lunar landings (with velocity feedforward it does not slow the
+/// push, see [`JumpSettings::velocity_feedforward`]).
+pub const JUMP_KD: f64 = 6.0;
+
+/// The actuation of the jump tasks: [`JUMP_KP`]/[`JUMP_KD`] on every joint, the rest as
+/// [`ActuationSettings::default`].
+pub fn jump_actuation() -> ActuationSettings {
+    ActuationSettings {
+        kp: JUMP_KP,
+        kd: JUMP_KD,
+        gains: vec![JointGains {
+            joint: "*_hip_joint".into(),
+            kp: JUMP_KP,
+            kd: JUMP_KD,
+        }],
+        ..ActuationSettings::default()
+    }
+}
+
+impl Default for JumpSettings {
+    fn default() -> Self {
+        Self {
+            task: Task::Plane,
+            control_dt: 0.02,
+            action_bound: 0.3,
+            action_mode: ActionMode::Residual,
+            velocity_feedforward: true,
+            time_limit: 20.0,
+            fall_contacts: 1,
+            settle_time: 0.3,
+            spawn_clearance: 2e-3,
+            init_noise: 0.0,
+            main_points: MainPoints::default_a1(),
+            stages: StageSettings::default(),
+            platform: PlatformSettings::default(),
+            reward: RewardSettings::default(),
+            sim: SimSettings {
+                actuation: jump_actuation(),
+                ..SimSettings::default()
+            },
+        }
+    }
+}
+
+fn bad(key: &str, value: impl std::fmt::Display, reason: &str) -> EnvError {
+    EnvError::Setting {
+        key: key.to_string(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+/// Physics steps per control period, if `control_dt` is a whole multiple of `dt`.
+pub(crate) fn substeps(control_dt: f64, dt: f64) -> Option<usize> {
+    let n = (control_dt / dt).round();
+    ((n >= 1.0) && ((n * dt - control_dt).abs() <= 1e-9 * control_dt.max(dt))).then_some(n as usize)
+}
+
+impl JumpSettings {
+    /// The defaults for `task`.
+    pub fn for_task(task: Task) -> Self {
+        Self {
+            task,
+            ..Self::default()
+        }
+    }
+
+    /// Parses TOML (missing fields default) and validates; `origin` names the source.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, EnvError> {
+        let s: Self = toml::from_str(text).map_err(|e| EnvError::Parse {
+            origin: origin.to_string(),
+            message: e.to_string(),
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Reads a TOML file (see [`JumpSettings::from_toml_str`]); errors name the file.
+    pub fn from_toml_file(path: impl AsRef<Path>) -> Result<Self, EnvError> {
+        let path = path.as_ref();
+        let origin = format!("`{}`", path.display());
+        let text = std::fs::read_to_string(path).map_err(|e| EnvError::Parse {
+            origin: origin.clone(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text, &origin)
+    }
+
+    /// The TOML form.
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// Checks every field; the error names the first bad one by its TOML path.
+    pub fn validate(&self) -> Result<(), EnvError> {
+        let fin_pos = |x: f64| x.is_finite() && x > 0.0;
+        self.sim
+            .validate()
+            .map_err(|e| EnvError::Sim(format!("[sim] {e}")))?;
+        if !fin_pos(self.control_dt) {
+            return Err(bad(
+                "control_dt",
+                self.control_dt,
+                "must be finite and > 0 s",
+            ));
+        }
+        if substeps(self.control_dt, self.sim.dt).is_none() {
+            return Err(bad(
+                "control_dt",
+                self.control_dt,
+                "must be a whole multiple (≥ 1) of sim.dt",
+            ));
+        }
+        if !(self.action_bound.is_finite() && self.action_bound >= 0.0) {
+            return Err(bad(
+                "action_bound",
+                self.action_bound,
+                "must be finite and >= 0 rad",
+            ));
+        }
+        if !fin_pos(self.time_limit) {
+            return Err(bad(
+                "time_limit",
+                self.time_limit,
+                "must be finite and > 0 s",
+            ));
+        }
+        if !(self.settle_time.is_finite() && self.settle_time >= 0.0) {
+            return Err(bad(
+                "settle_time",
+                self.settle_time,
+                "must be finite and >= 0 s",
+            ));
+        }
+        if !(self.spawn_clearance.is_finite() && self.spawn_clearance >= 0.0) {
+            return Err(bad(
+                "spawn_clearance",
+                self.spawn_clearance,
+                "must be finite and >= 0 m",
+            ));
+        }
+        if !(self.init_noise.is_finite() && self.init_noise >= 0.0) {
+            return Err(bad(
+                "init_noise",
+                self.init_noise,
+                "must be finite and >= 0 rad",
+            ));
+        }
+        self.main_points
+            .validate(&lunar_mptg::LegGeometry::a1())
+            .map_err(|e| EnvError::Mptg(format!("[main_points] {e}")))?;
+        self.stages.validate().map_err(|(k, r)| {
+            let st = &self.stages;
+            let v = match k {
+                "contact_force" => st.contact_force,
+                "liftoff_time" => st.liftoff_time,
+                "settle_speed" => st.settle_speed,
+                _ => st.settle_time,
+            };
+            bad(&format!("stages.{k}"), v, r)
+        })?;
+        let p = &self.platform;
+        for (k, v) in [
+            ("platform.distance", p.distance),
+            ("platform.length", p.length),
+            ("platform.width", p.width),
+            ("platform.height", p.height),
+            ("platform.tolerance", p.tolerance),
+        ] {
+            if !v.is_finite() || v < 0.0 || (k != "platform.distance" && v == 0.0) {
+                return Err(bad(k, v, "must be finite and > 0 m (distance >= 0)"));
+            }
+        }
+        self.reward.validate()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,309 @@
+//! One test per reward term: each term equals `w·exp(−α·u)` with the documented error `u`,
+//! is maximal (= w) at zero error, and only the active stage's terms are non-zero.
+
+use lunar_env::reward::{GENERIC_TERMS, MULTISTAGE_TERMS};
+use lunar_env::{
+    GenericReward, MultistageReward, Reward, RewardContext, RewardSettings, RobotState, Stage,
+};
+
+const G: f64 = 1.633;
+const WEIGHT: f64 = 12.458 * G;
+const STAND: f64 = 0.27;
+
+/// A context with zero error in every term of `stage` (see `zero_error_state`).
+struct Case {
+    state: RobotState,
+    prior: [f64; 12],
+    stage: Stage,
+    power: f64,
+    peak: f64,
+    nontactile: usize,
+}
+
+impl Case {
+    fn new(stage: Stage) -> Self {
+        let s = RewardSettings::default();
+        let mut state = RobotState::default();
+        // Zero shortfalls: rising at v* in takeoff, at the target apex in flight.
+        let v_star = (2.0 * G * (s.target_apex - STAND)).sqrt();
+        state.lin_vel[2] = match stage {
+            Stage::Takeoff => v_star,
+            _ => 0.0,
+        };
+        state.pos[2] = s.target_apex;
+        Self {
+            state,
+            prior: [0.0; 12],
+            stage,
+            power: 0.0,
+            peak: WEIGHT,
+            nontactile: 0,
+        }
+    }
+
+    fn ctx(&self) -> RewardContext<'_> {
+        RewardContext {
+            state: &self.state,
+            stage: self.stage,
+            prior: &self.prior,
+            power: self.power,
+            peak_foot_force: self.peak,
+            nontactile_contacts: self.nontactile,
+            ground_left: 0.0,
+            stand_height: STAND,
+            weight: WEIGHT,
+            gravity: G,
+        }
+    }
+
+    fn eval(&self) -> (f64, [f64; 13]) {
+        let r = MultistageReward::default();
+        let mut out = [f64::NAN; 13];
+        let total = r.compute(&self.ctx(), &mut out);
+        (total, out)
+    }
+}
+
+fn index(name: &str) -> usize {
+    MULTISTAGE_TERMS.iter().position(|n| *n == name).unwrap()
+}
+
+/// Checks term `name`: at zero error it is its weight `w`; after `perturb` it is
+/// `w·exp(−α·u)` with `u` as given; every other stage's terms stay 0.
+fn check_term(stage: Stage, name: &str, w: f64, perturb: impl Fn(&mut Case), u: f64) {
+    let alpha = RewardSettings::default().alpha;
+    let k = index(name);
+    let base = Case::new(stage);
+    let (_, out) = base.eval();
+    assert!(
+        (out[k] - w).abs() < 1e-12,
+        "{name} at zero error: {}",
+        out[k]
+    );
+    let mut c = Case::new(stage);
+    perturb(&mut c);
+    let (total, out) = c.eval();
+    let want = w * (-alpha * u).exp();
+    assert!((out[k] - want).abs() < 1e-9, "{name}: {} vs {want}", out[k]);
+    assert!(out[k] < w, "{name} must drop with the error");
+    for (i, v) in out.iter().enumerate() {
+        if i / 3 != stage.index() {
+            assert_eq!(*v, 0.0, "{} active outside its stage", MULTISTAGE_TERMS[i]);
+        }
+    }
+    assert!((total - out.iter().sum::<f64>()).abs() < 1e-12);
+}
+
+const W: (f64, f64, f64) = (0.6, 0.3, 0.1);
+
+#[test]
+fn takeoff_velocity_core() {
+    // 0.5 m/s short of v*, scale 0.1 m/s → u = 5.
+    check_term(
+        Stage::Takeoff,
+        "reward/takeoff/velocity",
+        W.0,
+        |c| c.state.lin_vel[2] -= 0.5,
+        5.0,
+    );
+    // Faster than v* is no error.
+    let mut c = Case::new(Stage::Takeoff);
+    c.state.lin_vel[2] += 1.0;
+    assert!((c.eval().1[index("reward/takeoff/velocity")] - W.0).abs() < 1e-12);
+}
+
+#[test]
+fn takeoff_attitude_important() {
+    // |roll| + |pitch| = 0.1 + 0.05 rad, scale 0.05 → u = 3.
+    check_term(
+        Stage::Takeoff,
+        "reward/takeoff/attitude",
+        W.1,
+        |c| c.state.rpy = [0.1, -0.05, 1.0],
+        3.0,
+    );
+}
+
+#[test]
+fn takeoff_energy_marginal() {
+    check_term(
+        Stage::Takeoff,
+        "reward/takeoff/energy",
+        W.2,
+        |c| c.power = 40.0,
+        2.0,
+    );
+}
+
+#[test]
+fn flight_height_core() {
+    // 0.3 m below the target apex, scale 0.05 m → u = 6.
+    check_term(
+        Stage::Flight,
+        "reward/flight/height",
+        W.0,
+        |c| c.state.pos[2] -= 0.3,
+        6.0,
+    );
+}
+
+#[test]
+fn flight_attitude_important() {
+    check_term(
+        Stage::Flight,
+        "reward/flight/attitude",
+        W.1,
+        |c| c.state.rpy[1] = 0.2,
+        4.0,
+    );
+}
+
+#[test]
+fn flight_tracking_marginal() {
+    // Two joints 0.1 rad off the prior: Σ = 0.02 rad², scale 0.05 → u = 0.4.
+    check_term(
+        Stage::Flight,
+        "reward/flight/tracking",
+        W.2,
+        |c| {
+            c.state.q[1] = 0.1;
+            c.prior[2] = -0.1;
+        },
+        0.4,
+    );
+}
+
+#[test]
+fn landing_attitude_core() {
+    check_term(
+        Stage::Landing,
+        "reward/landing/attitude",
+        W.0,
+        |c| c.state.rpy[0] = -0.15,
+        3.0,
+    );
+}
+
+#[test]
+fn landing_impact_important() {
+    // Peak 3 body weights → u = (3 − 1)/1 = 2; up to 1 body weight is no impact.
+    check_term(
+        Stage::Landing,
+        "reward/landing/impact",
+        W.1,
+        |c| c.peak = 3.0 * WEIGHT,
+        2.0,
+    );
+    let mut c = Case::new(Stage::Landing);
+    c.peak = 0.5 * WEIGHT;
+    assert!((c.eval().1[index("reward/landing/impact")] - W.1).abs() < 1e-12);
+}
+
+#[test]
+fn landing_energy_marginal() {
+    check_term(
+        Stage::Landing,
+        "reward/landing/energy",
+        W.2,
+        |c| c.power = 10.0,
+        0.5,
+    );
+}
+
+#[test]
+fn recovery_descent_core() {
+    // Sinking at 0.3 m/s, scale 0.1 → u = 3 (rising counts the same).
+    check_term(
+        Stage::Recovery,
+        "reward/recovery/descent",
+        W.0,
+        |c| c.state.lin_vel[2] = -0.3,
+        3.0,
+    );
+}
+
+#[test]
+fn recovery_attitude_important() {
+    check_term(
+        Stage::Recovery,
+        "reward/recovery/attitude",
+        W.1,
+        |c| c.state.rpy = [0.05, 0.05, 0.0],
+        2.0,
+    );
+}
+
+#[test]
+fn recovery_energy_marginal() {
+    check_term(
+        Stage::Recovery,
+        "reward/recovery/energy",
+        W.2,
+        |c| c.power = 100.0,
+        5.0,
+    );
+}
+
+#[test]
+fn nonfoot_contact_costs_100() {
+    let k = index("reward/contact");
+    for stage in Stage::ALL {
+        let mut c = Case::new(stage);
+        let (clean, out) = c.eval();
+        assert_eq!(out[k], 0.0);
+        c.nontactile = 1;
+        let (hit, out) = c.eval();
+        assert_eq!(out[k], -100.0);
+        assert!((hit - (clean - 100.0)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn weights_come_from_toml() {
+    let text = "[flight]\ncore = 2.0\nimportant = 0.0\nmarginal = 0.0\n";
+    let s: RewardSettings = toml::from_str(text).unwrap();
+    s.validate().unwrap();
+    let r = MultistageReward { settings: s };
+    let c = Case::new(Stage::Flight);
+    let mut out = [0.0; 13];
+    let total = r.compute(&c.ctx(), &mut out);
+    assert_eq!(total, 2.0);
+    let bad: RewardSettings = toml::from_str("[landing]\ncore = -1.0\n").unwrap();
+    assert!(
+        bad.validate()
+            .unwrap_err()
+            .to_string()
+            .contains("reward.landing.core")
+    );
+    assert!(toml::from_str::<RewardSettings>("[flight]\ncore_weight = 1.0\n").is_err());
+}
+
+#[test]
+fn generic_speed_term() {
+    let r = GenericReward::default();
+    let mut c = Case::new(Stage::Flight);
+    c.state.lin_vel[0] = 0.7;
+    let mut out = [0.0; 2];
+    let total = r.compute(&c.ctx(), &mut out);
+    assert_eq!(GENERIC_TERMS[0], "reward/speed");
+    assert!((out[0] - 0.7).abs() < 1e-12);
+    assert!((total - 0.7).abs() < 1e-12);
+}
+
+#[test]
+fn generic_energy_term() {
+    let r = GenericReward::default();
+    let mut c = Case::new(Stage::Landing);
+    c.power = 200.0;
+    c.nontactile = 5; // no contact penalty in the generic reward
+    let mut out = [0.0; 2];
+    let total = r.compute(&c.ctx(), &mut out);
+    assert!((out[1] + 1.0).abs() < 1e-12, "{}", out[1]);
+    assert!((total + 1.0).abs() < 1e-12);
+    // Stage-independent.
+    let mut c2 = Case::new(Stage::Takeoff);
+    c2.power = 200.0;
+    c2.state.lin_vel = c.state.lin_vel;
+    let mut out2 = [0.0; 2];
+    assert_eq!(r.compute(&c2.ctx(), &mut out2), total);
+}
