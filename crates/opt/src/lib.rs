@@ -1,0 +1,28 @@
+//! Lunar Leap: optimised MPTG priors.
+//!
+//! The paper (3M-DRL, "Lunar Leap Robot", J. Aerospace Eng. 37(6), 2024) hand-picks its six
+//! main points. This crate refines them: an open-loop objective `J(θ)` over K MPTG jump
+//! cycles ([`Objective`], eqs. (1)–(5) in [`objective`]), its exact gradient by one rollout in
+//! `DualSVec64<N>` through the whole simulation, contact included ([`Objective::gradient`]),
+//! and sequential convex programming with Clarabel QPs in a trust region ([`scp::optimize`]).
+//!
+//! - [`params`]: θ (6 times, or 18 = times, x, z) and [`GenericMptg`], the scalar-generic
+//!   prior built from `lunar_mptg`'s generic spline and IK;
+//! - [`settings`]: [`ObjectiveSettings`], [`ScpSettings`], the TOML [`OptimizeConfig`];
+//! - [`metrics`]: per-cycle apex, distance and falls of an `f64` trace.
+
+pub mod error;
+pub mod metrics;
+pub mod objective;
+pub mod params;
+pub mod scp;
+pub mod settings;
+
+pub use error::OptError;
+pub use metrics::{CycleMetrics, OpenLoopMetrics};
+pub use objective::{Evaluation, GRADIENT_CHUNK, Objective, Terms, TraceRow};
+pub use params::{GenericMptg, ParamSet};
+pub use scp::{IterationLog, ScpResult, Termination, optimize};
+pub use settings::{
+    ObjectiveSettings, OptimizeConfig, RolloutSettings, ScpSettings, Smoothing, Weights,
+};

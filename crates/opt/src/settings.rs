@@ -1,0 +1,405 @@
+//! Settings of the objective ([`ObjectiveSettings`]) and of the SCP ([`ScpSettings`]): plain
+//! data with documented defaults, serde/TOML, and `validate()` naming the first bad field by
+//! its TOML path. The algorithms contain no tuning constants of their own.
+//!
+//! ```toml
+//! params = "times_and_positions"
+//! [rollout]
+//! cycles = 2
+//! [weights]
+//! apex = 1.0
+//! distance = 0.5
+//! [scp]
+//! min_gap = 0.05
+//! ```
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::OptError;
+use crate::params::ParamSet;
+
+fn check(ok: bool, field: &'static str, value: f64, reason: &str) -> Result<(), OptError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(OptError::Setting {
+            field,
+            value: value.to_string(),
+            reason: reason.to_string(),
+        })
+    }
+}
+
+fn positive(field: &'static str, value: f64) -> Result<(), OptError> {
+    check(
+        value.is_finite() && value > 0.0,
+        field,
+        value,
+        "must be finite and > 0",
+    )
+}
+
+fn non_negative(field: &'static str, value: f64) -> Result<(), OptError> {
+    check(
+        value.is_finite() && value >= 0.0,
+        field,
+        value,
+        "must be finite and ≥ 0",
+    )
+}
+
+/// How the open-loop rollout of the objective starts and how long it runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RolloutSettings {
+    /// Number `K` of MPTG cycles simulated (≥ 1). Default 5: shorter horizons let the optimiser
+    /// trade the jumps after the horizon for a higher first one (measured in the book chapter).
+    pub cycles: usize,
+    /// Simulated MPTG time (s); `None` (default) means `K·T`. A shorter horizon is for tests.
+    pub duration: Option<f64>,
+    /// Gap (m) between the lowest foot point and the ground when the robot is placed level in
+    /// the MPTG initial posture `a_MPTG(0)`. Default 0.002 m (the jump tasks' spawn clearance).
+    pub stand_clearance: f64,
+    /// Velocity feed-forward of the prior, as the jump tasks' `velocity_feedforward`: the PD
+    /// target becomes `a(t) + (K_d/K_p)·ȧ(t)` with `ȧ` the central difference over one
+    /// physics step, so that `τ = K_p(a − q) + K_d(ȧ − q̇)`. Default false (the CLI copies the
+    /// task's setting).
+    pub velocity_feedforward: bool,
+    /// Time (s) the robot settles holding `a_MPTG(0)` before the first cycle (part of the
+    /// differentiated rollout: `a_MPTG(0)` depends on θ). Default 0.3 s (the jump tasks').
+    pub settle_time: f64,
+}
+
+impl Default for RolloutSettings {
+    fn default() -> Self {
+        Self {
+            cycles: 5,
+            duration: None,
+            stand_clearance: 0.002,
+            velocity_feedforward: false,
+            settle_time: 0.3,
+        }
+    }
+}
+
+/// Weights of the objective terms (see [`crate::objective`] for the terms, eq. (1)).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Weights {
+    /// Reward per metre of (soft) apex height, mean over cycles. Default 1.
+    pub apex: f64,
+    /// Reward per metre of forward trunk travel per cycle. Default 0.5.
+    pub distance: f64,
+    /// Penalty on the contact-weighted mean tilt `1 − R_zz` of the trunk. Default 20.
+    pub attitude: f64,
+    /// Penalty on the mean squared excess of the commanded PD torque over the effort limit.
+    /// Default 0.1.
+    pub torque: f64,
+    /// Penalty on the mean non-foot normal force in units of the robot's weight. Default 100.
+    pub non_foot_contact: f64,
+    /// Penalty on the end-of-cycle state error (eq. (4b)). Default 5.
+    pub terminal: f64,
+}
+
+impl Default for Weights {
+    fn default() -> Self {
+        Self {
+            apex: 1.0,
+            distance: 0.5,
+            attitude: 20.0,
+            torque: 0.1,
+            non_foot_contact: 100.0,
+            terminal: 5.0,
+        }
+    }
+}
+
+/// Smoothing parameters that replace event detection by smooth functionals.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Smoothing {
+    /// Sharpness β (1/m) of the log-sum-exp soft maximum of the trunk height (eq. (2)); its
+    /// bias over the true maximum is at most `ln(n)/β`. Default 1000 /m (≤ 9 mm for 3000
+    /// samples).
+    pub apex_sharpness: f64,
+    /// Sharpness β_τ (dimensionless) of the soft maximum of the torque ratio `|τ|/τ_max`
+    /// (the torque constraint, eq. (5)). Default 20.
+    pub torque_sharpness: f64,
+    /// Force scale `f₀` (N) of the contact weight `F/(F + f₀)` (eq. (3)). Default 5 N.
+    pub contact_force_scale: f64,
+    /// Time scale `s_ω` (s) of the trunk angular velocity in eq. (4b). Default 0.1 s.
+    pub terminal_angular_scale: f64,
+    /// Time scale `s_v` (s/m) of the trunk linear velocity in eq. (4b). Default 1 s/m.
+    pub terminal_linear_scale: f64,
+}
+
+impl Default for Smoothing {
+    fn default() -> Self {
+        Self {
+            apex_sharpness: 1000.0,
+            torque_sharpness: 20.0,
+            contact_force_scale: 5.0,
+            terminal_angular_scale: 0.1,
+            terminal_linear_scale: 1.0,
+        }
+    }
+}
+
+/// Everything that defines `J(θ)` (the simulator settings are passed separately).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct ObjectiveSettings {
+    /// Which main-point coordinates are optimised. Default `times`.
+    pub params: ParamSet,
+    /// The rollout.
+    pub rollout: RolloutSettings,
+    /// Term weights.
+    pub weights: Weights,
+    /// Smoothing.
+    pub smoothing: Smoothing,
+}
+
+impl ObjectiveSettings {
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), OptError> {
+        let r = &self.rollout;
+        check(
+            r.cycles >= 1,
+            "rollout.cycles",
+            r.cycles as f64,
+            "must be ≥ 1",
+        )?;
+        if let Some(d) = r.duration {
+            positive("rollout.duration", d)?;
+        }
+        non_negative("rollout.stand_clearance", r.stand_clearance)?;
+        non_negative("rollout.settle_time", r.settle_time)?;
+        let w = &self.weights;
+        non_negative("weights.apex", w.apex)?;
+        non_negative("weights.distance", w.distance)?;
+        non_negative("weights.attitude", w.attitude)?;
+        non_negative("weights.torque", w.torque)?;
+        non_negative("weights.non_foot_contact", w.non_foot_contact)?;
+        non_negative("weights.terminal", w.terminal)?;
+        let s = &self.smoothing;
+        positive("smoothing.apex_sharpness", s.apex_sharpness)?;
+        positive("smoothing.torque_sharpness", s.torque_sharpness)?;
+        positive("smoothing.contact_force_scale", s.contact_force_scale)?;
+        non_negative("smoothing.terminal_angular_scale", s.terminal_angular_scale)?;
+        non_negative("smoothing.terminal_linear_scale", s.terminal_linear_scale)?;
+        Ok(())
+    }
+}
+
+/// Sequential convex programming settings (see [`crate::scp`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ScpSettings {
+    /// Most SCP iterations (subproblem solves). Default 20.
+    pub max_iterations: usize,
+    /// Initial trust radius Δ₀ (s, ∞-norm on the scaled step). Default 0.04 s.
+    pub trust_radius: f64,
+    /// Stop when the radius falls below this (s). Default 1e-4 s.
+    pub trust_radius_min: f64,
+    /// Largest radius (s). Default 0.2 s.
+    pub trust_radius_max: f64,
+    /// Radius factor after a rejected or poor step (0 < shrink < 1). Default 0.5.
+    pub shrink: f64,
+    /// Radius factor after a very good step that reached the boundary (> 1). Default 2.
+    pub grow: f64,
+    /// Ratio ρ below which the radius shrinks. Default 0.25.
+    pub shrink_below: f64,
+    /// Ratio ρ above which the radius may grow. Default 0.75.
+    pub grow_above: f64,
+    /// A step is accepted only if the merit decreases and ρ ≥ this (≥ 0). Default 0: any
+    /// actual decrease is accepted (the radius still shrinks when ρ < `shrink_below`).
+    pub accept_ratio: f64,
+    /// Stop when the predicted merit decrease is below this. Default 1e-6.
+    pub tol_predicted: f64,
+    /// Minimum gap (s) between consecutive main-point times, cyclically (the last point must
+    /// also stay `min_gap` before `T`). Default 0.05 s.
+    pub min_gap: f64,
+    /// Metres of x/z change allowed per second of trust radius. Default 0.25 m/s (Δ = 0.04 s →
+    /// 1 cm).
+    pub position_scale: f64,
+    /// Upper bound on the soft maximum of the commanded PD torque ratio `|τ_cmd|/τ_max` over
+    /// the rollout (linearised each iteration). Default 1: the PD law never asks for more than
+    /// the effort limit (soft maximum, so a little below the hard bound).
+    pub torque_ratio_limit: f64,
+    /// Margin (m) kept inside the knee-limit foot-distance range by the linearised
+    /// leg-extension rows of the main points (x, z optimised only). Default 0.01 m (the
+    /// spline overshoots the points a little between knots).
+    pub reach_margin: f64,
+    /// Margin (rad) from the thigh and knee limits for the linearised joint-limit rows at the
+    /// spline's angle extrema (a sample already closer keeps its distance). Default 0.01 rad.
+    pub limit_margin: f64,
+    /// Only extrema within this distance (rad) of a limit get a row. Default 0.2 rad.
+    pub limit_activation: f64,
+    /// Exact-penalty weight μ on the torque-constraint violation in the merit function.
+    /// Default 10.
+    pub constraint_penalty: f64,
+    /// Proximal weight (per s²) of the subproblem's quadratic term `½ρ‖d/scale‖²`. Default 1.
+    pub proximal_weight: f64,
+    /// Clarabel's iteration limit per subproblem. Default 200.
+    pub solver_max_iterations: u32,
+}
+
+impl Default for ScpSettings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 20,
+            trust_radius: 0.04,
+            trust_radius_min: 1e-4,
+            trust_radius_max: 0.2,
+            shrink: 0.5,
+            grow: 2.0,
+            shrink_below: 0.25,
+            grow_above: 0.75,
+            accept_ratio: 0.0,
+            tol_predicted: 1e-6,
+            min_gap: 0.05,
+            position_scale: 0.25,
+            torque_ratio_limit: 1.0,
+            reach_margin: 0.01,
+            limit_margin: 0.01,
+            limit_activation: 0.2,
+            constraint_penalty: 10.0,
+            proximal_weight: 1.0,
+            solver_max_iterations: 200,
+        }
+    }
+}
+
+impl ScpSettings {
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), OptError> {
+        positive("scp.trust_radius", self.trust_radius)?;
+        positive("scp.trust_radius_min", self.trust_radius_min)?;
+        positive("scp.trust_radius_max", self.trust_radius_max)?;
+        check(
+            self.trust_radius_min <= self.trust_radius
+                && self.trust_radius <= self.trust_radius_max,
+            "scp.trust_radius",
+            self.trust_radius,
+            "must lie in [trust_radius_min, trust_radius_max]",
+        )?;
+        check(
+            self.shrink > 0.0 && self.shrink < 1.0,
+            "scp.shrink",
+            self.shrink,
+            "must be in (0, 1)",
+        )?;
+        check(
+            self.grow.is_finite() && self.grow > 1.0,
+            "scp.grow",
+            self.grow,
+            "must be > 1",
+        )?;
+        check(
+            (0.0..=1.0).contains(&self.shrink_below),
+            "scp.shrink_below",
+            self.shrink_below,
+            "must be in [0, 1]",
+        )?;
+        check(
+            self.grow_above.is_finite() && self.grow_above >= self.shrink_below,
+            "scp.grow_above",
+            self.grow_above,
+            "must be finite and ≥ shrink_below",
+        )?;
+        check(
+            (0.0..1.0).contains(&self.accept_ratio),
+            "scp.accept_ratio",
+            self.accept_ratio,
+            "must be in [0, 1)",
+        )?;
+        non_negative("scp.tol_predicted", self.tol_predicted)?;
+        positive("scp.min_gap", self.min_gap)?;
+        positive("scp.position_scale", self.position_scale)?;
+        positive("scp.torque_ratio_limit", self.torque_ratio_limit)?;
+        non_negative("scp.reach_margin", self.reach_margin)?;
+        non_negative("scp.limit_margin", self.limit_margin)?;
+        check(
+            self.limit_activation.is_finite() && self.limit_activation > self.limit_margin,
+            "scp.limit_activation",
+            self.limit_activation,
+            "must be finite and > limit_margin",
+        )?;
+        positive("scp.constraint_penalty", self.constraint_penalty)?;
+        non_negative("scp.proximal_weight", self.proximal_weight)?;
+        check(
+            self.solver_max_iterations >= 1,
+            "scp.solver_max_iterations",
+            self.solver_max_iterations as f64,
+            "must be ≥ 1",
+        )?;
+        Ok(())
+    }
+
+    /// Feasibility of the timing constraints for period `period` (s): six points with five
+    /// inner gaps and the closing gap before `T` need `6·min_gap ≤ T`.
+    pub fn check_feasible(&self, period: f64) -> Result<(), OptError> {
+        let n = lunar_mptg::N_MAIN_POINTS as f64;
+        if n * self.min_gap > period || !period.is_finite() {
+            return Err(OptError::Infeasible(format!(
+                "scp.min_gap = {} s × {n} main points = {} s exceeds the period T = {period} s: \
+                 no strictly ordered timing fits",
+                self.min_gap,
+                n * self.min_gap
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// The optimiser's TOML file: objective settings at the top level plus a `[scp]` table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct OptimizeConfig {
+    /// Which main-point coordinates are optimised.
+    pub params: ParamSet,
+    /// The rollout.
+    pub rollout: RolloutSettings,
+    /// Term weights.
+    pub weights: Weights,
+    /// Smoothing.
+    pub smoothing: Smoothing,
+    /// SCP settings.
+    pub scp: ScpSettings,
+}
+
+impl OptimizeConfig {
+    /// Parses TOML text (`origin` names it in errors) and validates it.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, OptError> {
+        let c: Self = toml::from_str(text).map_err(|e| OptError::Toml {
+            origin: origin.to_string(),
+            message: e.to_string(),
+        })?;
+        c.objective().validate()?;
+        c.scp.validate()?;
+        Ok(c)
+    }
+
+    /// Reads and parses a TOML file.
+    pub fn from_toml_file(path: impl AsRef<Path>) -> Result<Self, OptError> {
+        let path = path.as_ref();
+        let origin = format!("`{}`", path.display());
+        let text = std::fs::read_to_string(path).map_err(|e| OptError::Toml {
+            origin: origin.clone(),
+            message: e.to_string(),
+        })?;
+        Self::from_toml_str(&text, &origin)
+    }
+
+    /// The objective part.
+    pub fn objective(&self) -> ObjectiveSettings {
+        ObjectiveSettings {
+            params: self.params,
+            rollout: self.rollout.clone(),
+            weights: self.weights.clone(),
+            smoothing: self.smoothing.clone(),
+        }
+    }
+}
