@@ -7,7 +7,7 @@
 use lunar_model::{Body, JointType, Placement, Scalar};
 use nalgebra::{Matrix3, Vector3};
 
-use crate::spatial::{Force, Motion};
+use crate::spatial::{Force, Motion, mat_mat, mat_vec};
 
 /// Pre-classified joint (cached in `Data`), with axis-aligned revolute fast paths.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,13 +130,13 @@ impl<T: Scalar> JointKind<T> {
             JointKind::Rev(a) => {
                 let (s, c) = q[body.idx_q].sin_cos();
                 Placement {
-                    rotation: pj.rotation * rodrigues(&a, s, c),
+                    rotation: mat_mat(&pj.rotation, &rodrigues(&a, s, c)),
                     translation: pj.translation,
                 }
             }
             JointKind::Pris(a) => Placement {
                 rotation: pj.rotation,
-                translation: pj.translation + pj.rotation * (a * q[body.idx_q]),
+                translation: pj.translation + mat_vec(&pj.rotation, &(a * q[body.idx_q])),
             },
         }
     }

@@ -18,6 +18,58 @@ pub fn skew<T: Scalar>(x: &Vector3<T>) -> Matrix3<T> {
     Matrix3::new(z, -x.z, x.y, x.z, z, -x.x, -x.y, x.x, z)
 }
 
+// Small fixed-size products written out. nalgebra's generic matrix product runs a gemv-style
+// loop that the compiler does not flatten for dual numbers (it copies every dual through
+// memmove); these explicit forms are as fast for f64 and several times faster for duals.
+
+/// `m·v`.
+#[inline(always)]
+pub fn mat_vec<T: Scalar>(m: &Matrix3<T>, v: &Vector3<T>) -> Vector3<T> {
+    Vector3::new(
+        m[(0, 0)] * v.x + m[(0, 1)] * v.y + m[(0, 2)] * v.z,
+        m[(1, 0)] * v.x + m[(1, 1)] * v.y + m[(1, 2)] * v.z,
+        m[(2, 0)] * v.x + m[(2, 1)] * v.y + m[(2, 2)] * v.z,
+    )
+}
+
+/// `mᵀ·v`.
+#[inline(always)]
+pub fn mat_tr_vec<T: Scalar>(m: &Matrix3<T>, v: &Vector3<T>) -> Vector3<T> {
+    Vector3::new(
+        m[(0, 0)] * v.x + m[(1, 0)] * v.y + m[(2, 0)] * v.z,
+        m[(0, 1)] * v.x + m[(1, 1)] * v.y + m[(2, 1)] * v.z,
+        m[(0, 2)] * v.x + m[(1, 2)] * v.y + m[(2, 2)] * v.z,
+    )
+}
+
+/// `a·b`.
+#[inline(always)]
+pub fn mat_mat<T: Scalar>(a: &Matrix3<T>, b: &Matrix3<T>) -> Matrix3<T> {
+    Matrix3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
+}
+
+/// `a·bᵀ`.
+#[inline(always)]
+pub fn mat_mat_tr<T: Scalar>(a: &Matrix3<T>, b: &Matrix3<T>) -> Matrix3<T> {
+    Matrix3::from_fn(|i, j| a[(i, 0)] * b[(j, 0)] + a[(i, 1)] * b[(j, 1)] + a[(i, 2)] * b[(j, 2)])
+}
+
+/// `u·vᵀ`.
+#[inline(always)]
+pub fn outer<T: Scalar>(u: &Vector3<T>, v: &Vector3<T>) -> Matrix3<T> {
+    Matrix3::from_fn(|i, j| u[i] * v[j])
+}
+
+/// `a × b`.
+#[inline(always)]
+pub fn cross<T: Scalar>(a: &Vector3<T>, b: &Vector3<T>) -> Vector3<T> {
+    Vector3::new(
+        a.y * b.z - a.z * b.y,
+        a.z * b.x - a.x * b.z,
+        a.x * b.y - a.y * b.x,
+    )
+}
+
 /// A spatial motion vector (twist or acceleration) `[angular; linear]` (RBDA §2.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion<T: Scalar> {
@@ -131,16 +183,16 @@ impl<T: Scalar> Motion<T> {
     #[inline(always)]
     pub fn cross(&self, m: &Motion<T>) -> Motion<T> {
         Motion {
-            angular: self.angular.cross(&m.angular),
-            linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular),
+            angular: cross(&self.angular, &m.angular),
+            linear: cross(&self.angular, &m.linear) + cross(&self.linear, &m.angular),
         }
     }
     /// Force cross product `self ×* f` (RBDA eq. 2.32).
     #[inline(always)]
     pub fn cross_force(&self, f: &Force<T>) -> Force<T> {
         Force {
-            angular: self.angular.cross(&f.angular) + self.linear.cross(&f.linear),
-            linear: self.angular.cross(&f.linear),
+            angular: cross(&self.angular, &f.angular) + cross(&self.linear, &f.linear),
+            linear: cross(&self.angular, &f.linear),
         }
     }
     /// Power pairing `self · f` (RBDA eq. 2.10).
@@ -168,34 +220,34 @@ pub trait PlacementExt<T: Scalar> {
 impl<T: Scalar> PlacementExt<T> for Placement<T> {
     #[inline(always)]
     fn act_point(&self, p: &Vector3<T>) -> Vector3<T> {
-        self.rotation * p + self.translation
+        mat_vec(&self.rotation, p) + self.translation
     }
     #[inline(always)]
     fn act_motion(&self, m: &Motion<T>) -> Motion<T> {
-        let angular = self.rotation * m.angular;
-        let linear = self.rotation * m.linear + self.translation.cross(&angular);
+        let angular = mat_vec(&self.rotation, &m.angular);
+        let linear = mat_vec(&self.rotation, &m.linear) + cross(&self.translation, &angular);
         Motion { angular, linear }
     }
     #[inline(always)]
     fn inv_act_motion(&self, m: &Motion<T>) -> Motion<T> {
-        let rt = self.rotation.transpose();
+        let r = &self.rotation;
         Motion {
-            angular: rt * m.angular,
-            linear: rt * (m.linear - self.translation.cross(&m.angular)),
+            angular: mat_tr_vec(r, &m.angular),
+            linear: mat_tr_vec(r, &(m.linear - cross(&self.translation, &m.angular))),
         }
     }
     #[inline(always)]
     fn act_force(&self, f: &Force<T>) -> Force<T> {
-        let linear = self.rotation * f.linear;
-        let angular = self.rotation * f.angular + self.translation.cross(&linear);
+        let linear = mat_vec(&self.rotation, &f.linear);
+        let angular = mat_vec(&self.rotation, &f.angular) + cross(&self.translation, &linear);
         Force { angular, linear }
     }
     #[inline(always)]
     fn inv_act_force(&self, f: &Force<T>) -> Force<T> {
-        let rt = self.rotation.transpose();
+        let r = &self.rotation;
         Force {
-            angular: rt * (f.angular - self.translation.cross(&f.linear)),
-            linear: rt * f.linear,
+            angular: mat_tr_vec(r, &(f.angular - cross(&self.translation, &f.linear))),
+            linear: mat_tr_vec(r, &f.linear),
         }
     }
 }
@@ -243,8 +295,8 @@ impl<T: Scalar> SpatialInertia<T> {
     #[inline(always)]
     pub fn mul_motion(&self, m: &Motion<T>) -> Force<T> {
         Force {
-            angular: self.rotational * m.angular + self.h.cross(&m.linear),
-            linear: m.linear * self.mass - self.h.cross(&m.angular),
+            angular: mat_vec(&self.rotational, &m.angular) + cross(&self.h, &m.linear),
+            linear: m.linear * self.mass - cross(&self.h, &m.angular),
         }
     }
     /// Express in frame a given `a_from_b` (`ᵃX*_b I ᵇX_a`, RBDA eq. 2.66), 10-parameter form:
@@ -253,11 +305,11 @@ impl<T: Scalar> SpatialInertia<T> {
     pub fn transformed(&self, a_from_b: &Placement<T>) -> Self {
         let r = &a_from_b.rotation;
         let p = &a_from_b.translation;
-        let rh = r * self.h;
+        let rh = mat_vec(r, &self.h);
         let h = rh + p * self.mass;
-        let rot = r * self.rotational * r.transpose();
+        let rot = mat_mat_tr(&mat_mat(r, &self.rotational), r);
         let d = p.dot(&rh) + p.dot(&h);
-        let mut out = rot - rh * p.transpose() - p * h.transpose();
+        let mut out = rot - outer(&rh, p) - outer(p, &h);
         out[(0, 0)] += d;
         out[(1, 1)] += d;
         out[(2, 2)] += d;
@@ -335,8 +387,8 @@ impl<T: Scalar> ArticulatedInertia<T> {
     #[inline(always)]
     pub fn mul_motion(&self, m: &Motion<T>) -> Force<T> {
         Force {
-            angular: self.ang * m.angular + self.cross * m.linear,
-            linear: self.cross.tr_mul(&m.angular) + self.lin * m.linear,
+            angular: mat_vec(&self.ang, &m.angular) + mat_vec(&self.cross, &m.linear),
+            linear: mat_tr_vec(&self.cross, &m.angular) + mat_vec(&self.lin, &m.linear),
         }
     }
     /// Rank-1 downdate `I^A − U Uᵀ / D` with `d_inv = 1/D` (RBDA eq. 7.40).
@@ -344,9 +396,9 @@ impl<T: Scalar> ArticulatedInertia<T> {
     pub fn sub_rank1(&mut self, u: &Force<T>, d_inv: T) {
         let un = u.angular * d_inv;
         let uf = u.linear * d_inv;
-        self.ang -= un * u.angular.transpose();
-        self.cross -= un * u.linear.transpose();
-        self.lin -= uf * u.linear.transpose();
+        self.ang -= outer(&un, &u.angular);
+        self.cross -= outer(&un, &u.linear);
+        self.lin -= outer(&uf, &u.linear);
     }
     /// Congruence to frame a given `a_from_b`: `ᵃX*_b I^A ᵇX_a` (RBDA eq. 2.66), in blocks:
     /// rotate `A' = RARᵀ, B' = RBRᵀ, C' = RCRᵀ`, then with `P = [p]×`:
@@ -354,15 +406,14 @@ impl<T: Scalar> ArticulatedInertia<T> {
     #[inline]
     pub fn transformed(&self, a_from_b: &Placement<T>) -> Self {
         let r = &a_from_b.rotation;
-        let rt = r.transpose();
-        let a = r * self.ang * rt;
-        let b = r * self.cross * rt;
-        let c = r * self.lin * rt;
+        let a = mat_mat_tr(&mat_mat(r, &self.ang), r);
+        let b = mat_mat_tr(&mat_mat(r, &self.cross), r);
+        let c = mat_mat_tr(&mat_mat(r, &self.lin), r);
         let p = skew(&a_from_b.translation);
-        let bp = b * p;
-        let pc = p * c;
+        let bp = mat_mat(&b, &p);
+        let pc = mat_mat(&p, &c);
         Self {
-            ang: a - bp - bp.transpose() - pc * p,
+            ang: a - bp - bp.transpose() - mat_mat(&pc, &p),
             cross: b + pc,
             lin: c,
         }

@@ -267,23 +267,29 @@ impl<T: Scalar> Placement<T> {
     /// Composition `a_from_c = self (a_from_b) * b_from_c`.
     #[inline]
     pub fn compose(&self, b_from_c: &Self) -> Self {
-        Self::new(
-            self.rotation * b_from_c.rotation,
-            self.rotation * b_from_c.translation + self.translation,
-        )
+        // products written out: nalgebra's generic loop is slow for dual numbers
+        let (r, q) = (&self.rotation, &b_from_c.rotation);
+        let rotation = Matrix3::from_fn(|i, j| {
+            r[(i, 0)] * q[(0, j)] + r[(i, 1)] * q[(1, j)] + r[(i, 2)] * q[(2, j)]
+        });
+        Self::new(rotation, self.act(&b_from_c.translation))
     }
 
     /// Inverse: `b_from_a` from `a_from_b`.
     #[inline]
     pub fn inverse(&self) -> Self {
         let rt = self.rotation.transpose();
-        Self::new(rt, -(rt * self.translation))
+        let t = &self.translation;
+        let rtt = Vector3::from_fn(|i, _| rt[(i, 0)] * t.x + rt[(i, 1)] * t.y + rt[(i, 2)] * t.z);
+        Self::new(rt, -rtt)
     }
 
     /// Maps a point of frame b into frame a: `R p + t`.
     #[inline]
     pub fn act(&self, p_b: &Vector3<T>) -> Vector3<T> {
-        self.rotation * p_b + self.translation
+        let r = &self.rotation;
+        Vector3::from_fn(|i, _| r[(i, 0)] * p_b.x + r[(i, 1)] * p_b.y + r[(i, 2)] * p_b.z)
+            + self.translation
     }
 
     /// Maps a free vector of frame b into frame a: `R v`.

@@ -41,10 +41,10 @@ use crate::error::OptError;
 use crate::params::GenericMptg;
 use crate::settings::ObjectiveSettings;
 
-/// Directions per dual rollout in [`Objective::gradient`] for more than 6 parameters (two
-/// `DualSVec64<9>` rollouts for 18); up to 6 parameters use one `DualSVec64<6>` rollout. Chosen
-/// by measurement (criterion bench `gradient`; see the book chapter "Optimizing the prior").
-pub const GRADIENT_CHUNK: usize = 9;
+/// Directions per dual rollout in [`Objective::gradient`] (three `DualSVec64<6>` rollouts for
+/// 18 parameters). Chosen by measurement (`examples/gradient_cost.rs`: chunks of 6 cost 30×
+/// a primal rollout for 18 parameters, chunks of 9 42×, one 18-wide dual 103×).
+pub const GRADIENT_CHUNK: usize = 6;
 
 /// The objective's terms (eqs. (1)–(5)).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -296,14 +296,10 @@ impl Objective {
         Ok((t, rows))
     }
 
-    /// `J`, `∂J/∂θ` and `∂g_τ/∂θ` by forward-mode dual numbers: up to 6 parameters in one
-    /// `DualSVec64<6>` rollout, more in chunks of [`GRADIENT_CHUNK`] directions.
+    /// `J`, `∂J/∂θ` and `∂g_τ/∂θ` by forward-mode dual numbers, in chunks of
+    /// [`GRADIENT_CHUNK`] directions.
     pub fn gradient(&self, theta: &[f64]) -> Result<Evaluation, OptError> {
-        if theta.len() <= 6 {
-            self.gradient_chunked::<6>(theta)
-        } else {
-            self.gradient_chunked::<GRADIENT_CHUNK>(theta)
-        }
+        self.gradient_chunked::<GRADIENT_CHUNK>(theta)
     }
 
     /// [`Objective::gradient`] with chunks of `C` directions (`⌈n/C⌉` dual rollouts).

@@ -109,7 +109,7 @@ pub fn contact_force<T: Scalar>(
     let mu = T::of(p.friction);
     let g = mu * fnorm / s;
     let force = n * fnorm - vt * g;
-    let nn = n * n.transpose();
+    let nn = lunar_dynamics::spatial::outer(n, n);
     // Friction enters the implicit matrix through its *secant* slope `μ f_n/s · P`
     // (P = I − n nᵀ), not the exact Jacobian `μ f_n (P/s − v_t v_tᵀ/s³)`: the exact one is ~0
     // along a fast slip, leaving saturated Coulomb friction explicit, and a light foot then

@@ -5,6 +5,7 @@
 //! error `q`, `v` and `t` are unchanged. Generic over [`Scalar`]: a rollout in `Dual64` carries
 //! exact derivatives through contact.
 
+use lunar_dynamics::spatial::{cross, mat_tr_vec, mat_vec};
 use lunar_dynamics::{Data, Force, PlacementExt};
 use lunar_model::{Model, Scalar, Shape};
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Vector3};
@@ -410,8 +411,8 @@ impl<T: Scalar> World<T> {
                 for c in &self.contacts {
                     let x = &data.world_from_body[c.body];
                     let r = c.point - x.translation;
-                    let lin = x.rotation.transpose() * c.force;
-                    let ang = x.rotation.transpose() * r.cross(&c.force);
+                    let lin = mat_tr_vec(&x.rotation, &c.force);
+                    let ang = mat_tr_vec(&x.rotation, &cross(&r, &c.force));
                     let f = &mut self.fext[c.body];
                     f.linear += lin;
                     f.angular += ang;
@@ -438,7 +439,7 @@ impl<T: Scalar> World<T> {
                     for i in 0..self.jac.ncols() {
                         vc += self.jac.column(i) * v[i];
                     }
-                    let g = c.force - c.stiffness * vc * dt;
+                    let g = c.force - mat_vec(&c.stiffness, &vc) * dt;
                     add_jt_w_j(&self.jac, &w, &g, &mut self.mat, &mut self.rhs);
                 }
                 if !ltl_solve_in_place(&mut self.mat, &self.dof_parent, &mut self.rhs) {
@@ -515,7 +516,7 @@ fn detect<T: Scalar>(
                 if hit.depth <= T::zero() {
                     return;
                 }
-                let vel = ov.linear + ov.angular.cross(&hit.point);
+                let vel = ov.linear + cross(&ov.angular, &hit.point);
                 let cf = contact_force(cs, hit.depth, &hit.normal, &vel);
                 if cf.normal_force <= T::zero() || contacts.len() == contacts.capacity() {
                     return;
@@ -574,13 +575,14 @@ fn point_jacobian<T: Scalar>(
                 for a in 0..3 {
                     let col = x.rotation.column(a).into_owned();
                     jac.column_mut(body.idx_v + a).copy_from(&col);
-                    jac.column_mut(body.idx_v + 3 + a).copy_from(&col.cross(&r));
+                    jac.column_mut(body.idx_v + 3 + a)
+                        .copy_from(&cross(&col, &r));
                 }
             }
             lunar_model::JointType::Fixed => {}
             _ => {
                 let s = &data.os[k];
-                let col = s.linear + s.angular.cross(p);
+                let col = s.linear + cross(&s.angular, p);
                 jac.column_mut(body.idx_v).copy_from(&col);
             }
         }
@@ -604,7 +606,7 @@ fn add_jt_w_j<T: Scalar>(
             continue;
         }
         rhs[a] += ja.dot(g);
-        let wa = w.transpose() * ja; // (Jᵀ W)_a = (Wᵀ J_a)ᵀ
+        let wa = mat_tr_vec(w, &Vector3::new(ja[0], ja[1], ja[2])); // (Jᵀ W)_a = (Wᵀ J_a)ᵀ
         for b in 0..=a {
             let jb = jac.fixed_view::<3, 1>(0, b);
             mat[(a, b)] += wa.dot(&jb);
