@@ -1,0 +1,91 @@
+//! One SAC agent of either version behind one type.
+
+use crate::checkpoint::{Reader, Writer};
+use crate::common::Losses;
+use crate::config::{Algo, TrainConfig};
+use crate::nn::Mlp;
+use crate::replay::Batch;
+use crate::rng::Rng;
+use crate::sac_v1::SacV1;
+use crate::sac_v2::SacV2;
+
+/// A SAC v1 or v2 agent.
+#[derive(Debug, Clone)]
+pub enum Agent {
+    /// The paper's SAC.
+    V1(Box<SacV1>),
+    /// SAC with twin target Qs and automatic α.
+    V2(Box<SacV2>),
+}
+
+impl Agent {
+    /// Fresh agent of `cfg.algo`.
+    pub fn new(cfg: &TrainConfig, obs_dim: usize, act_dim: usize, rng: &mut Rng) -> Self {
+        match cfg.algo {
+            Algo::V1 => Agent::V1(Box::new(SacV1::new(cfg, obs_dim, act_dim, rng))),
+            Algo::V2 => Agent::V2(Box::new(SacV2::new(cfg, obs_dim, act_dim, rng))),
+        }
+    }
+    /// Observation size.
+    pub fn obs_dim(&self) -> usize {
+        match self {
+            Agent::V1(a) => a.obs_dim,
+            Agent::V2(a) => a.obs_dim,
+        }
+    }
+    /// Action size.
+    pub fn act_dim(&self) -> usize {
+        match self {
+            Agent::V1(a) => a.act_dim,
+            Agent::V2(a) => a.act_dim,
+        }
+    }
+    /// The policy network.
+    pub fn actor(&self) -> &Mlp {
+        match self {
+            Agent::V1(a) => &a.actor,
+            Agent::V2(a) => &a.actor,
+        }
+    }
+    /// Act (sampled, or the mean action when `deterministic`).
+    pub fn act(&mut self, obs: &[f32], rng: &mut Rng, deterministic: bool, action: &mut [f32]) {
+        match self {
+            Agent::V1(a) => a.act(obs, rng, deterministic, action),
+            Agent::V2(a) => a.act(obs, rng, deterministic, action),
+        }
+    }
+    /// One gradient step.
+    pub fn update(&mut self, batch: &Batch, rng: &mut Rng) -> Losses {
+        match self {
+            Agent::V1(a) => a.update(batch, rng),
+            Agent::V2(a) => a.update(batch, rng),
+        }
+    }
+    /// Multiply–adds per sample of one update (matrix products).
+    pub fn macs_per_sample(&self) -> usize {
+        match self {
+            Agent::V1(a) => a.macs_per_sample(),
+            Agent::V2(a) => a.macs_per_sample(),
+        }
+    }
+    /// The saved state (parameters, targets, optimiser moments) as bytes, for comparisons.
+    pub fn state_bytes(&self) -> Vec<u8> {
+        let mut w = Writer::default();
+        self.save(&mut w);
+        w.buf
+    }
+    /// Save state.
+    pub fn save(&self, w: &mut Writer) {
+        match self {
+            Agent::V1(a) => a.save(w),
+            Agent::V2(a) => a.save(w),
+        }
+    }
+    /// Load state into an agent built with the same config and sizes.
+    pub fn load(&mut self, r: &mut Reader) -> Result<(), String> {
+        match self {
+            Agent::V1(a) => a.load(r),
+            Agent::V2(a) => a.load(r),
+        }
+    }
+}

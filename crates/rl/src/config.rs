@@ -1,0 +1,318 @@
+//! Training configuration (TOML), with the paper's defaults and `validate()`.
+//!
+//! ```toml
+//! task = "pendulum"      # task set, read by the caller (CLI: pendulum, plane, platform, both)
+//! algo = "v1"            # "v1" (paper: V + target V, Q0, Q1, fixed α) or "v2" (twin target Q, auto α)
+//! seed = 0
+//! total_steps = 20000
+//! learning_starts = 1000
+//! updates_per_step = 1
+//! batch_size = 256
+//! buffer_size = 1000000  # per buffer (the paper's shared buffer is 1.5e6)
+//! gamma = 0.99
+//! tau = 0.005
+//! lr = 3e-4
+//! hidden = [256, 256]
+//! alpha = 0.005          # v1's fixed temperature; v2's too when autotune_alpha = false
+//! alpha_init = 1.0       # v2's starting temperature when autotuned
+//! autotune_alpha = true  # v2 only
+//! # target_entropy = -12 # v2; default −|A|
+//! log_std_min = -20.0
+//! log_std_max = 2.0
+//! reward_scale = 1.0
+//! warmup_action_scale = 1.0  # uniform warm-up actions in [−s, s]; 0 = zero actions
+//! actor_output_scale = 1.0   # actor output layer init ×this
+//! # actor_init_log_std = -2.0 # initial log σ bias (default: PyTorch init)
+//! eval_every = 5000      # env steps; 0 = never during training
+//! eval_episodes = 10
+//! log_every = 1000
+//! checkpoint_every = 10000   # 0 = only at the end
+//!
+//! [multitask]
+//! switch_every_episodes = 1  # R of Algorithm 2
+//! shared_buffer = true       # false: one buffer per task (ablation)
+//! ```
+
+use crate::error::RlError;
+use serde::{Deserialize, Serialize};
+
+/// Which SAC.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Algo {
+    /// Haarnoja et al. 2018a, as the paper's eqs. 1–7: V, target V, Q0, Q1, fixed α.
+    V1,
+    /// Haarnoja et al. 2018b: twin Q with target Qs, automatic α.
+    V2,
+}
+
+/// Multitask experience sharing (the paper's Algorithm 2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MultitaskConfig {
+    /// Switch to the next task every R episodes.
+    pub switch_every_episodes: u64,
+    /// One buffer shared by all tasks (true) or one per task (ablation).
+    pub shared_buffer: bool,
+}
+
+impl Default for MultitaskConfig {
+    fn default() -> Self {
+        Self {
+            switch_every_episodes: 1,
+            shared_buffer: true,
+        }
+    }
+}
+
+/// Everything a training run needs besides the environments.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrainConfig {
+    /// Name of the task set. The learner does not interpret it; the caller (the CLI) maps it
+    /// to environments (`pendulum`, `plane`, `platform`, `both`), and resuming checks it.
+    pub task: String,
+    /// SAC version.
+    pub algo: Algo,
+    /// Master seed (networks, exploration, replay sampling, episode seeds).
+    pub seed: u64,
+    /// Environment steps of the run (all tasks together).
+    pub total_steps: u64,
+    /// Uniform random actions and no updates before this many steps.
+    pub learning_starts: u64,
+    /// Gradient steps per environment step once learning started.
+    pub updates_per_step: u32,
+    /// Minibatch size.
+    pub batch_size: usize,
+    /// Capacity of each replay buffer.
+    pub buffer_size: usize,
+    /// Discount γ.
+    pub gamma: f64,
+    /// Soft target update rate τ.
+    pub tau: f64,
+    /// Adam learning rate (all networks and α).
+    pub lr: f64,
+    /// Hidden layer widths (ReLU).
+    pub hidden: Vec<usize>,
+    /// Fixed temperature (v1; v2 with autotune off).
+    pub alpha: f64,
+    /// Initial temperature of v2's automatic tuning.
+    pub alpha_init: f64,
+    /// v2: learn α towards the target entropy.
+    pub autotune_alpha: bool,
+    /// v2: target entropy; default −|A|.
+    pub target_entropy: Option<f64>,
+    /// Lower clamp of the policy's log σ.
+    pub log_std_min: f64,
+    /// Upper clamp of the policy's log σ.
+    pub log_std_max: f64,
+    /// Rewards are multiplied by this in the updates (logged returns are unscaled).
+    pub reward_scale: f64,
+    /// Before `learning_starts`, actions are uniform in [−s, s] with s = this (1: the whole
+    /// action box; 0: zero actions, i.e. the MPTG prior alone on the jump tasks).
+    pub warmup_action_scale: f64,
+    /// The actor's output layer is initialised ×this (1: PyTorch's init; small: the residual
+    /// starts near zero).
+    pub actor_output_scale: f64,
+    /// Initial bias of the actor's log σ outputs (None: PyTorch's init, log σ ≈ 0).
+    pub actor_init_log_std: Option<f64>,
+    /// Deterministic evaluation every this many env steps (0: never during training).
+    pub eval_every: u64,
+    /// Episodes per evaluation.
+    pub eval_episodes: u64,
+    /// Loss averages are logged every this many env steps.
+    pub log_every: u64,
+    /// Checkpoint every this many env steps (0: only at the end).
+    pub checkpoint_every: u64,
+    /// Algorithm 2 settings.
+    pub multitask: MultitaskConfig,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            task: "pendulum".into(),
+            algo: Algo::V1,
+            seed: 0,
+            total_steps: 20_000,
+            learning_starts: 1000,
+            updates_per_step: 1,
+            batch_size: 256,
+            buffer_size: 1_000_000,
+            gamma: 0.99,
+            tau: 0.005,
+            lr: 3e-4,
+            hidden: vec![256, 256],
+            alpha: 0.005,
+            alpha_init: 1.0,
+            autotune_alpha: true,
+            target_entropy: None,
+            log_std_min: -20.0,
+            log_std_max: 2.0,
+            reward_scale: 1.0,
+            warmup_action_scale: 1.0,
+            actor_output_scale: 1.0,
+            actor_init_log_std: None,
+            eval_every: 5000,
+            eval_episodes: 10,
+            log_every: 1000,
+            checkpoint_every: 10_000,
+            multitask: MultitaskConfig::default(),
+        }
+    }
+}
+
+/// Largest accepted `buffer_size` (1e8 transitions; 4 GB at Pendulum's sizes, 50 GB at the
+/// jump task's): a guard against a typo that would make the allocation abort.
+pub const MAX_BUFFER: usize = 100_000_000;
+/// Largest accepted `batch_size`.
+pub const MAX_BATCH: usize = 65_536;
+/// Largest accepted hidden width.
+pub const MAX_WIDTH: usize = 65_536;
+
+fn positive(field: &str, x: f64) -> Result<(), RlError> {
+    if !(x.is_finite() && x > 0.0) {
+        return Err(RlError::config(
+            field,
+            format!("must be finite and > 0, got {x}"),
+        ));
+    }
+    Ok(())
+}
+
+impl TrainConfig {
+    /// Parse TOML (unknown keys are errors) and validate.
+    pub fn from_toml_str(s: &str) -> Result<Self, RlError> {
+        let c: TrainConfig = toml::from_str(s).map_err(|e| RlError::ConfigParse(e.to_string()))?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// Read, parse and validate a TOML file.
+    pub fn load(path: &std::path::Path) -> Result<Self, RlError> {
+        let s = std::fs::read_to_string(path).map_err(|e| RlError::io(path, e))?;
+        Self::from_toml_str(&s)
+    }
+
+    /// The configuration as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("config serialises")
+    }
+
+    /// Check every value; the error names the offending field.
+    pub fn validate(&self) -> Result<(), RlError> {
+        if self.task.trim().is_empty() {
+            return Err(RlError::config("task", "must name a task"));
+        }
+        if self.total_steps == 0 {
+            return Err(RlError::config("total_steps", "must be > 0"));
+        }
+        if self.updates_per_step == 0 {
+            return Err(RlError::config("updates_per_step", "must be > 0"));
+        }
+        if self.batch_size == 0 {
+            return Err(RlError::config("batch_size", "must be > 0"));
+        }
+        if self.batch_size > MAX_BATCH {
+            return Err(RlError::config(
+                "batch_size",
+                format!("must be ≤ {MAX_BATCH}, got {}", self.batch_size),
+            ));
+        }
+        if self.buffer_size > MAX_BUFFER {
+            return Err(RlError::config(
+                "buffer_size",
+                format!("must be ≤ {MAX_BUFFER}, got {}", self.buffer_size),
+            ));
+        }
+        if self.buffer_size < self.batch_size {
+            return Err(RlError::config(
+                "buffer_size",
+                format!(
+                    "must be ≥ batch_size ({}), got {}",
+                    self.batch_size, self.buffer_size
+                ),
+            ));
+        }
+        if !(self.gamma.is_finite() && (0.0..1.0).contains(&self.gamma)) {
+            return Err(RlError::config(
+                "gamma",
+                format!("must be in [0, 1), got {}", self.gamma),
+            ));
+        }
+        if !(self.tau.is_finite() && self.tau > 0.0 && self.tau <= 1.0) {
+            return Err(RlError::config(
+                "tau",
+                format!("must be in (0, 1], got {}", self.tau),
+            ));
+        }
+        positive("lr", self.lr)?;
+        if self.hidden.is_empty() || self.hidden.iter().any(|&h| h == 0 || h > MAX_WIDTH) {
+            return Err(RlError::config(
+                "hidden",
+                format!("needs at least one layer, every width in 1..={MAX_WIDTH}"),
+            ));
+        }
+        if !(self.alpha.is_finite() && self.alpha >= 0.0) {
+            return Err(RlError::config(
+                "alpha",
+                format!("must be finite and ≥ 0, got {}", self.alpha),
+            ));
+        }
+        positive("alpha_init", self.alpha_init)?;
+        if let Some(h) = self.target_entropy
+            && !h.is_finite()
+        {
+            return Err(RlError::config("target_entropy", "must be finite"));
+        }
+        if !(self.log_std_min.is_finite()
+            && self.log_std_max.is_finite()
+            && self.log_std_min < self.log_std_max)
+        {
+            return Err(RlError::config(
+                "log_std_min",
+                format!(
+                    "must be finite and < log_std_max ({} vs {})",
+                    self.log_std_min, self.log_std_max
+                ),
+            ));
+        }
+        positive("reward_scale", self.reward_scale)?;
+        if !(self.warmup_action_scale.is_finite()
+            && (0.0..=1.0).contains(&self.warmup_action_scale))
+        {
+            return Err(RlError::config(
+                "warmup_action_scale",
+                format!("must be in [0, 1], got {}", self.warmup_action_scale),
+            ));
+        }
+        positive("actor_output_scale", self.actor_output_scale)?;
+        if let Some(l) = self.actor_init_log_std
+            && !(l.is_finite() && l >= self.log_std_min && l <= self.log_std_max)
+        {
+            return Err(RlError::config(
+                "actor_init_log_std",
+                format!(
+                    "must lie in [log_std_min, log_std_max] = [{}, {}], got {l}",
+                    self.log_std_min, self.log_std_max
+                ),
+            ));
+        }
+        if self.eval_every > 0 && self.eval_episodes == 0 {
+            return Err(RlError::config(
+                "eval_episodes",
+                "must be > 0 when eval_every > 0",
+            ));
+        }
+        if self.log_every == 0 {
+            return Err(RlError::config("log_every", "must be > 0"));
+        }
+        if self.multitask.switch_every_episodes == 0 {
+            return Err(RlError::config(
+                "multitask.switch_every_episodes",
+                "must be > 0",
+            ));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,32 @@
+//! Lunar Leap's learner: our own MLP on faer (f32, hand-written backward, Adam), SAC v1 (the
+//! paper's eqs. 1–7) and SAC v2, a preallocated replay ring buffer, multitask experience
+//! sharing (the paper's Algorithm 2), training with CSV logs, atomic checkpoints and
+//! bit-identical resume, and evaluation.
+//!
+//! Entry points for the CLI: [`train`], [`evaluate`], [`load_policy`], [`TrainConfig`].
+//! All matrix products run on one thread (`faer::Par::Seq`): the second core is left to the
+//! environment / another process.
+
+pub mod agent;
+pub mod checkpoint;
+pub mod common;
+pub mod config;
+pub mod error;
+pub mod nn;
+pub mod replay;
+pub mod rng;
+pub mod sac_v1;
+pub mod sac_v2;
+pub mod train;
+
+pub use agent::Agent;
+pub use config::{Algo, MultitaskConfig, TrainConfig};
+pub use error::RlError;
+pub use replay::{Batch, ReplayBuffer};
+pub use rng::Rng;
+pub use sac_v1::SacV1;
+pub use sac_v2::SacV2;
+pub use train::{
+    EnvFactory, EvalSummary, FnFactory, PendulumTasks, Policy, Progress, TaskEval, TrainSummary,
+    Trainer, evaluate, load_policy, train,
+};
