@@ -26,6 +26,18 @@ enum Command {
     /// Simulate: the reference drop protocol, standing under PD.
     #[command(subcommand)]
     Sim(commands::sim::SimCommand),
+    /// Refine the MPTG main points by SCP (Clarabel) on exact simulator gradients.
+    Optimize(commands::optimize::OptimizeArgs),
+    /// Train SAC (the paper's v1, or v2) on a task: CSV logs, atomic checkpoints, --resume.
+    Train(commands::train::TrainArgs),
+    /// Evaluate a trained run: mean return, jump metrics (Tables 2/3), metrics.json, plots.
+    Eval(commands::eval::EvalArgs),
+    /// MPTG main points: sample the foot path and joint angles (CSV, PNG).
+    #[command(subcommand)]
+    Mptg(commands::mptg::MptgCommand),
+    /// Roll out a policy (the MPTG prior alone) on a jump task: trajectory CSV, metrics.json,
+    /// the trunk x–z path (Fig. 7) and joint torques with stage bands (Fig. 8).
+    Rollout(commands::rollout::RolloutArgs),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +45,11 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Model(cmd) => commands::model::run(cmd),
         Command::Sim(cmd) => commands::sim::run(cmd),
+        Command::Optimize(args) => commands::optimize::run(args),
+        Command::Train(args) => commands::train::run(args),
+        Command::Eval(args) => commands::eval::run(args),
+        Command::Mptg(cmd) => commands::mptg::run(cmd),
+        Command::Rollout(args) => commands::rollout::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

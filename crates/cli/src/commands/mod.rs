@@ -1,5 +1,10 @@
 //! One module per top-level subcommand.
 
 pub mod common;
+pub mod eval;
 pub mod model;
+pub mod mptg;
+pub mod optimize;
+pub mod rollout;
 pub mod sim;
+pub mod train;

@@ -1,0 +1,487 @@
+//! `lunar-leap eval`: deterministic (mean-action) evaluation of a trained run.
+//!
+//! Prints JSON (and writes `metrics.json` in the run directory) with at least `mean_return`;
+//! for the jump tasks also the paper's Table 2 figures (apex height and jump distance over
+//! the jumps, falls) and, on `platform`, Table 3's checkpoints (landed on the platform, jumped
+//! off, kept jumping), each next to the MPTG prior alone (zero residual) on the same episodes.
+//! Plots (PNG, in the run directory): `training_curve.png` (episode and evaluation returns
+//! from log.csv), `trajectory.png` (first episode: pendulum angle, or trunk x and z) and
+//! `torques.png` (first episode). Everything is computed before anything is written, so a
+//! failing evaluation leaves the run directory as it was.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use lunar_env::{Env, JumpEnv, JumpMetrics, JumpSettings, Pendulum, Task};
+use lunar_rl::train::EVAL_SEED_BASE;
+use lunar_rl::{Policy, load_policy};
+use serde::Serialize;
+
+use crate::plot::{Series, line_plot};
+
+/// `lunar-leap eval` arguments.
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// The run directory written by `lunar-leap train`.
+    #[arg(long)]
+    pub run: PathBuf,
+    /// Evaluation episodes per task (seeds 2^40 + i, the same as training's evaluations).
+    #[arg(long, default_value_t = 10)]
+    pub episodes: u64,
+    /// Jump tasks: jumps per episode (the episode ends earlier on a fall).
+    #[arg(long, default_value_t = 20)]
+    pub jumps: usize,
+    /// Skip the PNG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// Table 2 / Table 3 figures over a set of episodes.
+#[derive(Debug, Clone, Serialize)]
+pub struct JumpSummary {
+    /// Mean over episodes of the mean apex height above the surface left (m).
+    pub mean_jump_height: f64,
+    /// Standard deviation of the apex height over all jumps (m).
+    pub jump_height_std: f64,
+    /// Highest apex of any jump (m).
+    pub max_jump_height: f64,
+    /// Mean touchdown-to-touchdown distance (m).
+    pub mean_jump_distance: f64,
+    /// Mean number of completed jumps per episode.
+    pub mean_jumps: f64,
+    /// Episodes that ended by a fall.
+    pub falls: usize,
+    /// Platform task: episodes that landed on the platform.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landed_on_platform: Option<usize>,
+    /// Platform task: episodes that then jumped off it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jumped_off: Option<usize>,
+    /// Platform task: episodes that then kept jumping on the ground.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kept_jumping: Option<usize>,
+}
+
+/// Evaluation of one task.
+#[derive(Debug, Clone, Serialize)]
+pub struct TaskReport {
+    /// Task name.
+    pub name: String,
+    /// Return of each episode.
+    pub returns: Vec<f64>,
+    /// Their mean.
+    pub mean_return: f64,
+    /// Jump tasks: the trained policy's figures.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jump: Option<JumpSummary>,
+    /// Jump tasks: the MPTG prior alone (zero residual) on the same episodes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mptg_only: Option<JumpSummary>,
+    /// Jump tasks: return of the MPTG prior alone.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mptg_only_mean_return: Option<f64>,
+}
+
+/// What `eval` prints and writes to metrics.json.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    /// Run directory.
+    pub run: String,
+    /// Task set of the run.
+    pub task: String,
+    /// SAC version.
+    pub algo: String,
+    /// Environment steps trained.
+    pub trained_steps: u64,
+    /// Episodes per task.
+    pub episodes: u64,
+    /// Mean return over every task's episodes.
+    pub mean_return: f64,
+    /// Per task.
+    pub tasks: Vec<TaskReport>,
+}
+
+/// One time sample of an evaluation episode, for the plots.
+#[derive(Debug, Clone, Default)]
+struct Sample {
+    t: f64,
+    /// Pendulum: [θ]; jump: trunk [x, z].
+    pos: Vec<f64>,
+    /// Pendulum: [u]; jump: 12 joint torques.
+    tau: Vec<f64>,
+}
+
+/// How an episode is acted: the trained policy of task `k`, or zero actions (MPTG alone).
+enum Actor<'a> {
+    Policy(&'a mut Policy, usize),
+    Zero,
+}
+
+impl Actor<'_> {
+    fn act(&mut self, obs: &[f32], action: &mut [f32]) {
+        match self {
+            Actor::Policy(p, k) => p.act(*k, obs, action),
+            Actor::Zero => action.fill(0.0),
+        }
+    }
+}
+
+/// One episode; `stop` ends it early (after a step); `record` sees the env after each step.
+fn episode<E: Env>(
+    env: &mut E,
+    actor: &mut Actor,
+    seed: u64,
+    mut stop: impl FnMut(&E) -> bool,
+    mut record: impl FnMut(&E),
+) -> Result<f64> {
+    let mut obs = vec![0.0f32; env.obs_dim()];
+    let mut next = vec![0.0f32; env.obs_dim()];
+    let mut action = vec![0.0f32; env.act_dim()];
+    env.reset(seed, &mut obs)?;
+    record(env);
+    let mut ret = 0.0;
+    for _ in 0..10_000_000u64 {
+        actor.act(&obs, &mut action);
+        let t = env.step(&action, &mut next)?;
+        ret += t.reward;
+        std::mem::swap(&mut obs, &mut next);
+        record(env);
+        if t.terminated || t.truncated || stop(env) {
+            break;
+        }
+    }
+    Ok(ret)
+}
+
+fn check_sizes(env: &dyn Env, policy: &Policy) -> Result<()> {
+    if env.obs_dim() != policy.obs_dim() {
+        bail!(
+            "observation size mismatch for task {}: the policy takes {}, the task gives {}",
+            env.name(),
+            policy.obs_dim(),
+            env.obs_dim()
+        );
+    }
+    if env.act_dim() != policy.act_dim() {
+        bail!(
+            "action size mismatch for task {}: the policy gives {}, the task takes {}",
+            env.name(),
+            policy.act_dim(),
+            env.act_dim()
+        );
+    }
+    Ok(())
+}
+
+/// Mean of `xs` (0 when empty).
+fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
+    let (mut s, mut n) = (0.0, 0usize);
+    for x in xs {
+        s += x;
+        n += 1;
+    }
+    if n == 0 { 0.0 } else { s / n as f64 }
+}
+
+fn summarize(ms: &[JumpMetrics]) -> JumpSummary {
+    let all: Vec<f64> = ms
+        .iter()
+        .flat_map(|m| m.jumps.iter().map(|j| j.apex_height))
+        .collect();
+    let mean_all = mean(all.iter().copied());
+    let var = mean(all.iter().map(|x| (x - mean_all).powi(2)));
+    let platform = ms.first().and_then(|m| m.checkpoints).is_some();
+    let count = |f: &dyn Fn(&JumpMetrics) -> bool| ms.iter().filter(|m| f(m)).count();
+    JumpSummary {
+        mean_jump_height: mean(ms.iter().map(|m| m.apex.mean)),
+        jump_height_std: var.sqrt(),
+        max_jump_height: all.iter().cloned().fold(0.0, f64::max),
+        mean_jump_distance: mean(ms.iter().map(|m| m.distance.mean)),
+        mean_jumps: mean(ms.iter().map(|m| m.jumps.len() as f64)),
+        falls: count(&|m| m.fell),
+        landed_on_platform: platform
+            .then(|| count(&|m| m.checkpoints.is_some_and(|c| c.landed_on_platform))),
+        jumped_off: platform.then(|| count(&|m| m.checkpoints.is_some_and(|c| c.jumped_off))),
+        kept_jumping: platform.then(|| count(&|m| m.checkpoints.is_some_and(|c| c.kept_jumping))),
+    }
+}
+
+/// Evaluate a jump task: the policy and the MPTG prior alone, `episodes` × up to `jumps` jumps.
+fn eval_jump(
+    policy: &mut Policy,
+    k: usize,
+    task: Task,
+    args: &EvalArgs,
+    trace: &mut Vec<Sample>,
+) -> Result<TaskReport> {
+    let mut settings = JumpSettings::for_task(task);
+    let probe = JumpEnv::new(settings.clone())?;
+    check_sizes(&probe, policy)?;
+    // long enough for the requested jumps at the prior's period, with margin
+    let period = probe.mptg().period();
+    settings.time_limit = settings
+        .time_limit
+        .max(args.jumps as f64 * period * 1.5 + 2.0);
+    let mut env = JumpEnv::new(settings)?;
+    let jumps = args.jumps;
+    let mut run = |actor: &mut Actor,
+                   trace: Option<&mut Vec<Sample>>|
+     -> Result<(Vec<f64>, Vec<JumpMetrics>)> {
+        let mut returns = Vec::new();
+        let mut metrics = Vec::new();
+        let mut trace = trace;
+        for i in 0..args.episodes {
+            let mut local = Vec::new();
+            let r = episode(
+                &mut env,
+                actor,
+                EVAL_SEED_BASE + i,
+                |e: &JumpEnv| e.tracker().jumps().len() >= jumps,
+                |e: &JumpEnv| {
+                    if i == 0 {
+                        let s = e.state();
+                        local.push(Sample {
+                            t: e.time(),
+                            pos: vec![s.pos[0], s.pos[2]],
+                            tau: s.tau.to_vec(),
+                        });
+                    }
+                },
+            )?;
+            if i == 0
+                && let Some(t) = trace.as_deref_mut()
+            {
+                *t = local;
+            }
+            returns.push(r);
+            metrics.push(env.metrics());
+        }
+        Ok((returns, metrics))
+    };
+    let (returns, metrics) = run(&mut Actor::Policy(policy, k), Some(trace))?;
+    let (base_returns, base_metrics) = run(&mut Actor::Zero, None)?;
+    Ok(TaskReport {
+        name: task.name().to_string(),
+        mean_return: mean(returns.iter().copied()),
+        returns,
+        jump: Some(summarize(&metrics)),
+        mptg_only: Some(summarize(&base_metrics)),
+        mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
+    })
+}
+
+fn eval_pendulum(
+    policy: &mut Policy,
+    args: &EvalArgs,
+    trace: &mut Vec<Sample>,
+) -> Result<TaskReport> {
+    let mut env = Pendulum::new();
+    check_sizes(&env, policy)?;
+    let mut returns = Vec::new();
+    let dt = env.dt;
+    for i in 0..args.episodes {
+        let mut local = Vec::new();
+        let mut step = 0usize;
+        let r = episode(
+            &mut env,
+            &mut Actor::Policy(policy, 0),
+            EVAL_SEED_BASE + i,
+            |_| false,
+            |e: &Pendulum| {
+                if i == 0 {
+                    let (th, _) = e.state();
+                    let u = e
+                        .info()
+                        .iter()
+                        .find(|(k, _)| *k == "torque")
+                        .map_or(0.0, |x| x.1);
+                    local.push(Sample {
+                        t: step as f64 * dt,
+                        pos: vec![lunar_env::pendulum::angle_normalize(th)],
+                        tau: vec![u],
+                    });
+                    step += 1;
+                }
+            },
+        )?;
+        if i == 0 {
+            *trace = local;
+        }
+        returns.push(r);
+    }
+    Ok(TaskReport {
+        name: "pendulum".into(),
+        mean_return: mean(returns.iter().copied()),
+        returns,
+        jump: None,
+        mptg_only: None,
+        mptg_only_mean_return: None,
+    })
+}
+
+/// (step, value) rows of `key` per task from a run's log.csv.
+fn read_log(path: &Path, key: &str) -> Result<Vec<Vec<(f64, f64)>>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read the training log {}", path.display()))?;
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    for line in text.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != 4 || f[2] != key {
+            continue;
+        }
+        let (Ok(step), Ok(task), Ok(v)) = (
+            f[0].parse::<f64>(),
+            f[1].parse::<usize>(),
+            f[3].parse::<f64>(),
+        ) else {
+            bail!("malformed row in {}: {line}", path.display());
+        };
+        if out.len() <= task {
+            out.resize(task + 1, Vec::new());
+        }
+        out[task].push((step, v));
+    }
+    Ok(out)
+}
+
+/// Run `lunar-leap eval`.
+pub fn run(args: EvalArgs) -> Result<()> {
+    if args.episodes == 0 {
+        bail!("--episodes must be > 0");
+    }
+    if args.jumps == 0 {
+        bail!("--jumps must be > 0");
+    }
+    let mut policy =
+        load_policy(&args.run).with_context(|| format!("run {}", args.run.display()))?;
+    let task = policy.config.task.clone();
+    let algo = format!("{:?}", policy.config.algo).to_lowercase();
+    let mut traces = Vec::new();
+    let mut tasks = Vec::new();
+    let jump_tasks: &[Task] = match task.as_str() {
+        "pendulum" => &[],
+        "plane" => &[Task::Plane],
+        "platform" => &[Task::Platform],
+        "both" => &[Task::Plane, Task::Platform],
+        other => bail!("the run's task `{other}` is unknown to this build"),
+    };
+    if policy.agents.len() != jump_tasks.len().max(1) {
+        bail!(
+            "the checkpoint holds {} policies, task `{task}` needs {}",
+            policy.agents.len(),
+            jump_tasks.len().max(1)
+        );
+    }
+    if jump_tasks.is_empty() {
+        let mut trace = Vec::new();
+        tasks.push(eval_pendulum(&mut policy, &args, &mut trace)?);
+        traces.push(("pendulum".to_string(), trace));
+    } else {
+        for (k, &t) in jump_tasks.iter().enumerate() {
+            let mut trace = Vec::new();
+            tasks.push(eval_jump(&mut policy, k, t, &args, &mut trace)?);
+            traces.push((t.name().to_string(), trace));
+        }
+    }
+    let all: Vec<f64> = tasks
+        .iter()
+        .flat_map(|t| t.returns.iter().copied())
+        .collect();
+    let report = Report {
+        run: args.run.display().to_string(),
+        task: task.clone(),
+        algo,
+        trained_steps: policy.trained_steps,
+        episodes: args.episodes,
+        mean_return: mean(all.iter().copied()),
+        tasks,
+    };
+    let json = serde_json::to_string_pretty(&report)?;
+    // Training curve data, read before anything is written.
+    let log = args.run.join(lunar_rl::train::LOG_FILE);
+    let episode_returns = read_log(&log, "charts/episode_return")?;
+    let eval_returns = read_log(&log, "charts/eval_return")?;
+
+    std::fs::write(args.run.join("metrics.json"), format!("{json}\n"))
+        .with_context(|| format!("cannot write metrics.json in {}", args.run.display()))?;
+    if !args.no_plots {
+        write_plots(&args.run, &traces, &episode_returns, &eval_returns)?;
+    }
+    println!("{json}");
+    Ok(())
+}
+
+fn write_plots(
+    run: &Path,
+    traces: &[(String, Vec<Sample>)],
+    episode_returns: &[Vec<(f64, f64)>],
+    eval_returns: &[Vec<(f64, f64)>],
+) -> Result<()> {
+    let names: Vec<&str> = traces.iter().map(|(n, _)| n.as_str()).collect();
+    let name = |k: usize| names.get(k).copied().unwrap_or("task");
+    let mut curve = Vec::new();
+    for (k, pts) in episode_returns.iter().enumerate() {
+        curve.push(Series {
+            label: format!("{} episode return", name(k)),
+            points: pts.clone(),
+        });
+    }
+    for (k, pts) in eval_returns.iter().enumerate() {
+        curve.push(Series {
+            label: format!("{} evaluation (deterministic)", name(k)),
+            points: pts.clone(),
+        });
+    }
+    line_plot(
+        &run.join("training_curve.png"),
+        "Training curve",
+        "environment step",
+        "return",
+        &curve,
+        &[],
+    )?;
+    let jump = traces.iter().any(|(n, _)| n != "pendulum");
+    let mut pos = Vec::new();
+    let mut tau = Vec::new();
+    for (n, tr) in traces {
+        let dims = tr.first().map_or(0, |s| s.pos.len());
+        for d in 0..dims {
+            let label = if jump {
+                format!("{n} trunk {}", ["x", "z"][d])
+            } else {
+                format!("{n} angle (rad)")
+            };
+            pos.push(Series {
+                label,
+                points: tr.iter().map(|s| (s.t, s.pos[d])).collect(),
+            });
+        }
+        let dims = tr.first().map_or(0, |s| s.tau.len());
+        for d in 0..dims {
+            tau.push(Series {
+                label: if jump {
+                    format!("{n} joint {d}")
+                } else {
+                    format!("{n} torque")
+                },
+                points: tr.iter().map(|s| (s.t, s.tau[d])).collect(),
+            });
+        }
+    }
+    let (ty, yl) = if jump {
+        ("Trunk trajectory (first evaluation episode)", "m")
+    } else {
+        ("Pendulum angle (first evaluation episode)", "rad")
+    };
+    line_plot(&run.join("trajectory.png"), ty, "time (s)", yl, &pos, &[])?;
+    line_plot(
+        &run.join("torques.png"),
+        "Torques (first evaluation episode)",
+        "time (s)",
+        "N·m",
+        &tau,
+        &[],
+    )?;
+    Ok(())
+}

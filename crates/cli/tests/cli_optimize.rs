@@ -1,0 +1,170 @@
+//! End-to-end tests of `lunar-leap optimize`: a tiny run (two SCP iterations, two evaluation
+//! cycles) writes loadable main points, the iteration log, the metrics and the plots, and never
+//! ends worse than it started; bad input fails with exit 1 naming the culprit.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn repo(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("lunar-leap-opt-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn assert_fails_naming(out: &Output, culprit: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "want exit 1, stderr: {err}");
+    assert!(!err.contains("panicked"), "panicked: {err}");
+    assert!(
+        err.contains(culprit),
+        "stderr should name `{culprit}`: {err}"
+    );
+}
+
+#[test]
+fn tiny_run_writes_every_output() {
+    let out = tmp("tiny");
+    let mp = repo("assets/mptg/default.toml");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--task",
+        "plane",
+        "--out",
+        out.to_str().unwrap(),
+        "--iterations",
+        "2",
+        "--eval-cycles",
+        "2",
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let refined = lunar_mptg::MainPoints::from_toml_file(out.join("main_points.toml")).unwrap();
+    lunar_mptg::Mptg::new(refined, lunar_mptg::LegGeometry::a1()).unwrap();
+    let csv = std::fs::read_to_string(out.join("iterations.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    for col in [
+        "objective",
+        "grad_norm",
+        "step",
+        "trust_radius",
+        "violation",
+        "status",
+    ] {
+        assert!(
+            header.split(',').any(|h| h == col),
+            "missing column {col}: {header}"
+        );
+    }
+    let rows: Vec<&str> = lines.collect();
+    assert!((1..=2).contains(&rows.len()), "{csv}");
+    assert!(rows[0].contains("Solved"), "{csv}");
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let before = m["objective"]["before"]["objective"].as_f64().unwrap();
+    let after = m["objective"]["after"]["objective"].as_f64().unwrap();
+    assert!(after <= before, "J went up: {before} → {after}");
+    for side in ["before", "after"] {
+        assert!(m["jump_metrics"][side]["apex"]["mean"].is_number());
+        assert!(m["jump_metrics"][side]["fell"].is_boolean());
+    }
+    for png in ["objective.png", "trunk_height.png", "foot_trajectory.png"] {
+        assert!(
+            std::fs::metadata(out.join(png)).unwrap().len() > 1000,
+            "{png}"
+        );
+    }
+}
+
+#[test]
+fn missing_main_points_file_is_named() {
+    let out = tmp("missing");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        "no/such/points.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&r, "no/such/points.toml");
+}
+
+#[test]
+fn platform_task_is_refused() {
+    let out = tmp("platform");
+    let mp = repo("assets/mptg/default.toml");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--task",
+        "platform",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&r, "--task platform");
+}
+
+#[test]
+fn infeasible_min_gap_fails_before_any_solve() {
+    let out = tmp("gap");
+    let cfg = out.join("opt.toml");
+    std::fs::write(&cfg, "[scp]\nmin_gap = 0.6\n").unwrap();
+    let mp = repo("assets/mptg/default.toml");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.join("run").to_str().unwrap(),
+        "--config",
+        cfg.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&r, "exceeds the period");
+    assert!(
+        !out.join("run").exists(),
+        "nothing may be written before the check"
+    );
+}
+
+#[test]
+fn bad_params_and_unknown_config_keys_are_named() {
+    let out = tmp("bad");
+    let mp = repo("assets/mptg/default.toml");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--params",
+        "everything",
+    ]);
+    assert_fails_naming(&r, "--params `everything`");
+    let cfg = out.join("opt.toml");
+    std::fs::write(&cfg, "[weights]\napexx = 2.0\n").unwrap();
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--config",
+        cfg.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&r, "apexx");
+}

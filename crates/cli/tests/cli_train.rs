@@ -1,0 +1,378 @@
+//! End-to-end tests of `lunar-leap train` and `lunar-leap eval` at tiny step counts: outputs,
+//! bit-identical reruns and resume, and one test per bad-input case (exit 1, culprit named,
+//! nothing overwritten).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "lunar-leap-cli-train-{}-{name}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// A small, fast configuration; `extra` lines replace the defaults of the same key.
+fn config(dir: &Path, extra: &str) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let p = dir.join("cfg.toml");
+    let base = [
+        "algo = \"v2\"",
+        "learning_starts = 100",
+        "hidden = [32, 32]",
+        "batch_size = 32",
+        "buffer_size = 2000",
+        "eval_every = 200",
+        "eval_episodes = 2",
+        "log_every = 100",
+        "checkpoint_every = 150",
+    ];
+    let key = |l: &str| l.split('=').next().unwrap_or("").trim().to_string();
+    let extra: Vec<&str> = extra.lines().filter(|l| !l.trim().is_empty()).collect();
+    let mut lines: Vec<&str> = base
+        .iter()
+        .copied()
+        .filter(|b| !extra.iter().any(|e| key(e) == key(b)))
+        .collect();
+    lines.extend(extra);
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    p
+}
+
+fn ok(out: &Output) -> String {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "failed: {err}");
+    String::from_utf8(out.stdout.clone()).unwrap()
+}
+
+fn assert_fails_naming(out: &Output, culprit: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "want exit 1, stderr: {err}");
+    assert!(!err.contains("panicked"), "panicked: {err}");
+    assert!(
+        err.contains(culprit),
+        "stderr should name `{culprit}`: {err}"
+    );
+}
+
+fn p(x: &Path) -> &str {
+    x.to_str().unwrap()
+}
+
+#[test]
+fn train_then_eval_pendulum_writes_logs_checkpoint_metrics_and_plots() {
+    let d = tmp("basic");
+    let cfg = config(&d, "");
+    let runp = d.join("run");
+    let out = ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--task",
+        "pendulum",
+        "--seed",
+        "3",
+        "--steps",
+        "400",
+        "--out",
+        p(&runp),
+    ]));
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["steps"], 400);
+    assert_eq!(j["episodes"], 2);
+    for f in ["config.toml", "log.csv", "timing.csv", "checkpoint.bin"] {
+        assert!(runp.join(f).exists(), "{f} missing");
+    }
+    let log = std::fs::read_to_string(runp.join("log.csv")).unwrap();
+    assert!(log.starts_with("step,task,key,value\n"));
+    assert!(log.contains(",charts/episode_return,") && log.contains(",losses/q0,"));
+    let out = ok(&run(&["eval", "--run", p(&runp), "--episodes", "3"]));
+    let e: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let mean = e["mean_return"].as_f64().unwrap();
+    assert!(mean < 0.0 && mean > -2000.0, "{mean}");
+    assert_eq!(e["tasks"][0]["returns"].as_array().unwrap().len(), 3);
+    assert_eq!(e["trained_steps"], 400);
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(runp.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(m, e);
+    for f in ["training_curve.png", "trajectory.png", "torques.png"] {
+        let bytes = std::fs::read(runp.join(f)).unwrap();
+        assert!(bytes.starts_with(b"\x89PNG"), "{f} is not a PNG");
+    }
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn same_seed_is_bit_identical_and_resume_continues_it() {
+    let d = tmp("determinism");
+    let cfg = config(&d, "");
+    let (a, b, c) = (d.join("a"), d.join("b"), d.join("c"));
+    for r in [&a, &b] {
+        ok(&run(&[
+            "train",
+            "--config",
+            p(&cfg),
+            "--seed",
+            "1",
+            "--steps",
+            "500",
+            "--out",
+            p(r),
+            "--quiet",
+        ]));
+    }
+    let read = |r: &Path, f: &str| std::fs::read(r.join(f)).unwrap();
+    assert_eq!(read(&a, "log.csv"), read(&b, "log.csv"));
+    assert_eq!(read(&a, "checkpoint.bin"), read(&b, "checkpoint.bin"));
+    // interrupted at 270 steps (mid-episode), resumed to 500 from the run's own config.toml
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--seed",
+        "1",
+        "--steps",
+        "270",
+        "--out",
+        p(&c),
+        "--quiet",
+    ]));
+    ok(&run(&[
+        "train",
+        "--out",
+        p(&c),
+        "--resume",
+        "--steps",
+        "500",
+        "--quiet",
+    ]));
+    assert_eq!(read(&a, "log.csv"), read(&c, "log.csv"));
+    assert_eq!(read(&a, "checkpoint.bin"), read(&c, "checkpoint.bin"));
+    // resuming under another seed is refused, naming the field, and changes nothing
+    let before = read(&c, "checkpoint.bin");
+    let e = run(&[
+        "train",
+        "--out",
+        p(&c),
+        "--resume",
+        "--seed",
+        "2",
+        "--steps",
+        "600",
+    ]);
+    assert_fails_naming(&e, "seed");
+    assert_eq!(read(&c, "checkpoint.bin"), before);
+    // a fresh run into an existing run directory is refused
+    let e = run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--steps",
+        "500",
+        "--out",
+        p(&a),
+    ]);
+    assert_fails_naming(&e, "already holds a run");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn bad_config_values_are_named_and_nothing_is_written() {
+    let d = tmp("badcfg");
+    for (extra, culprit) in [
+        ("gamma = 1.5\n", "gamma"),
+        ("batch_size = 0\n", "batch_size"),
+        ("hidden = []\n", "hidden"),
+        ("lr = -1.0\n", "lr"),
+        ("gama = 0.9\n", "gama"),
+        ("task = \"moon\"\n", "moon"),
+    ] {
+        let cfg = config(&d, extra);
+        let out_dir = d.join("never");
+        let e = run(&[
+            "train",
+            "--config",
+            p(&cfg),
+            "--steps",
+            "100",
+            "--out",
+            p(&out_dir),
+        ]);
+        assert_fails_naming(&e, culprit);
+        assert!(
+            !out_dir.exists(),
+            "{culprit}: the run directory was created"
+        );
+    }
+    let e = run(&[
+        "train",
+        "--config",
+        "/nonexistent/cfg.toml",
+        "--out",
+        p(&d.join("x")),
+    ]);
+    assert_fails_naming(&e, "/nonexistent/cfg.toml");
+    let e = run(&["train", "--steps", "0", "--out", p(&d.join("x"))]);
+    assert_fails_naming(&e, "total_steps");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+/// FNV-1a over 8-byte words then the tail (the checkpoint checksum), to craft a checkpoint.
+fn checksum(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xCBF2_9CE4_8422_2325;
+    let mut chunks = data.chunks_exact(8);
+    for c in &mut chunks {
+        h = (h ^ u64::from_le_bytes(c.try_into().unwrap())).wrapping_mul(0x100_0000_01B3);
+    }
+    for &b in chunks.remainder() {
+        h = (h ^ b as u64).wrapping_mul(0x100_0000_01B3);
+    }
+    h
+}
+
+#[test]
+fn missing_corrupt_and_mismatched_checkpoints_are_errors() {
+    let d = tmp("ckpt");
+    let e = run(&["eval", "--run", p(&d.join("nothing"))]);
+    assert_fails_naming(&e, "no checkpoint");
+    let e = run(&["train", "--out", p(&d.join("nothing")), "--resume"]);
+    assert_fails_naming(&e, "config.toml");
+
+    let cfg = config(&d, "");
+    let r = d.join("run");
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--steps",
+        "300",
+        "--out",
+        p(&r),
+        "--quiet",
+    ]));
+    let ck = r.join("checkpoint.bin");
+    let good = std::fs::read(&ck).unwrap();
+    let mut bad = good.clone();
+    let n = bad.len();
+    bad[n - 100] ^= 1;
+    std::fs::write(&ck, &bad).unwrap();
+    let log = std::fs::read(r.join("log.csv")).unwrap();
+    assert_fails_naming(&run(&["eval", "--run", p(&r)]), "corrupt checkpoint");
+    assert_fails_naming(
+        &run(&["train", "--out", p(&r), "--resume", "--steps", "400"]),
+        "corrupt checkpoint",
+    );
+    assert_eq!(
+        std::fs::read(&ck).unwrap(),
+        bad,
+        "the corrupt checkpoint was overwritten"
+    );
+    assert_eq!(std::fs::read(r.join("log.csv")).unwrap(), log);
+    assert!(!r.join("metrics.json").exists());
+
+    // a checkpoint that claims the platform task for a pendulum-sized policy: eval refuses
+    // it, naming the size (the config record is JSON inside the payload; same-length edit)
+    let mut crafted = good.clone();
+    let at = crafted
+        .windows(10)
+        .position(|w| w == b"\"pendulum\"")
+        .expect("task in the record");
+    crafted[at + 1..at + 9].copy_from_slice(b"platform");
+    let sum = checksum(&crafted[28..]);
+    crafted[20..28].copy_from_slice(&sum.to_le_bytes());
+    std::fs::write(&ck, &crafted).unwrap();
+    let e = run(&["eval", "--run", p(&r), "--episodes", "1", "--jumps", "1"]);
+    assert_fails_naming(&e, "observation size mismatch");
+    assert!(!r.join("metrics.json").exists());
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn plane_task_trains_and_evaluates_with_jump_metrics() {
+    let d = tmp("plane");
+    let cfg = config(
+        &d,
+        "learning_starts = 40\nbatch_size = 16\neval_every = 0\ncheckpoint_every = 0\n",
+    );
+    let r = d.join("run");
+    let out = ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--task",
+        "plane",
+        "--steps",
+        "60",
+        "--out",
+        p(&r),
+        "--quiet",
+    ]));
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["task"], "plane");
+    let out = ok(&run(&[
+        "eval",
+        "--run",
+        p(&r),
+        "--episodes",
+        "1",
+        "--jumps",
+        "2",
+        "--no-plots",
+    ]));
+    let e: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let t = &e["tasks"][0];
+    assert_eq!(t["name"], "plane");
+    for k in [
+        "mean_jump_height",
+        "mean_jump_distance",
+        "falls",
+        "mean_jumps",
+    ] {
+        assert!(t["jump"][k].is_number(), "{k} missing: {t}");
+        assert!(
+            t["mptg_only"][k].is_number(),
+            "{k} missing from the baseline: {t}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn the_shipped_default_config_is_the_learners_default() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/train/default.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let cfg = lunar_rl::TrainConfig::from_toml_str(&text).unwrap();
+    assert_eq!(cfg, lunar_rl::TrainConfig::default());
+}
+
+#[test]
+fn train_runs_on_the_defaults() {
+    let d = tmp("defaults");
+    let r = d.join("run");
+    // no --config: the compiled-in assets/train/default.toml (the paper's settings)
+    let out = ok(&run(&["train", "--steps", "50", "--out", p(&r), "--quiet"]));
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        (j["task"].as_str(), j["steps"].as_u64()),
+        (Some("pendulum"), Some(50))
+    );
+    let saved = std::fs::read_to_string(r.join("config.toml")).unwrap();
+    let cfg = lunar_rl::TrainConfig::from_toml_str(&saved).unwrap();
+    assert_eq!(
+        cfg,
+        lunar_rl::TrainConfig {
+            total_steps: 50,
+            ..Default::default()
+        }
+    );
+    let _ = std::fs::remove_dir_all(d);
+}
