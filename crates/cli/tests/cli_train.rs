@@ -376,3 +376,81 @@ fn train_runs_on_the_defaults() {
     );
     let _ = std::fs::remove_dir_all(d);
 }
+
+#[test]
+fn main_points_go_into_the_run_and_eval_uses_them() {
+    let d = tmp("points");
+    let cfg = config(
+        &d,
+        "learning_starts = 20\nbatch_size = 16\neval_every = 0\ncheckpoint_every = 0\n",
+    );
+    let pts = d.join("points.toml");
+    let default = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/mptg/default.toml");
+    std::fs::copy(&default, &pts).unwrap();
+    let r = d.join("run");
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--task",
+        "plane",
+        "--steps",
+        "30",
+        "--out",
+        p(&r),
+        "--main-points",
+        p(&pts),
+        "--quiet",
+    ]));
+    let saved = std::fs::read_to_string(r.join("config.toml")).unwrap();
+    assert!(saved.contains("main_points"), "config.toml: {saved}");
+    // eval rebuilds the environment from the run's main points: without the file it fails
+    // naming it
+    std::fs::remove_file(&pts).unwrap();
+    let out = run(&[
+        "eval",
+        "--run",
+        p(&r),
+        "--episodes",
+        "1",
+        "--jumps",
+        "1",
+        "--no-plots",
+    ]);
+    assert_fails_naming(&out, "points.toml");
+    // bad inputs: a missing file, and main points for a task without an MPTG prior
+    let r2 = d.join("run2");
+    let out = run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--task",
+        "plane",
+        "--steps",
+        "30",
+        "--out",
+        p(&r2),
+        "--main-points",
+        "/nonexistent/pts.toml",
+        "--quiet",
+    ]);
+    assert_fails_naming(&out, "/nonexistent/pts.toml");
+    assert!(!r2.exists(), "nothing written");
+    let out = run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--task",
+        "pendulum",
+        "--steps",
+        "30",
+        "--out",
+        p(&r2),
+        "--main-points",
+        p(&default),
+        "--quiet",
+    ]);
+    assert_fails_naming(&out, "main_points");
+    assert!(!r2.exists(), "nothing written");
+    let _ = std::fs::remove_dir_all(d);
+}

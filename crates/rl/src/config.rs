@@ -72,6 +72,11 @@ pub struct TrainConfig {
     /// Name of the task set. The learner does not interpret it; the caller (the CLI) maps it
     /// to environments (`pendulum`, `plane`, `platform`, `both`), and resuming checks it.
     pub task: String,
+    /// MPTG main-points file (TOML, the format of `assets/mptg/`) for the jump tasks; none: the
+    /// default points. Like `task`, read by the caller (the CLI), and kept in the run's config
+    /// so that evaluation and resume rebuild the same environments.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub main_points: Option<String>,
     /// SAC version.
     pub algo: Algo,
     /// Master seed (networks, exploration, replay sampling, episode seeds).
@@ -132,6 +137,7 @@ impl Default for TrainConfig {
     fn default() -> Self {
         Self {
             task: "pendulum".into(),
+            main_points: None,
             algo: Algo::V1,
             seed: 0,
             total_steps: 20_000,

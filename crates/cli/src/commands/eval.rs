@@ -216,6 +216,7 @@ fn eval_jump(
     trace: &mut Vec<Sample>,
 ) -> Result<TaskReport> {
     let mut settings = JumpSettings::for_task(task);
+    settings.main_points = crate::commands::train::main_points(&policy.config)?;
     let probe = JumpEnv::new(settings.clone())?;
     check_sizes(&probe, policy)?;
     // long enough for the requested jumps at the prior's period, with margin

@@ -12,6 +12,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use lunar_env::{Env, EnvError, JumpEnv, JumpSettings, Task};
+use lunar_mptg::MainPoints;
 use lunar_rl::{Algo, EnvFactory, FnFactory, PendulumTasks, Progress, TrainConfig};
 use serde::Serialize;
 
@@ -83,26 +84,46 @@ pub struct TrainArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// MPTG main points (TOML) for the jump tasks, instead of the defaults (overrides the
+    /// config's `main_points`; kept in the run's config for eval and resume).
+    #[arg(long)]
+    pub main_points: Option<PathBuf>,
 }
 
-/// The environments of a task name.
-pub fn factory(task: &str) -> Result<Box<dyn EnvFactory>> {
-    fn jump(task: Task) -> Result<Box<dyn Env>, EnvError> {
-        Ok(Box::new(JumpEnv::new(JumpSettings::for_task(task))?))
+/// Main points of a run's config: the file it names, or the defaults; errors name the file.
+pub fn main_points(cfg: &TrainConfig) -> Result<MainPoints> {
+    match &cfg.main_points {
+        Some(p) => MainPoints::from_toml_file(p)
+            .with_context(|| format!("invalid config value `main_points`: {p}")),
+        None => Ok(MainPoints::default_a1()),
     }
+}
+
+/// The environments of a run's task, with its main points for the jump tasks.
+pub fn factory(cfg: &TrainConfig) -> Result<Box<dyn EnvFactory>> {
+    let task = cfg.task.as_str();
+    if task == "pendulum" && cfg.main_points.is_some() {
+        bail!("invalid config value `main_points`: the task `pendulum` has no MPTG prior");
+    }
+    let points = main_points(cfg)?;
+    let jump = move |task: Task| -> Result<Box<dyn Env>, EnvError> {
+        let mut settings = JumpSettings::for_task(task);
+        settings.main_points = points.clone();
+        Ok(Box::new(JumpEnv::new(settings)?))
+    };
     Ok(match task {
         "pendulum" => Box::new(PendulumTasks::single()),
         "plane" => Box::new(FnFactory {
             tasks: 1,
-            make: |_| jump(Task::Plane),
+            make: move |_| jump(Task::Plane),
         }),
         "platform" => Box::new(FnFactory {
             tasks: 1,
-            make: |_| jump(Task::Platform),
+            make: move |_| jump(Task::Platform),
         }),
         "both" => Box::new(FnFactory {
             tasks: 2,
-            make: |k| jump(if k == 0 { Task::Plane } else { Task::Platform }),
+            make: move |k| jump(if k == 0 { Task::Plane } else { Task::Platform }),
         }),
         other => bail!(
             "invalid config value `task`: unknown task `{other}` (expected one of {})",
@@ -150,6 +171,9 @@ pub fn resolve_config(args: &TrainArgs) -> Result<(TrainConfig, PathBuf)> {
     }
     if let Some(n) = args.steps {
         cfg.total_steps = n;
+    }
+    if let Some(p) = &args.main_points {
+        cfg.main_points = Some(p.display().to_string());
     }
     cfg.validate().with_context(|| format!("config {origin}"))?;
     if !TASKS.contains(&cfg.task.as_str()) {
@@ -223,7 +247,7 @@ fn progress_message(p: &Progress) -> String {
 /// Run `lunar-leap train`.
 pub fn run(args: TrainArgs) -> Result<()> {
     let (cfg, out) = resolve_config(&args)?;
-    let factory = factory(&cfg.task)?;
+    let factory = factory(&cfg)?;
     let bar = progress_bar(cfg.total_steps, 0, args.quiet);
     let mut on_progress = |p: &Progress| {
         bar.set_position(p.step);
