@@ -769,19 +769,7 @@ pub fn train(
         let ended = tr.step_once()?;
         if ended {
             append(&log_path, &tr.take_log())?;
-            let p = Progress {
-                step: tr.step,
-                total_steps: config.total_steps,
-                episodes: tr.episodes,
-                updates: tr.updates,
-                task: tr.task,
-                task_name: tr.task_name(),
-                last_episode_return: tr.last_episode_return,
-                last_eval_return: tr.last_eval[tr.task],
-                sps: sps(&tr),
-                info: tr.info(),
-            };
-            progress(&p);
+            progress(&snapshot(&tr, config.total_steps, sps(&tr)));
         }
         if config.checkpoint_every > 0 && tr.step.is_multiple_of(config.checkpoint_every) {
             save(&mut tr)?;
@@ -791,19 +779,7 @@ pub fn train(
     if saved_at != Some(tr.step) {
         save(&mut tr)?;
     }
-    let p = Progress {
-        step: tr.step,
-        total_steps: config.total_steps,
-        episodes: tr.episodes,
-        updates: tr.updates,
-        task: tr.task,
-        task_name: tr.task_name(),
-        last_episode_return: tr.last_episode_return,
-        last_eval_return: tr.last_eval[tr.task],
-        sps: sps(&tr),
-        info: tr.info(),
-    };
-    progress(&p);
+    progress(&snapshot(&tr, config.total_steps, sps(&tr)));
     Ok(TrainSummary {
         steps: tr.step,
         start_step,
@@ -929,4 +905,20 @@ pub fn evaluate(
         tasks,
         trained_steps: policy.trained_steps,
     })
+}
+
+/// The progress report of `tr` at its current step.
+fn snapshot<'a>(tr: &'a Trainer, total_steps: u64, sps: f64) -> Progress<'a> {
+    Progress {
+        step: tr.step,
+        total_steps,
+        episodes: tr.episodes,
+        updates: tr.updates,
+        task: tr.task,
+        task_name: tr.task_name(),
+        last_episode_return: tr.last_episode_return,
+        last_eval_return: tr.last_eval[tr.task],
+        sps,
+        info: tr.info(),
+    }
 }
