@@ -1,21 +1,11 @@
 //! End-to-end tests of `lunar-leap mptg show` and `lunar-leap rollout`: outputs, and one test
 //! per bad-input case (non-zero exit, culprit named, no panic).
 
+mod common;
+
+use common::{assert_exit_naming as assert_fails_naming, repo, run};
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn repo(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(path)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::Output;
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("lunar-leap-cli-jump-{}", std::process::id()));
@@ -31,17 +21,6 @@ fn tmp_file(name: &str, text: &str) -> PathBuf {
 
 fn default_points() -> String {
     std::fs::read_to_string(repo("assets/mptg/default.toml")).unwrap()
-}
-
-/// Exit code `code` (1: our error, 2: clap usage error), no panic, stderr names `culprit`.
-fn assert_fails_naming(out: &Output, code: i32, culprit: &str) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(code), "stderr: {err}");
-    assert!(!err.contains("panicked"), "panicked: {err}");
-    assert!(
-        err.contains(culprit),
-        "stderr should name `{culprit}`: {err}"
-    );
 }
 
 fn ok(out: &Output) {

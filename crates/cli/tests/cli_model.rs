@@ -2,21 +2,10 @@
 //! committed Pinocchio fixture, and one test per bad-input case (non-zero exit, culprit named,
 //! no panic).
 
+mod common;
+
+use common::{assert_fails_naming, repo, run};
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn repo(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(path)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
 fn tmp_file(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("lunar-leap-cli-{}", std::process::id()));
@@ -24,17 +13,6 @@ fn tmp_file(name: &str, text: &str) -> PathBuf {
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
     p
-}
-
-/// The command fails cleanly: exit code 1 (not a panic's 101), and stderr names `culprit`.
-fn assert_fails_naming(out: &Output, culprit: &str) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "want exit 1, stderr: {err}");
-    assert!(!err.contains("panicked"), "panicked: {err}");
-    assert!(
-        err.contains(culprit),
-        "stderr should name `{culprit}`: {err}"
-    );
 }
 
 #[test]

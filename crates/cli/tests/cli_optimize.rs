@@ -2,36 +2,15 @@
 //! cycles) writes loadable main points, the iteration log, the metrics and the plots, and never
 //! ends worse than it started; bad input fails with exit 1 naming the culprit.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn repo(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(path)
-}
+use common::{assert_fails_naming, repo, run};
+use std::path::PathBuf;
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("lunar-leap-opt-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn assert_fails_naming(out: &Output, culprit: &str) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "want exit 1, stderr: {err}");
-    assert!(!err.contains("panicked"), "panicked: {err}");
-    assert!(
-        err.contains(culprit),
-        "stderr should name `{culprit}`: {err}"
-    );
 }
 
 #[test]

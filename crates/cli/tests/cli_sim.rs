@@ -3,21 +3,11 @@
 //! lunar-sim tests), standing does not drift, and every bad flag fails naming itself without
 //! writing anything.
 
+mod common;
+
+use common::{repo, run};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn repo(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(path)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::Output;
 
 fn tmp_dir(name: &str) -> PathBuf {
     let dir =
@@ -37,13 +27,7 @@ fn json(out: &Output) -> serde_json::Value {
 
 /// Exit code 1 (not a panic's 101), stderr names `culprit`, and `never` was not created.
 fn assert_fails_naming(out: &Output, culprit: &str, never: &Path) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "want exit 1, stderr: {err}");
-    assert!(!err.contains("panicked"), "panicked: {err}");
-    assert!(
-        err.contains(culprit),
-        "stderr should name `{culprit}`: {err}"
-    );
+    common::assert_fails_naming(out, culprit);
     assert!(!never.exists(), "{} must not be written", never.display());
 }
 

@@ -2,15 +2,11 @@
 //! bit-identical reruns and resume, and one test per bad-input case (exit 1, culprit named,
 //! nothing overwritten).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::{assert_fails_naming, run};
+use std::path::{Path, PathBuf};
+use std::process::Output;
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!(
@@ -52,16 +48,6 @@ fn ok(out: &Output) -> String {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "failed: {err}");
     String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-fn assert_fails_naming(out: &Output, culprit: &str) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "want exit 1, stderr: {err}");
-    assert!(!err.contains("panicked"), "panicked: {err}");
-    assert!(
-        err.contains(culprit),
-        "stderr should name `{culprit}`: {err}"
-    );
 }
 
 fn p(x: &Path) -> &str {
