@@ -9,7 +9,8 @@
 //!
 //! - [`ActionMode::Residual`] (3M-DRL eq. 8): `target_j(t) = a_MPTG,j(t) + b·action_j`, with
 //!   `b` = [`JumpSettings::action_bound`] (rad) and the prior evaluated at each physics step's
-//!   start time `t` (episode time; the prior starts its cycle at t = 0). With
+//!   start at the prior's clock time `τ` ([`JumpSettings::clock`]: the episode time mod `T`
+//!   in open loop, or held at the pre-landing point until touchdown). With
 //!   [`JumpSettings::velocity_feedforward`] (default) the simulator receives
 //!   `target + (Kd/Kp)·ȧ_MPTG(t)` so that its PD tracks the prior's velocity too;
 //!   [`JumpEnv::targets`] reports what the simulator received;
@@ -18,35 +19,40 @@
 //!
 //! Joint order everywhere: `Model::joint_names` = FR, FL, RR, RL × (hip, thigh, knee).
 //!
-//! # Observation (f32, [`OBS_DIM`] = 55)
+//! # Observation (f32, [`OBS_DIM`] = 53)
 //!
 //! | slots | what | frame / scaling |
 //! |---|---|---|
-//! | 0..3 | trunk-origin position `(x − x₀, y − y₀, z)` | world, m (x₀, y₀: start) |
-//! | 3..7 | trunk orientation quaternion `(x, y, z, w)` | world_from_trunk, sign with w ≥ 0 |
-//! | 7..10 | trunk-origin linear velocity | world, × [`LIN_VEL_SCALE`] (m/s) |
-//! | 10..13 | trunk angular velocity | trunk frame (IMU), × [`ANG_VEL_SCALE`] (rad/s) |
-//! | 13..25 | joint angles | rad |
-//! | 25..37 | joint velocities | × [`JOINT_VEL_SCALE`] (rad/s) |
-//! | 37..49 | joint torques (PD, clipped) | ÷ each joint's effort limit (20 / 55 / 55 N·m) |
-//! | 49..53 | foot contact flags FR, FL, RR, RL | 1 when the normal force > `stages.contact_force` |
-//! | 53..55 | MPTG phase φ = (t mod T)/T as `(sin 2πφ, cos 2πφ)` | — |
+//! | 0 | trunk-origin height above the surface the last jump left, `z − z_left` | m |
+//! | 1..5 | trunk orientation quaternion `(x, y, z, w)` | world_from_trunk, sign with w ≥ 0 |
+//! | 5..8 | trunk-origin linear velocity | world, × [`LIN_VEL_SCALE`] (m/s) |
+//! | 8..11 | trunk angular velocity | trunk frame (IMU), × [`ANG_VEL_SCALE`] (rad/s) |
+//! | 11..23 | joint angles | rad |
+//! | 23..35 | joint velocities | × [`JOINT_VEL_SCALE`] (rad/s) |
+//! | 35..47 | joint torques actually applied ([`World::applied_torques`]) | ÷ each joint's effort limit (20 / 55 / 55 N·m) |
+//! | 47..51 | foot contact flags FR, FL, RR, RL | 1 when the normal force > `stages.contact_force` |
+//! | 51..53 | prior phase φ = τ/T as `(sin 2πφ, cos 2πφ)` | — |
+//!
+//! The horizontal position is not observed: it grows without bound over an episode and says
+//! nothing the task needs (the platform is reached through the height above the surface left
+//! and the contacts).
 //!
 //! # Episode
 //!
-//! [`Env::reset`] places the robot level at x = y = 0 in the MPTG initial posture (feet
-//! `spawn_clearance` above the ground, joints ± `init_noise` from the seed), lets it settle for
-//! `settle_time` holding that posture, and starts the episode (t = 0, stage takeoff). The episode
-//! is *terminated* by a fall (a physics step with more than `fall_contacts` non-foot contact
-//! points) and *truncated* at `time_limit`. After either (or a simulation failure) `step`
-//! returns [`EnvError::NeedsReset`].
+//! [`Env::reset`] places the robot at x = y = 0 in the prior's posture at its start time (feet
+//! `spawn_clearance` above the ground; with [`JumpSettings::reset`]'s noise, drawn from the
+//! seed: joint offsets, trunk roll and pitch, the start time in the standing segment), lets it
+//! settle for `settle_time` holding that posture, adds the trunk velocity noise and starts the
+//! episode (t = 0, stage takeoff). The episode is *terminated* by a fall (a physics step with
+//! more than `fall_contacts` non-foot contact points) and *truncated* at `time_limit`. After
+//! either (or a simulation failure) `step` returns [`EnvError::NeedsReset`].
 //!
 //! `info()` holds `t`, `stage` (0–3, [`Stage::index`]), `phase`, `jumps`, `nontactile`, `power`,
 //! `reward` and the reward's breakdown (see [`crate::reward`]).
 
 use lunar_model::{BaseKind, Model};
-use lunar_mptg::{LEGS, LegGeometry, Mptg};
-use lunar_sim::{SimSettings, StepInfo, World, quat_to_rpy};
+use lunar_mptg::{LEGS, LegGeometry, Mptg, PriorClock};
+use lunar_sim::{SimError, SimSettings, StepInfo, World, quat_to_rpy};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -62,7 +68,7 @@ use crate::state::{N_FEET, N_JOINTS, RobotState};
 pub const A1_URDF: &str = include_str!("../../../assets/a1/a1.urdf");
 
 /// Observation size.
-pub const OBS_DIM: usize = 55;
+pub const OBS_DIM: usize = 53;
 /// Action size (12 residual joint angles).
 pub const ACT_DIM: usize = N_JOINTS;
 /// Scale of the linear velocity in the observation (1/(2 m/s)).
@@ -110,6 +116,7 @@ pub struct JumpEnv {
     settings: JumpSettings,
     world: World<f64>,
     mptg: Mptg,
+    clock: PriorClock,
     reward: Box<dyn Reward>,
     breakdown: Vec<f64>,
     info: Vec<InfoEntry>,
@@ -126,6 +133,7 @@ pub struct JumpEnv {
     stand_height: f64,
     weight: f64,
     ground_left: f64,
+    min_clearance: f64,
     active: bool,
     fell: bool,
     reward_total: f64,
@@ -198,10 +206,12 @@ impl JumpEnv {
         }
         let sub = substeps(settings.control_dt, settings.sim.dt).unwrap_or(1);
         let stages = StageMachine::new(settings.stages);
+        let clock = PriorClock::new(settings.clock, &settings.main_points);
         let tracker = JumpTracker::new(settings.stages.contact_force, settings.stages.liftoff_time);
         Ok(Self {
             world,
             mptg,
+            clock,
             reward,
             breakdown: vec![0.0; n_terms],
             info,
@@ -218,6 +228,7 @@ impl JumpEnv {
             stand_height: 0.0,
             weight,
             ground_left: 0.0,
+            min_clearance: f64::INFINITY,
             active: false,
             fell: false,
             reward_total: 0.0,
@@ -237,6 +248,23 @@ impl JumpEnv {
     /// The MPTG prior.
     pub fn mptg(&self) -> &Mptg {
         &self.mptg
+    }
+    /// The prior's clock (its time `τ` is where the prior is read).
+    pub fn clock(&self) -> &PriorClock {
+        &self.clock
+    }
+    /// The prior `a_MPTG(τ)` now, at the clock's time (rad, joint order of
+    /// [`RobotState::q`]); the joint range's centre in the no-MPTG ablation.
+    pub fn prior(&self) -> [f64; N_JOINTS] {
+        match self.settings.action_mode {
+            ActionMode::Residual => self.mptg.joint_targets(self.clock.tau()),
+            ActionMode::NoMptg => self.mid,
+        }
+    }
+    /// Smallest gap between a non-foot collision probe and the terrain below it over the
+    /// episode so far (m; [`World::nonfoot_clearance`] at every physics step).
+    pub fn min_clearance(&self) -> f64 {
+        self.min_clearance
     }
     /// The reward.
     pub fn reward(&self) -> &dyn Reward {
@@ -285,7 +313,7 @@ impl JumpEnv {
         self.tracker.metrics(platform)
     }
 
-    /// The PD targets at episode time `t` for a clipped action `a`.
+    /// The PD targets at prior time `t` for a clipped action `a`.
     fn targets_at(&self, t: f64, a: &[f32]) -> [f64; N_JOINTS] {
         let mut q = [0.0; N_JOINTS];
         match self.settings.action_mode {
@@ -317,25 +345,14 @@ impl JumpEnv {
         q
     }
 
-    /// The clipped PD torques the actuators apply at the current state for `targets`.
-    fn pd_torques(&self, targets: &[f64; N_JOINTS]) -> [f64; N_JOINTS] {
-        let act = self.world.actuation();
-        let (q, v) = (self.world.q(), self.world.v());
-        let mut tau = [0.0; N_JOINTS];
-        for j in 0..N_JOINTS {
-            let t = act.kp[j] * (targets[j] - q[act.idx_q[j]]) - act.kd[j] * v[act.idx_v[j]];
-            tau[j] = t.clamp(-act.effort[j], act.effort[j]);
-        }
-        tau
-    }
-
     /// Terrain height under `(x, y)` (0 where nothing is below).
     fn height_at(&self, x: f64, y: f64) -> f64 {
         self.world.terrain().height_at(x, y).unwrap_or(0.0)
     }
 
-    /// Refreshes `self.state` from the world (after a physics step with torques `tau`).
-    fn read_state(&mut self, tau: &[f64; N_JOINTS], info: &StepInfo) {
+    /// Refreshes `self.state` from the world (after a physics step; the torques are the ones
+    /// that step applied).
+    fn read_state(&mut self, info: &StepInfo) {
         let (q, v) = (self.world.q(), self.world.v());
         let s = &mut self.state;
         s.t = self.world.time() - self.t0;
@@ -348,11 +365,12 @@ impl JumpEnv {
             s.ang_vel[i] = v[3 + i];
         }
         let act = self.world.actuation();
+        let tau = self.world.applied_torques();
         for j in 0..N_JOINTS {
             s.q[j] = q[act.idx_q[j]];
             s.qd[j] = v[act.idx_v[j]];
+            s.tau[j] = tau[act.idx_v[j]];
         }
-        s.tau = *tau;
         let feet = self.world.feet();
         let data = self.world.data();
         for (leg, &fi) in self.foot_index.iter().enumerate() {
@@ -389,19 +407,58 @@ impl JumpEnv {
         }
     }
 
+    /// Places the robot at x = y = 0 in `pose` with trunk `roll`, `pitch` (rad), at rest, its
+    /// lowest foot sphere `spawn_clearance` above the terrain; time 0.
+    fn spawn(&mut self, pose: &[f64; N_JOINTS], roll: f64, pitch: f64) -> Result<(), SimError> {
+        let mut q = vec![0.0; self.world.model().nq];
+        let (cr, sr) = ((0.5 * roll).cos(), (0.5 * roll).sin());
+        let (cp, sp) = ((0.5 * pitch).cos(), (0.5 * pitch).sin());
+        // q_y(pitch) · q_x(roll) as (x, y, z, w)
+        q[3..7].copy_from_slice(&[cp * sr, sp * cr, -sp * sr, cp * cr]);
+        q[2] = 1.0;
+        for (j, &iq) in self.world.actuation().idx_q.clone().iter().enumerate() {
+            q[iq] = pose[j];
+        }
+        let v = vec![0.0; self.world.model().nv];
+        self.world.set_state(&q, &v, 0.0)?;
+        self.world.update_kinematics();
+        let mut lowest = f64::INFINITY;
+        for f in self.world.feet() {
+            let p = &self.world.primitives()[f.primitive];
+            let x = &self.world.data().world_from_body[p.body];
+            let c = x.rotation * p.points[0] + x.translation;
+            lowest = lowest.min(c.z - p.radius - self.height_at(c.x, c.y));
+        }
+        q[2] += self.settings.spawn_clearance - lowest;
+        self.world.set_state(&q, &v, 0.0)
+    }
+
+    /// Adds `kick` = (linear world-frame m/s, angular trunk-frame rad/s) to the trunk's
+    /// velocity, keeping the time.
+    fn add_base_velocity(&mut self, kick: &[f64; 6]) -> Result<(), SimError> {
+        let q = self.world.q().as_slice().to_vec();
+        let mut v = self.world.v().as_slice().to_vec();
+        // v[0..3] is the base-frame linear velocity: rotate the world-frame kick into it.
+        let r = rot(q[3], q[4], q[5], q[6]);
+        for i in 0..3 {
+            v[i] += (0..3).map(|k| r[k][i] * kick[k]).sum::<f64>();
+            v[3 + i] += kick[3 + i];
+        }
+        let t = self.world.time();
+        self.world.set_state(&q, &v, t)
+    }
+
     fn write_obs(&self, obs: &mut [f32]) {
         let s = &self.state;
         let sign = if s.quat[3] < 0.0 { -1.0 } else { 1.0 };
-        let phase = self.mptg.phase(s.t) * std::f64::consts::TAU;
+        let phase = self.clock.phase() * std::f64::consts::TAU;
         let act = self.world.actuation();
         let mut k = 0;
         let mut put = |x: f64| {
             obs[k] = x as f32;
             k += 1;
         };
-        put(s.pos[0] - self.xy0[0]);
-        put(s.pos[1] - self.xy0[1]);
-        put(s.pos[2]);
+        put(s.pos[2] - self.ground_left);
         for c in s.quat {
             put(sign * c);
         }
@@ -446,7 +503,7 @@ impl JumpEnv {
         let fixed = [
             self.state.t,
             self.stages.stage().index() as f64,
-            self.mptg.phase(self.state.t),
+            self.clock.phase(),
             self.tracker.jumps().len() as f64,
             self.state.nontactile_contacts as f64,
             self.power,
@@ -477,49 +534,48 @@ impl Env for JumpEnv {
     fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         Self::check_obs(obs)?;
         self.active = false;
-        let s = &self.settings;
-        let mut pose = self.mptg.joint_targets(0.0);
-        if s.init_noise > 0.0 {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            for p in pose.iter_mut() {
-                *p += rng.random_range(-s.init_noise..=s.init_noise);
+        let r = self.settings.reset;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut draw = |bound: f64| {
+            if bound > 0.0 {
+                rng.random_range(-bound..=bound)
+            } else {
+                0.0
             }
+        };
+        let start = -draw(r.phase_window).abs();
+        self.clock.reset(start);
+        let mut pose = self.mptg.joint_targets(self.clock.tau());
+        for p in pose.iter_mut() {
+            *p += draw(r.joint_noise);
         }
-        // Level, at the origin, 1 m up; then lowered so that the lowest foot sphere is
-        // `spawn_clearance` above the terrain.
-        let mut q = vec![0.0; self.world.model().nq];
-        q[6] = 1.0;
-        q[2] = 1.0;
-        let idx_q = self.world.actuation().idx_q.clone();
-        for (j, &iq) in idx_q.iter().enumerate() {
-            q[iq] = pose[j];
+        let (roll, pitch) = (draw(r.attitude_noise), draw(r.attitude_noise));
+        let mut kick = [0.0; 6];
+        for (k, c) in kick.iter_mut().enumerate() {
+            *c = draw(if k < 3 {
+                r.linear_velocity_noise
+            } else {
+                r.angular_velocity_noise
+            });
         }
-        let v = vec![0.0; self.world.model().nv];
         let sim_err = |e: lunar_sim::SimError| EnvError::Sim(e.to_string());
-        self.world.set_state(&q, &v, 0.0).map_err(sim_err)?;
-        self.world.update_kinematics();
-        let mut lowest = f64::INFINITY;
-        for f in self.world.feet() {
-            let p = &self.world.primitives()[f.primitive];
-            let x = &self.world.data().world_from_body[p.body];
-            let c = x.rotation * p.points[0] + x.translation;
-            lowest = lowest.min(c.z - p.radius - self.height_at(c.x, c.y));
-        }
-        q[2] += s.spawn_clearance - lowest;
-        self.world.set_state(&q, &v, 0.0).map_err(sim_err)?;
-        let settle = (s.settle_time / s.sim.dt).round() as usize;
+        self.spawn(&pose, roll, pitch).map_err(sim_err)?;
+        let settle = (self.settings.settle_time / self.settings.sim.dt).round() as usize;
         let mut info = StepInfo::default();
         for _ in 0..settle {
             info = self.world.step(&pose).map_err(sim_err)?;
         }
         self.t0 = self.world.time();
+        if kick.iter().any(|&c| c != 0.0) {
+            self.add_base_velocity(&kick).map_err(sim_err)?;
+        }
         self.world.update_kinematics();
-        let tau = self.pd_torques(&pose);
         self.targets = pose;
-        self.read_state(&tau, &info);
+        self.read_state(&info);
         self.xy0 = [self.state.pos[0], self.state.pos[1]];
         self.ground_left = self.support_height();
         self.stand_height = self.state.pos[2] - self.ground_left;
+        self.min_clearance = self.world.nonfoot_clearance();
         self.stages.reset(0.0);
         self.tracker.reset(0.0, self.xy0, self.ground_left);
         self.fell = false;
@@ -539,13 +595,10 @@ impl Env for JumpEnv {
             return Err(EnvError::NeedsReset);
         }
         let dt = self.settings.sim.dt;
-        let period = self.mptg.period();
         let (mut power, mut peak, mut nontactile) = (0.0, 0.0_f64, 0);
         let mut done_sub = 0;
         for _ in 0..self.substeps {
-            let t = self.world.time() - self.t0;
-            let targets = self.targets_at(t, action);
-            let tau = self.pd_torques(&targets);
+            let targets = self.targets_at(self.clock.tau(), action);
             let info = match self.world.step(&targets) {
                 Ok(info) => info,
                 Err(e) => {
@@ -555,14 +608,16 @@ impl Env for JumpEnv {
             };
             done_sub += 1;
             self.targets = targets;
-            self.read_state(&tau, &info);
+            self.read_state(&info);
+            self.min_clearance = self.min_clearance.min(self.world.nonfoot_clearance());
             let s = &self.state;
             power += (0..N_JOINTS)
                 .map(|j| (s.tau[j] * s.qd[j]).abs())
                 .sum::<f64>();
             peak = peak.max(s.total_foot_force());
             nontactile = nontactile.max(info.nontactile_contacts);
-            let wrapped = (s.t / period).floor() > (t / period).floor();
+            let touching = s.foot_contact.iter().any(|&c| c);
+            let wrapped = self.clock.advance(dt, touching);
             let sample = StageSample {
                 t: s.t,
                 vz: s.lin_vel[2],
@@ -592,10 +647,7 @@ impl Env for JumpEnv {
             }
         }
         self.power = power / done_sub.max(1) as f64;
-        let prior = match self.settings.action_mode {
-            ActionMode::Residual => self.mptg.joint_targets(self.state.t),
-            ActionMode::NoMptg => self.mid,
-        };
+        let prior = self.prior();
         let ctx = RewardContext {
             state: &self.state,
             stage: self.stages.stage(),
@@ -603,6 +655,7 @@ impl Env for JumpEnv {
             power: self.power,
             peak_foot_force: peak,
             nontactile_contacts: nontactile,
+            fell: self.fell,
             ground_left: self.ground_left,
             stand_height: self.stand_height,
             weight: self.weight,

@@ -11,16 +11,22 @@ pub mod reward;
 pub mod settings;
 pub mod stage;
 pub mod state;
+pub mod trials;
 
 pub use env::{Env, InfoEntry, Transition, check_action};
 pub use error::EnvError;
 pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};
-pub use metrics::{JumpMetrics, JumpRecord, JumpTracker, PlatformCheckpoints, Stats, TrackSample};
+pub use metrics::{
+    JumpMetrics, JumpRecord, JumpSummary, JumpTracker, PlatformCheckpoints, Stats, TrackSample,
+};
 pub use pendulum::Pendulum;
 pub use reward::{
     GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,
     RewardSettings, StageWeights, TermScales,
 };
-pub use settings::{ActionMode, JumpSettings, PlatformSettings, Task};
+pub use settings::{ActionMode, JumpSettings, PlatformSettings, ResetSettings, Task, merge_tables};
 pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
 pub use state::{N_FEET, N_JOINTS, RobotState};
+pub use trials::{
+    Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials, time_for_jumps,
+};

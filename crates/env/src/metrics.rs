@@ -315,3 +315,87 @@ impl JumpTracker {
         }
     }
 }
+
+/// Table 2 / Table 3 figures over a set of episodes. Heights and distances are over every
+/// jump of every episode (the paper's Table 2 over consecutive jumps); they are absent (JSON
+/// `null`), never 0, when no episode completed a jump.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JumpSummary {
+    /// `ok` (no episode fell), `fell in K of N episodes`, or `fell before its first jump in
+    /// every episode` (no jump at all).
+    pub status: String,
+    /// Mean apex height above the surface left over all jumps (m).
+    pub mean_jump_height: Option<f64>,
+    /// Standard deviation of the apex height over all jumps (m).
+    pub jump_height_std: Option<f64>,
+    /// Highest apex of any jump (m).
+    pub max_jump_height: Option<f64>,
+    /// Mean touchdown-to-touchdown distance over all jumps (m).
+    pub mean_jump_distance: Option<f64>,
+    /// Standard deviation of the distance over all jumps (m).
+    pub jump_distance_std: Option<f64>,
+    /// Jumps completed, all episodes together.
+    pub jumps: usize,
+    /// Mean number of completed jumps per episode.
+    pub mean_jumps: f64,
+    /// Episodes.
+    pub episodes: usize,
+    /// Episodes that ended by a fall.
+    pub falls: usize,
+    /// Episodes that ended (by a fall or the time limit) without a single jump.
+    pub episodes_without_jumps: usize,
+    /// Platform task: episodes that landed on the platform.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landed_on_platform: Option<usize>,
+    /// Platform task: episodes that then jumped off it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jumped_off: Option<usize>,
+    /// Platform task: episodes that then kept jumping on the ground.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kept_jumping: Option<usize>,
+}
+
+impl JumpSummary {
+    /// The summary of the episodes `ms`.
+    pub fn of(ms: &[JumpMetrics]) -> Self {
+        let pooled = |f: fn(&JumpRecord) -> f64| -> Vec<f64> {
+            ms.iter().flat_map(|m| m.jumps.iter().map(f)).collect()
+        };
+        let height = Stats::of(&pooled(|j| j.apex_height));
+        let distance = Stats::of(&pooled(|j| j.distance));
+        let some = |x: f64| (height.n > 0).then_some(x);
+        let platform = ms.first().and_then(|m| m.checkpoints).is_some();
+        let count = |f: &dyn Fn(&JumpMetrics) -> bool| ms.iter().filter(|m| f(m)).count();
+        let falls = count(&|m| m.fell);
+        let status = if height.n == 0 && falls == ms.len() {
+            "fell before its first jump in every episode".to_string()
+        } else if falls > 0 {
+            format!("fell in {falls} of {} episodes", ms.len())
+        } else {
+            "ok".to_string()
+        };
+        let per_episode = ms.iter().map(|m| m.jumps.len() as f64).sum::<f64>();
+        Self {
+            status,
+            mean_jump_height: some(height.mean),
+            jump_height_std: some(height.std),
+            max_jump_height: some(height.max),
+            mean_jump_distance: some(distance.mean),
+            jump_distance_std: some(distance.std),
+            jumps: height.n,
+            mean_jumps: if ms.is_empty() {
+                0.0
+            } else {
+                per_episode / ms.len() as f64
+            },
+            episodes: ms.len(),
+            falls,
+            episodes_without_jumps: count(&|m| m.jumps.is_empty()),
+            landed_on_platform: platform
+                .then(|| count(&|m| m.checkpoints.is_some_and(|c| c.landed_on_platform))),
+            jumped_off: platform.then(|| count(&|m| m.checkpoints.is_some_and(|c| c.jumped_off))),
+            kept_jumping: platform
+                .then(|| count(&|m| m.checkpoints.is_some_and(|c| c.kept_jumping))),
+        }
+    }
+}

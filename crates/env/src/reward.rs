@@ -5,20 +5,29 @@
 //!
 //! In each stage (see [`crate::stage`]) the reward is
 //!
-//! `r = w_core·exp(−α·u_core) + w_imp·exp(−α·u_imp) + w_marg·exp(−α·u_marg) + r_contact`
+//! `r = w_core·c_core + w_imp·exp(−α·u_imp) + w_marg·exp(−α·u_marg) + r_fall`
 //!
 //! with α = 0.3 (the paper's), each `u ≥ 0` a dimensionless error (a physical error divided by
 //! its scale in [`TermScales`]), weights per stage from TOML ([`StageWeights`]) and
-//! `r_contact = −100` in a control period with any non-foot contact point. The paper names the
-//! terms per stage and their rank (core / important / marginal) but not every formula; **the
-//! formulas below are our reconstruction**:
+//! `r_fall = contact_penalty` (−100) in the control period that ends in a fall (more than
+//! [`JumpSettings::fall_contacts`](crate::JumpSettings::fall_contacts) non-foot contact points,
+//! the rule that terminates the episode). The core factor `c_core` is the paper's linear
+//! takeoff term `(v_z + v_x)/s_v` in takeoff and `exp(−α·u_core)` elsewhere. The paper names
+//! the terms per stage and their rank (core / important / marginal) but not every formula;
+//! **the formulas below are our reconstruction**:
 //!
 //! | stage | core | important | marginal |
 //! |---|---|---|---|
-//! | takeoff | `velocity`: shortfall of the vertical trunk velocity below `v* = √(2g·(H* − h_stand))`, `max(0, v* − v_z)/s_v` | `attitude`: `(\|roll\| + \|pitch\|)/s_att` | `energy`: mean mechanical power `Σ\|τ·q̇\|`, `P/s_P` |
+//! | takeoff | `velocity`: the paper's linear `(v_z + v_x)/s_v` (trunk velocity, world frame; not an exponential: a faster push always earns more) | `attitude`: `(\|roll\| + \|pitch\|)/s_att` | `energy`: mean mechanical power `Σ\|τ·q̇\|`, `P/s_P` |
 //! | flight | `height`: shortfall of the trunk height above the surface left below the target apex `H*`, `max(0, H* − (z − z_left))/s_h` | `attitude` | `tracking`: `Σ(q − a_MPTG)²/s_track` (legs follow the prior's retraction) |
-//! | landing | `attitude` | `impact`: peak total foot force over the body weight, `max(0, F/(m·g) − 1)/s_F` | `energy` |
+//! | landing | `attitude` | `impact`: peak total foot force over the body weight, `max(0, F/(m·g) − 1)/s_F`; **only in periods with a foot on the ground** (0 in the air before touchdown, where there is nothing to cushion) | `energy` |
 //! | recovery | `descent`: `\|v_z\|/s_v` (descent speed ≈ 0) | `attitude` | `energy` |
+//!
+//! The scales ([`TermScales::default`]) keep every term informative over the range a lunar
+//! jump spans — 0–3 m/s, 0–2.5 m, landing peaks of 10–40 body weights (a lunar weight is only
+//! 20 N) — so that a higher jump earns more in takeoff (linear velocity) and in flight (a
+//! longer rise at a smaller height shortfall), and a fall forfeits the −100 and every later
+//! period. `rollout` prints each term's mean per stage.
 //!
 //! Terms of the inactive stages are reported as 0. The per-term breakdown (the weighted
 //! contribution of each term) is written to the environment's `info` as `reward/<stage>/<term>`
@@ -51,6 +60,10 @@ pub struct RewardContext<'a> {
     pub peak_foot_force: f64,
     /// Largest number of non-foot contact points in one physics step of the period.
     pub nontactile_contacts: usize,
+    /// The period ended in a fall (a physics step with more than
+    /// [`JumpSettings::fall_contacts`](crate::JumpSettings::fall_contacts) non-foot contact
+    /// points: the rule that also terminates the episode).
+    pub fell: bool,
     /// Height of the surface the current (or last) jump left (m).
     pub ground_left: f64,
     /// Trunk-origin height above the ground when standing in the initial posture (m).
@@ -97,33 +110,33 @@ impl Default for StageWeights {
     }
 }
 
-/// Scales that make each error dimensionless (`u = error / scale`).
+/// Scales that make each error dimensionless (`u = error / scale`; module doc).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TermScales {
-    /// Vertical speed (m/s): takeoff velocity shortfall, recovery descent. Default 0.1.
+    /// Speed (m/s): the takeoff term `(v_z + v_x)/s_v`, recovery descent. Default 1.
     pub velocity: f64,
-    /// Height (m): flight height shortfall. Default 0.05.
+    /// Height (m): flight height shortfall. Default 0.5 (a 1 m shortfall costs e^−0.6).
     pub height: f64,
-    /// Attitude (rad): `|roll| + |pitch|`. Default 0.05.
+    /// Attitude (rad): `|roll| + |pitch|`. Default 0.2.
     pub attitude: f64,
-    /// Mechanical power (W). Default 20.
+    /// Mechanical power (W). Default 100.
     pub power: f64,
-    /// Squared joint tracking error (rad²). Default 0.05.
+    /// Squared joint tracking error (rad²). Default 0.1.
     pub tracking: f64,
-    /// Impact force in body weights above 1. Default 1.
+    /// Impact force in body weights above 1. Default 20 (a 20-weight landing costs e^−0.3).
     pub impact: f64,
 }
 
 impl Default for TermScales {
     fn default() -> Self {
         Self {
-            velocity: 0.1,
-            height: 0.05,
-            attitude: 0.05,
-            power: 20.0,
-            tracking: 0.05,
-            impact: 1.0,
+            velocity: 1.0,
+            height: 0.5,
+            attitude: 0.2,
+            power: 100.0,
+            tracking: 0.1,
+            impact: 20.0,
         }
     }
 }
@@ -166,7 +179,7 @@ pub struct RewardSettings {
     pub kind: RewardKind,
     /// α of the `exp(−α·u)` terms. Default 0.3 (3M-DRL).
     pub alpha: f64,
-    /// Added in a control period with a non-foot contact. Default −100 (3M-DRL).
+    /// Added in the control period that ends in a fall. Default −100 (3M-DRL).
     pub contact_penalty: f64,
     /// Target apex `H*`: trunk height above the surface left (m). Default 2.0 m (the paper's
     /// learned plane-jump height, Table 2).
@@ -323,32 +336,35 @@ pub const MULTISTAGE_TERMS: [&str; 13] = [
 ];
 
 impl MultistageReward {
-    /// The dimensionless errors `(u_core, u_important, u_marginal)` of the context's stage.
-    pub fn errors(&self, c: &RewardContext<'_>) -> [f64; 3] {
-        let sc = &self.settings.scales;
+    /// The three factors `(c_core, c_important, c_marginal)` of the context's stage (module
+    /// doc): each `exp(−α·u)` except the takeoff core, which is linear.
+    pub fn factors(&self, c: &RewardContext<'_>) -> [f64; 3] {
+        let st = &self.settings;
+        let sc = &st.scales;
         let s = c.state;
-        let att = tilt(s) / sc.attitude;
-        let energy = c.power.max(0.0) / sc.power;
+        let e = |u: f64| (-st.alpha * u).exp();
+        let att = e(tilt(s) / sc.attitude);
+        let energy = e(c.power.max(0.0) / sc.power);
         match c.stage {
-            Stage::Takeoff => {
-                let rise = (self.settings.target_apex - c.stand_height).max(0.0);
-                let v_star = (2.0 * c.gravity * rise).sqrt();
-                [(v_star - s.lin_vel[2]).max(0.0) / sc.velocity, att, energy]
-            }
+            Stage::Takeoff => [(s.lin_vel[2] + s.lin_vel[0]) / sc.velocity, att, energy],
             Stage::Flight => {
                 let h = s.pos[2] - c.ground_left;
                 let track: f64 = (0..N_JOINTS).map(|j| (s.q[j] - c.prior[j]).powi(2)).sum();
                 [
-                    (self.settings.target_apex - h).max(0.0) / sc.height,
+                    e((st.target_apex - h).max(0.0) / sc.height),
                     att,
-                    track / sc.tracking,
+                    e(track / sc.tracking),
                 ]
             }
             Stage::Landing => {
-                let impact = (c.peak_foot_force / c.weight - 1.0).max(0.0) / sc.impact;
+                let impact = if s.foot_contact.iter().any(|&f| f) {
+                    e((c.peak_foot_force / c.weight - 1.0).max(0.0) / sc.impact)
+                } else {
+                    0.0
+                };
                 [att, impact, energy]
             }
-            Stage::Recovery => [s.lin_vel[2].abs() / sc.velocity, att, energy],
+            Stage::Recovery => [e(s.lin_vel[2].abs() / sc.velocity), att, energy],
         }
     }
 }
@@ -371,12 +387,12 @@ impl Reward for MultistageReward {
             Stage::Landing => st.landing,
             Stage::Recovery => st.recovery,
         };
-        let u = self.errors(c);
+        let f = self.factors(c);
         let base = 3 * c.stage.index();
         for (k, wk) in [w.core, w.important, w.marginal].into_iter().enumerate() {
-            out[base + k] = wk * (-st.alpha * u[k]).exp();
+            out[base + k] = wk * f[k];
         }
-        if c.nontactile_contacts > 0 {
+        if c.fell {
             out[MULTISTAGE_TERMS.len() - 1] = st.contact_penalty;
         }
         out.iter().sum()

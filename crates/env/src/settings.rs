@@ -1,7 +1,10 @@
 //! Settings of the jump tasks ([`JumpSettings`], TOML, `validate()`).
 //!
-//! Every field has a default; a TOML file only lists what it changes. Unknown keys are
-//! rejected. Example (the platform task, 0.8 m ahead, generic reward):
+//! Every field has a default; a TOML file only lists what it changes, at any depth: it is
+//! merged key by key onto [`JumpSettings::default`] (a `[sim.contact]` table with one key
+//! keeps every other simulator field at the jump task's value, not at
+//! `SimSettings::default()`); arrays are replaced whole. Unknown keys are rejected. Example
+//! (the platform task, 0.8 m ahead, generic reward):
 //!
 //! ```toml
 //! task = "platform"
@@ -15,7 +18,7 @@
 
 use std::path::Path;
 
-use lunar_mptg::MainPoints;
+use lunar_mptg::{ClockMode, MainPoints};
 use lunar_sim::{ActuationSettings, BoxSpec, JointGains, SimSettings};
 use serde::{Deserialize, Serialize};
 
@@ -90,6 +93,47 @@ impl PlatformSettings {
     }
 }
 
+/// How episodes start (TOML table `[reset]`): every draw comes from the episode's seed, so
+/// seeds S, S+1, … are distinct, reproducible trials.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ResetSettings {
+    /// Uniform joint-angle offsets (rad, ± this) of the posture held while settling. Default 0.
+    pub joint_noise: f64,
+    /// Uniform roll and pitch (rad, ± this) of the trunk when it is spawned, before settling.
+    /// Default 0.
+    pub attitude_noise: f64,
+    /// Uniform trunk linear velocity (m/s, ± this per world axis) added when the episode
+    /// starts (after settling). Default 0.
+    pub linear_velocity_noise: f64,
+    /// Uniform trunk angular velocity (rad/s, ± this per trunk axis) added when the episode
+    /// starts. Default 0.
+    pub angular_velocity_noise: f64,
+    /// The prior's clock starts at a uniform time in `[T − window, T)` (s), i.e. somewhere in
+    /// the standing end of the recovery segment, so episodes start at different phases. Must
+    /// stay within the standing segment: `window ≤ T − t₆`. Default 0 (start at τ = 0).
+    pub phase_window: f64,
+}
+
+impl Default for ResetSettings {
+    fn default() -> Self {
+        Self {
+            joint_noise: 0.0,
+            attitude_noise: 0.0,
+            linear_velocity_noise: 0.0,
+            angular_velocity_noise: 0.0,
+            phase_window: 0.0,
+        }
+    }
+}
+
+impl ResetSettings {
+    /// Whether any draw is random.
+    pub fn is_random(&self) -> bool {
+        *self != Self::default()
+    }
+}
+
 /// How a policy action becomes PD targets (3M-DRL eq. 8 or the ablation).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -121,18 +165,23 @@ pub struct JumpSettings {
     /// one physics step). Without it the damping alone lags the 0.15 s MPTG push by
     /// `Kd·q̇/Kp ≈ 0.16 rad`. Residual mode only. Default true.
     pub velocity_feedforward: bool,
+    /// How the prior's clock runs: `open_loop` (the paper's time-indexed MPTG) or
+    /// `touchdown` (held at the pre-landing point until a foot touches down; see
+    /// [`lunar_mptg::PriorClock`]). Default `touchdown`.
+    pub clock: ClockMode,
     /// Episode time limit (s) → `truncated`. Default 20 s.
     pub time_limit: f64,
-    /// A step with more than this many non-foot contact points is a fall → `terminated`
-    /// (3M-DRL: "more than one"). Default 1.
+    /// A physics step with more than this many non-foot contact points is a fall: the episode
+    /// is `terminated` and that control period earns `reward.contact_penalty` (3M-DRL: "more
+    /// than one non-foot contact point", for both). Default 1.
     pub fall_contacts: usize,
     /// Before t = 0 the robot stands on the MPTG initial posture for this long (s) so that the
     /// episode starts at rest on the ground. Default 0.3 s.
     pub settle_time: f64,
     /// The feet start this far (m) above the ground before settling. Default 2 mm.
     pub spawn_clearance: f64,
-    /// Uniform joint-angle noise (rad, ± this) at reset, drawn from the seed. Default 0.
-    pub init_noise: f64,
+    /// Reset noise and start phase.
+    pub reset: ResetSettings,
     /// The MPTG main points (TOML table `[main_points]`, the format of `assets/mptg/`).
     /// Default [`MainPoints::default_a1`].
     pub main_points: MainPoints,
@@ -179,11 +228,12 @@ impl Default for JumpSettings {
             action_bound: 0.3,
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
+            clock: ClockMode::Touchdown,
             time_limit: 20.0,
             fall_contacts: 1,
             settle_time: 0.3,
             spawn_clearance: 2e-3,
-            init_noise: 0.0,
+            reset: ResetSettings::default(),
             main_points: MainPoints::default_a1(),
             stages: StageSettings::default(),
             platform: PlatformSettings::default(),
@@ -204,6 +254,19 @@ fn bad(key: &str, value: impl std::fmt::Display, reason: &str) -> EnvError {
     }
 }
 
+/// Merges `top` onto `base` key by key: tables recursively, every other value (arrays too)
+/// replaced.
+pub fn merge_tables(base: &mut toml::Table, top: &toml::Table) {
+    for (k, v) in top {
+        match (base.get_mut(k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(t)) => merge_tables(b, t),
+            _ => {
+                base.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
 /// Physics steps per control period, if `control_dt` is a whole multiple of `dt`.
 pub(crate) fn substeps(control_dt: f64, dt: f64) -> Option<usize> {
     let n = (control_dt / dt).round();
@@ -219,12 +282,27 @@ impl JumpSettings {
         }
     }
 
-    /// Parses TOML (missing fields default) and validates; `origin` names the source.
+    /// Parses TOML, merged key by key onto the defaults (module doc), and validates;
+    /// `origin` names the source.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, EnvError> {
-        let s: Self = toml::from_str(text).map_err(|e| EnvError::Parse {
+        let table: toml::Table = toml::from_str(text).map_err(|e| EnvError::Parse {
             origin: origin.to_string(),
             message: e.to_string(),
         })?;
+        Self::from_toml_table(&table, origin)
+    }
+
+    /// The settings a parsed TOML table describes, merged key by key onto the defaults
+    /// (module doc), validated; `origin` names the source (e.g. a training config's `[env]`).
+    pub fn from_toml_table(table: &toml::Table, origin: &str) -> Result<Self, EnvError> {
+        let parse = |message: String| EnvError::Parse {
+            origin: origin.to_string(),
+            message,
+        };
+        let mut merged =
+            toml::Table::try_from(Self::default()).map_err(|e| parse(e.to_string()))?;
+        merge_tables(&mut merged, table);
+        let s: Self = merged.try_into().map_err(|e| parse(e.to_string()))?;
         s.validate()?;
         Ok(s)
     }
@@ -293,16 +371,40 @@ impl JumpSettings {
                 "must be finite and >= 0 m",
             ));
         }
-        if !(self.init_noise.is_finite() && self.init_noise >= 0.0) {
-            return Err(bad(
-                "init_noise",
-                self.init_noise,
-                "must be finite and >= 0 rad",
-            ));
-        }
         self.main_points
             .validate(&lunar_mptg::LegGeometry::a1())
             .map_err(|e| EnvError::Mptg(format!("[main_points] {e}")))?;
+        let r = &self.reset;
+        for (k, v, unit) in [
+            ("reset.joint_noise", r.joint_noise, "rad"),
+            ("reset.attitude_noise", r.attitude_noise, "rad"),
+            (
+                "reset.linear_velocity_noise",
+                r.linear_velocity_noise,
+                "m/s",
+            ),
+            (
+                "reset.angular_velocity_noise",
+                r.angular_velocity_noise,
+                "rad/s",
+            ),
+            ("reset.phase_window", r.phase_window, "s"),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(bad(k, v, &format!("must be finite and >= 0 {unit}")));
+            }
+        }
+        let mp = &self.main_points;
+        let standing = mp.period - mp.points.last().map_or(0.0, |p| p.t);
+        if r.phase_window > standing {
+            return Err(bad(
+                "reset.phase_window",
+                r.phase_window,
+                &format!(
+                    "must be <= {standing} s, the standing segment from the last main point to T"
+                ),
+            ));
+        }
         self.stages.validate().map_err(|(k, r)| {
             let st = &self.stages;
             let v = match k {

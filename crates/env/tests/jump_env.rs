@@ -19,18 +19,18 @@ fn dims_and_first_observation_layout() {
     assert_eq!(e.name(), "plane");
     assert!(obs.iter().all(|x| x.is_finite()));
     let s = e.state();
-    // Standing at rest on the ground after settling, at the start.
-    assert!(obs[0].abs() < 1e-6 && obs[1].abs() < 1e-6);
-    assert!((obs[2] as f64 - s.pos[2]).abs() < 1e-6);
+    // Standing at rest on the ground after settling, at the start: slot 0 is the height
+    // above the surface left (the ground, 0).
+    assert!((obs[0] as f64 - s.pos[2]).abs() < 1e-6);
     assert!((0.2..0.35).contains(&s.pos[2]), "{}", s.pos[2]);
     assert!((e.stand_height() - s.pos[2]).abs() < 1e-9);
-    assert!(obs[6] > 0.99, "level: quaternion w ≈ 1");
-    for k in 13..25 {
-        assert!((obs[k] as f64 - s.q[k - 13]).abs() < 1e-6);
+    assert!(obs[4] > 0.99, "level: quaternion w ≈ 1");
+    for k in 11..23 {
+        assert!((obs[k] as f64 - s.q[k - 11]).abs() < 1e-6);
     }
-    assert_eq!(&obs[49..53], &[1.0; 4], "four feet down");
+    assert_eq!(&obs[47..51], &[1.0; 4], "four feet down");
     // Phase 0 → (sin, cos) = (0, 1).
-    assert!(obs[53].abs() < 1e-6 && (obs[54] - 1.0).abs() < 1e-6);
+    assert!(obs[51].abs() < 1e-6 && (obs[52] - 1.0).abs() < 1e-6);
     assert_eq!(e.stage(), Stage::Takeoff);
 }
 
@@ -239,10 +239,11 @@ fn info_reports_stage_and_the_reward_breakdown() {
 
 #[test]
 fn same_seed_same_episode() {
-    let s = JumpSettings {
-        init_noise: 0.02,
-        ..JumpSettings::default()
-    };
+    let mut s = JumpSettings::default();
+    s.reset.joint_noise = 0.02;
+    s.reset.attitude_noise = 0.02;
+    s.reset.angular_velocity_noise = 0.1;
+    s.reset.phase_window = 0.1;
     let run = |seed: u64| {
         let mut e = JumpEnv::new(s.clone()).unwrap();
         let mut obs = [0.0f32; OBS_DIM];

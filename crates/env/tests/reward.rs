@@ -1,5 +1,6 @@
-//! One test per reward term: each term equals `w·exp(−α·u)` with the documented error `u`,
-//! is maximal (= w) at zero error, and only the active stage's terms are non-zero.
+//! One test per reward term: each exponential term equals `w·exp(−α·u)` with the documented
+//! error `u` and is maximal (= w) at zero error; the takeoff core is the paper's linear
+//! `w·(v_z + v_x)/s_v`; only the active stage's terms are non-zero.
 
 use lunar_env::reward::{GENERIC_TERMS, MULTISTAGE_TERMS};
 use lunar_env::{
@@ -18,19 +19,16 @@ struct Case {
     power: f64,
     peak: f64,
     nontactile: usize,
+    fell: bool,
 }
 
 impl Case {
     fn new(stage: Stage) -> Self {
         let s = RewardSettings::default();
         let mut state = RobotState::default();
-        // Zero shortfalls: rising at v* in takeoff, at the target apex in flight.
-        let v_star = (2.0 * G * (s.target_apex - STAND)).sqrt();
-        state.lin_vel[2] = match stage {
-            Stage::Takeoff => v_star,
-            _ => 0.0,
-        };
+        // Zero errors: at the target apex in flight, feet on the ground (landing impact).
         state.pos[2] = s.target_apex;
+        state.foot_contact = [true; 4];
         Self {
             state,
             prior: [0.0; 12],
@@ -38,6 +36,7 @@ impl Case {
             power: 0.0,
             peak: WEIGHT,
             nontactile: 0,
+            fell: false,
         }
     }
 
@@ -49,6 +48,7 @@ impl Case {
             power: self.power,
             peak_foot_force: self.peak,
             nontactile_contacts: self.nontactile,
+            fell: self.fell,
             ground_left: 0.0,
             stand_height: STAND,
             weight: WEIGHT,
@@ -96,31 +96,38 @@ fn check_term(stage: Stage, name: &str, w: f64, perturb: impl Fn(&mut Case), u: 
 
 const W: (f64, f64, f64) = (0.6, 0.3, 0.1);
 
+/// The regression test of "the reward pays more for lower hops": the takeoff core term is
+/// the paper's linear `(v_z + v_x)/s_v`, so a faster push always earns more, without bound.
 #[test]
-fn takeoff_velocity_core() {
-    // 0.5 m/s short of v*, scale 0.1 m/s → u = 5.
-    check_term(
-        Stage::Takeoff,
-        "reward/takeoff/velocity",
-        W.0,
-        |c| c.state.lin_vel[2] -= 0.5,
-        5.0,
-    );
-    // Faster than v* is no error.
-    let mut c = Case::new(Stage::Takeoff);
-    c.state.lin_vel[2] += 1.0;
-    assert!((c.eval().1[index("reward/takeoff/velocity")] - W.0).abs() < 1e-12);
+fn takeoff_velocity_core_is_linear() {
+    let k = index("reward/takeoff/velocity");
+    let s = RewardSettings::default().scales.velocity;
+    let mut last = f64::NEG_INFINITY;
+    for (vz, vx) in [(-0.2, 0.0), (0.0, 0.0), (1.0, 0.2), (2.4, 0.9), (3.0, 1.0)] {
+        let mut c = Case::new(Stage::Takeoff);
+        c.state.lin_vel = [vx, 0.0, vz];
+        let (total, out) = c.eval();
+        assert!((out[k] - W.0 * (vz + vx) / s).abs() < 1e-12, "{vz} {vx}");
+        assert!(out[k] > last, "must grow with the take-off speed");
+        last = out[k];
+        for (i, v) in out.iter().enumerate() {
+            if i / 3 != 0 && i != index("reward/contact") {
+                assert_eq!(*v, 0.0, "{} active outside takeoff", MULTISTAGE_TERMS[i]);
+            }
+        }
+        assert!((total - out.iter().sum::<f64>()).abs() < 1e-12);
+    }
 }
 
 #[test]
 fn takeoff_attitude_important() {
-    // |roll| + |pitch| = 0.1 + 0.05 rad, scale 0.05 → u = 3.
+    // |roll| + |pitch| = 0.1 + 0.05 rad, scale 0.2 → u = 0.75.
     check_term(
         Stage::Takeoff,
         "reward/takeoff/attitude",
         W.1,
         |c| c.state.rpy = [0.1, -0.05, 1.0],
-        3.0,
+        0.75,
     );
 }
 
@@ -131,20 +138,41 @@ fn takeoff_energy_marginal() {
         "reward/takeoff/energy",
         W.2,
         |c| c.power = 40.0,
-        2.0,
+        0.4,
     );
 }
 
 #[test]
 fn flight_height_core() {
-    // 0.3 m below the target apex, scale 0.05 m → u = 6.
+    // 0.3 m below the target apex, scale 0.5 m → u = 0.6.
     check_term(
         Stage::Flight,
         "reward/flight/height",
         W.0,
         |c| c.state.pos[2] -= 0.3,
-        6.0,
+        0.6,
     );
+}
+
+/// The flight height term stays informative over a lunar jump's range: every 10 cm of apex
+/// between 0.5 m and 2 m changes it by more than 1 %.
+#[test]
+fn flight_height_core_is_informative_from_half_a_metre_to_two() {
+    let k = index("reward/flight/height");
+    let at = |h: f64| {
+        let mut c = Case::new(Stage::Flight);
+        c.state.pos[2] = h;
+        c.eval().1[k]
+    };
+    for i in 5..20 {
+        let h = 0.1 * i as f64;
+        assert!(
+            at(h + 0.1) > 1.01 * at(h),
+            "{h}: {} vs {}",
+            at(h + 0.1),
+            at(h)
+        );
+    }
 }
 
 #[test]
@@ -154,13 +182,13 @@ fn flight_attitude_important() {
         "reward/flight/attitude",
         W.1,
         |c| c.state.rpy[1] = 0.2,
-        4.0,
+        1.0,
     );
 }
 
 #[test]
 fn flight_tracking_marginal() {
-    // Two joints 0.1 rad off the prior: Σ = 0.02 rad², scale 0.05 → u = 0.4.
+    // Two joints 0.1 rad off the prior: Σ = 0.02 rad², scale 0.1 → u = 0.2.
     check_term(
         Stage::Flight,
         "reward/flight/tracking",
@@ -169,7 +197,7 @@ fn flight_tracking_marginal() {
             c.state.q[1] = 0.1;
             c.prior[2] = -0.1;
         },
-        0.4,
+        0.2,
     );
 }
 
@@ -180,23 +208,41 @@ fn landing_attitude_core() {
         "reward/landing/attitude",
         W.0,
         |c| c.state.rpy[0] = -0.15,
-        3.0,
+        0.75,
     );
 }
 
 #[test]
 fn landing_impact_important() {
-    // Peak 3 body weights → u = (3 − 1)/1 = 2; up to 1 body weight is no impact.
+    // Peak 21 body weights → u = (21 − 1)/20 = 1; up to 1 body weight is no impact.
     check_term(
         Stage::Landing,
         "reward/landing/impact",
         W.1,
-        |c| c.peak = 3.0 * WEIGHT,
-        2.0,
+        |c| c.peak = 21.0 * WEIGHT,
+        1.0,
     );
     let mut c = Case::new(Stage::Landing);
     c.peak = 0.5 * WEIGHT;
     assert!((c.eval().1[index("reward/landing/impact")] - W.1).abs() < 1e-12);
+}
+
+/// The regression test of "the landing-impact term is 0 at every real touchdown and pays
+/// fully only in the air": a real lunar landing (12–22 body weights) earns a sizeable
+/// share, and the air before touchdown earns nothing.
+#[test]
+fn landing_impact_pays_at_real_landings_not_in_the_air() {
+    let k = index("reward/landing/impact");
+    for bw in [12.0, 22.0] {
+        let mut c = Case::new(Stage::Landing);
+        c.peak = bw * WEIGHT;
+        let v = c.eval().1[k];
+        assert!(v > 0.5 * W.1, "{bw} body weights: {v}");
+    }
+    let mut air = Case::new(Stage::Landing);
+    air.state.foot_contact = [false; 4];
+    air.peak = 0.0;
+    assert_eq!(air.eval().1[k], 0.0);
 }
 
 #[test]
@@ -206,19 +252,19 @@ fn landing_energy_marginal() {
         "reward/landing/energy",
         W.2,
         |c| c.power = 10.0,
-        0.5,
+        0.1,
     );
 }
 
 #[test]
 fn recovery_descent_core() {
-    // Sinking at 0.3 m/s, scale 0.1 → u = 3 (rising counts the same).
+    // Sinking at 0.3 m/s, scale 1 → u = 0.3 (rising counts the same).
     check_term(
         Stage::Recovery,
         "reward/recovery/descent",
         W.0,
         |c| c.state.lin_vel[2] = -0.3,
-        3.0,
+        0.3,
     );
 }
 
@@ -229,7 +275,7 @@ fn recovery_attitude_important() {
         "reward/recovery/attitude",
         W.1,
         |c| c.state.rpy = [0.05, 0.05, 0.0],
-        2.0,
+        0.5,
     );
 }
 
@@ -240,18 +286,26 @@ fn recovery_energy_marginal() {
         "reward/recovery/energy",
         W.2,
         |c| c.power = 100.0,
-        5.0,
+        1.0,
     );
 }
 
+/// The regression test of "the −100 non-foot-contact penalty fires at one contact while
+/// termination needs more than one": the penalty follows the fall (the env's rule), not the
+/// bare contact count.
 #[test]
-fn nonfoot_contact_costs_100() {
+fn contact_penalty_fires_with_the_fall_not_at_one_contact() {
     let k = index("reward/contact");
     for stage in Stage::ALL {
         let mut c = Case::new(stage);
         let (clean, out) = c.eval();
         assert_eq!(out[k], 0.0);
         c.nontactile = 1;
+        let (one, out) = c.eval();
+        assert_eq!(out[k], 0.0, "one contact is not a fall");
+        assert_eq!(one, clean);
+        c.nontactile = 2;
+        c.fell = true;
         let (hit, out) = c.eval();
         assert_eq!(out[k], -100.0);
         assert!((hit - (clean - 100.0)).abs() < 1e-12);

@@ -2,8 +2,8 @@
 //! J. Aerospace Eng. 37(6), 2024), Algorithm 1, eqs. 9–14.
 //!
 //! Pipeline: six main points `ftr0 = [(t_i, x_i, z_i)]` of the foot in the thigh-joint frame
-//! and a period `T` ([`MainPoints`], TOML in `assets/mptg/`) → a periodic C² cubic spline per
-//! coordinate ([`PeriodicSpline`], [`FootSpline`]) → planar two-link IK ([`LegGeometry`]) →
+//! and a period `T` ([`MainPoints`], TOML in `assets/mptg/`) → a periodic interpolant per
+//! coordinate (the paper's C² cubic spline, or a shape-preserving one: [`Interpolant`]) ([`PeriodicSpline`], [`FootSpline`]) → planar two-link IK ([`LegGeometry`]) →
 //! the cyclic joint-target prior `a_MPTG(t)` for the 12 A1 joints ([`Mptg::joint_targets`]),
 //! to which the SAC policy adds its residual.
 //!
@@ -18,14 +18,16 @@
 //! assert!((q[1] - 0.9).abs() < 0.05 && (q[2] + 1.8).abs() < 0.05);
 //! ```
 
+pub mod clock;
 pub mod error;
 pub mod ik;
 pub mod mptg;
 pub mod points;
 pub mod spline;
 
+pub use clock::{ClockMode, PRE_LANDING_POINT, PriorClock};
 pub use error::{Culprit, LegJoint, MptgError};
 pub use ik::{LegGeometry, REACH_MARGIN};
 pub use mptg::{LEGS, Mptg, N_JOINTS, Sample};
 pub use points::{MIN_VALIDATION_SAMPLES, MainPoint, MainPoints, N_MAIN_POINTS, VALIDATION_DT};
-pub use spline::{FootSpline, PeriodicSpline, SplinePoint};
+pub use spline::{FootSpline, Interpolant, PeriodicSpline, SplinePoint};

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Culprit, MptgError};
 use crate::ik::LegGeometry;
-use crate::spline::FootSpline;
+use crate::spline::{FootSpline, Interpolant};
 
 /// Number of main points in 3M-DRL Algorithm 1 (`ftr0 ∈ R^{6×3}`).
 pub const N_MAIN_POINTS: usize = 6;
@@ -48,6 +48,10 @@ pub struct MainPoint {
 pub struct MainPoints {
     /// The period `T` (s) of the cyclic trajectory.
     pub period: f64,
+    /// How the foot path passes through the points: `cubic` (the paper's C² spline; the
+    /// default when the key is absent) or `pchip` (shape-preserving, no overshoot).
+    #[serde(default)]
+    pub interpolant: Interpolant,
     /// The main points in time order (TOML key `point`).
     #[serde(rename = "point", default)]
     pub points: Vec<MainPoint>,
@@ -62,6 +66,7 @@ impl MainPoints {
         let p = |t, x, z| MainPoint { t, x, z };
         Self {
             period: 2.8909,
+            interpolant: Interpolant::Cubic,
             points: vec![
                 p(0.0000, 0.0000, -0.2500), // 1 initial posture (≈ nominal stand, z = −0.2486)
                 p(0.4994, -0.0025, -0.1820), // 2 squat (the spline's bottom comes earlier, deeper)

@@ -3,7 +3,7 @@
 //! θ stacks the main-point times `t_1..t_6` (s) and, for
 //! [`ParamSet::TimesAndPositions`], then `x_1..x_6` and `z_1..z_6` (m): 6 or 18 entries. The
 //! period `T` is fixed. [`GenericMptg`] rebuilds the periodic spline of 3M-DRL Algorithm 1
-//! (eqs. 9–12) from `S`-valued knots with [`FootSpline::new`] and applies the two-link IK
+//! (eqs. 9–12) from `S`-valued knots with [`FootSpline::with_interpolant`] and applies the two-link IK
 //! ([`LegGeometry`], eqs. 13–14) in `S`, so a dual-number θ gives exact
 //! `∂a_MPTG(t)/∂θ`.
 
@@ -75,6 +75,7 @@ impl ParamSet {
             .collect();
         Ok(MainPoints {
             period: base.period,
+            interpolant: base.interpolant,
             points,
         })
     }
@@ -135,7 +136,8 @@ impl<S: Scalar> GenericMptg<S> {
             ),
             ParamSet::TimesAndPositions => (theta[n..2 * n].to_vec(), theta[2 * n..].to_vec()),
         };
-        let spline = FootSpline::new(S::of(base.period), &t, &x, &z)?;
+        let spline =
+            FootSpline::with_interpolant(base.interpolant, S::of(base.period), &t, &x, &z)?;
         Ok(Self { spline, geometry })
     }
 

@@ -31,6 +31,11 @@
 //! [multitask]
 //! switch_every_episodes = 1  # R of Algorithm 2
 //! shared_buffer = true       # false: one buffer per task (ablation)
+//!
+//! [env]                      # jump tasks only: lunar_env::JumpSettings, merged onto the defaults
+//! action_bound = 0.1
+//! [env.reset]
+//! joint_noise = 0.02
 //! ```
 
 use crate::error::RlError;
@@ -77,6 +82,12 @@ pub struct TrainConfig {
     /// so that evaluation and resume rebuild the same environments.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub main_points: Option<String>,
+    /// The jump tasks' settings (TOML table `[env]`, the format of `lunar_env::JumpSettings`:
+    /// action bound, reset noise, time limit, reward weights, PD, contact, …), merged key by
+    /// key onto the task's defaults by the caller. Kept in the run's `config.toml`, so `eval`
+    /// and `--resume` rebuild the same task. None: the defaults.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub env: Option<toml::Table>,
     /// SAC version.
     pub algo: Algo,
     /// Master seed (networks, exploration, replay sampling, episode seeds).
@@ -138,6 +149,7 @@ impl Default for TrainConfig {
         Self {
             task: "pendulum".into(),
             main_points: None,
+            env: None,
             algo: Algo::V1,
             seed: 0,
             total_steps: 20_000,

@@ -85,7 +85,7 @@ fn bytes_per_transition_and_full_buffer_memory() {
     assert_eq!(ReplayBuffer::bytes_per_transition(60, 12), 540);
     assert_eq!(
         ReplayBuffer::bytes_per_transition(lunar_env::OBS_DIM, lunar_env::ACT_DIM),
-        500
+        484
     );
     let buf = ReplayBuffer::new(60, 12, 1000);
     assert_eq!(buf.full_bytes(), 540_000);

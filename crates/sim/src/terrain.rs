@@ -137,6 +137,19 @@ impl Terrain {
         }
     }
 
+    /// Highest point of the terrain (m): 0 for the ground alone, else the highest box top or
+    /// heightfield sample; `−∞` for an empty terrain.
+    pub fn max_height(&self) -> f64 {
+        let mut top = if self.ground { 0.0 } else { f64::NEG_INFINITY };
+        for b in &self.boxes {
+            top = top.max(b.center.z + b.half.z);
+        }
+        if let Some(h) = &self.heightfield {
+            top = top.max(h.max[2]);
+        }
+        top
+    }
+
     /// Upper bound on the number of features one probe can touch at once.
     pub fn max_hits_per_probe(&self) -> usize {
         usize::from(self.ground) + self.boxes.len() + usize::from(self.heightfield.is_some())

@@ -253,6 +253,52 @@ impl<T: Scalar> World<T> {
     pub fn last_step(&self) -> StepInfo {
         self.last
     }
+    /// Generalised forces the actuators applied in the last step (nv; zero on the base):
+    /// [`Actuation::compute`]'s PD (clipped to the effort), soft joint limits, damping and
+    /// friction, at the step's start state. Joint `j` is at `actuation().idx_v[j]`.
+    pub fn applied_torques(&self) -> &DVector<T> {
+        &self.tau
+    }
+    /// Smallest vertical gap (m) between a non-foot collision probe and the terrain surface
+    /// below it, at the placements in `data` (after a step: the step's start state, the one
+    /// contact detection saw): `z − radius − height(x, y)` over every probe of every
+    /// non-foot primitive (box corners, cylinder rim points, sphere centres) that lies outside
+    /// the foot spheres of its own body. A probe inside a foot sphere (the A1's calf box ends
+    /// at the toe centre, its corners 11 mm from it, inside the 20 mm sphere) cannot meet the
+    /// ground before that foot has sunk `radius − distance` into it (9 mm there, twice the
+    /// deepest penetration of a 2.5 m drop), so the foot shadows it. Negative when a probe is
+    /// below the surface; `+∞` without non-foot primitives.
+    pub fn nonfoot_clearance(&self) -> f64 {
+        let mut gap = f64::INFINITY;
+        let top = self.terrain.max_height();
+        for prim in self.primitives.iter().filter(|p| p.foot.is_none()) {
+            let x = &self.data.world_from_body[prim.body];
+            let rv = x.rotation.map(|e| e.val());
+            let tv = x.translation.map(|e| e.val());
+            let bc = rv * prim.bound_center + tv;
+            if bc.z - prim.bound_radius - top >= gap {
+                continue;
+            }
+            for p in &prim.points {
+                let pb = p.map(|e| e.val());
+                if self.shadowed_by_foot(prim.body, &pb) {
+                    continue;
+                }
+                let pw = rv * pb + tv;
+                let ground = self.terrain.height_at(pw.x, pw.y).unwrap_or(0.0);
+                gap = gap.min(pw.z - prim.radius.val() - ground);
+            }
+        }
+        gap
+    }
+
+    /// Whether the body-frame point `p` of body `body` lies inside one of its foot spheres.
+    fn shadowed_by_foot(&self, body: usize, p: &Vector3<f64>) -> bool {
+        self.feet.iter().any(|f| {
+            let s = &self.primitives[f.primitive];
+            s.body == body && (s.points[0].map(|e| e.val()) - p).norm() < s.radius.val()
+        })
+    }
     /// Configuration `q` (nq).
     pub fn q(&self) -> &DVector<T> {
         &self.q

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use lunar_env::{Env, JumpEnv, JumpMetrics, JumpSettings, Pendulum, Task};
+use lunar_env::{Env, JumpEnv, JumpMetrics, JumpSummary, Pendulum, Task, time_for_jumps};
 use lunar_rl::train::EVAL_SEED_BASE;
 use lunar_rl::{Policy, load_policy};
 use serde::Serialize;
@@ -26,41 +26,20 @@ pub struct EvalArgs {
     /// The run directory written by `lunar-leap train`.
     #[arg(long)]
     pub run: PathBuf,
-    /// Evaluation episodes per task (seeds 2^40 + i, the same as training's evaluations).
+    /// Evaluation episodes per task.
     #[arg(long, default_value_t = 10)]
     pub episodes: u64,
+    /// Seed of the first episode: episodes use seeds S, S+1, … (with the run's reset noise,
+    /// distinct trials). Default 2^40, the seeds of training's own evaluations; pick any other
+    /// to evaluate on seeds the run never saw.
+    #[arg(long, default_value_t = EVAL_SEED_BASE)]
+    pub seed: u64,
     /// Jump tasks: jumps per episode (the episode ends earlier on a fall).
     #[arg(long, default_value_t = 20)]
     pub jumps: usize,
     /// Skip the PNG plots.
     #[arg(long)]
     pub no_plots: bool,
-}
-
-/// Table 2 / Table 3 figures over a set of episodes.
-#[derive(Debug, Clone, Serialize)]
-pub struct JumpSummary {
-    /// Mean over episodes of the mean apex height above the surface left (m).
-    pub mean_jump_height: f64,
-    /// Standard deviation of the apex height over all jumps (m).
-    pub jump_height_std: f64,
-    /// Highest apex of any jump (m).
-    pub max_jump_height: f64,
-    /// Mean touchdown-to-touchdown distance (m).
-    pub mean_jump_distance: f64,
-    /// Mean number of completed jumps per episode.
-    pub mean_jumps: f64,
-    /// Episodes that ended by a fall.
-    pub falls: usize,
-    /// Platform task: episodes that landed on the platform.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub landed_on_platform: Option<usize>,
-    /// Platform task: episodes that then jumped off it.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub jumped_off: Option<usize>,
-    /// Platform task: episodes that then kept jumping on the ground.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub kept_jumping: Option<usize>,
 }
 
 /// Evaluation of one task.
@@ -184,29 +163,6 @@ fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
     if n == 0 { 0.0 } else { s / n as f64 }
 }
 
-fn summarize(ms: &[JumpMetrics]) -> JumpSummary {
-    let all: Vec<f64> = ms
-        .iter()
-        .flat_map(|m| m.jumps.iter().map(|j| j.apex_height))
-        .collect();
-    let mean_all = mean(all.iter().copied());
-    let var = mean(all.iter().map(|x| (x - mean_all).powi(2)));
-    let platform = ms.first().and_then(|m| m.checkpoints).is_some();
-    let count = |f: &dyn Fn(&JumpMetrics) -> bool| ms.iter().filter(|m| f(m)).count();
-    JumpSummary {
-        mean_jump_height: mean(ms.iter().map(|m| m.apex.mean)),
-        jump_height_std: var.sqrt(),
-        max_jump_height: all.iter().cloned().fold(0.0, f64::max),
-        mean_jump_distance: mean(ms.iter().map(|m| m.distance.mean)),
-        mean_jumps: mean(ms.iter().map(|m| m.jumps.len() as f64)),
-        falls: count(&|m| m.fell),
-        landed_on_platform: platform
-            .then(|| count(&|m| m.checkpoints.is_some_and(|c| c.landed_on_platform))),
-        jumped_off: platform.then(|| count(&|m| m.checkpoints.is_some_and(|c| c.jumped_off))),
-        kept_jumping: platform.then(|| count(&|m| m.checkpoints.is_some_and(|c| c.kept_jumping))),
-    }
-}
-
 /// Evaluate a jump task: the policy and the MPTG prior alone, `episodes` × up to `jumps` jumps.
 fn eval_jump(
     policy: &mut Policy,
@@ -215,15 +171,13 @@ fn eval_jump(
     args: &EvalArgs,
     trace: &mut Vec<Sample>,
 ) -> Result<TaskReport> {
-    let mut settings = JumpSettings::for_task(task);
-    settings.main_points = crate::commands::train::main_points(&policy.config)?;
+    let mut settings = crate::commands::train::jump_settings(&policy.config, task)?;
     let probe = JumpEnv::new(settings.clone())?;
     check_sizes(&probe, policy)?;
-    // long enough for the requested jumps at the prior's period, with margin
-    let period = probe.mptg().period();
+    // long enough for the requested jumps, even with a touchdown clock holding each cycle
     settings.time_limit = settings
         .time_limit
-        .max(args.jumps as f64 * period * 1.5 + 2.0);
+        .max(time_for_jumps(args.jumps, probe.mptg().period()));
     let mut env = JumpEnv::new(settings)?;
     let jumps = args.jumps;
     let mut run = |actor: &mut Actor,
@@ -237,7 +191,7 @@ fn eval_jump(
             let r = episode(
                 &mut env,
                 actor,
-                EVAL_SEED_BASE + i,
+                args.seed + i,
                 |e: &JumpEnv| e.tracker().jumps().len() >= jumps,
                 |e: &JumpEnv| {
                     if i == 0 {
@@ -266,8 +220,8 @@ fn eval_jump(
         name: task.name().to_string(),
         mean_return: mean(returns.iter().copied()),
         returns,
-        jump: Some(summarize(&metrics)),
-        mptg_only: Some(summarize(&base_metrics)),
+        jump: Some(JumpSummary::of(&metrics)),
+        mptg_only: Some(JumpSummary::of(&base_metrics)),
         mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
     })
 }
@@ -287,7 +241,7 @@ fn eval_pendulum(
         let r = episode(
             &mut env,
             &mut Actor::Policy(policy, 0),
-            EVAL_SEED_BASE + i,
+            args.seed + i,
             |_| false,
             |e: &Pendulum| {
                 if i == 0 {

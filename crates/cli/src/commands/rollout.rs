@@ -1,23 +1,34 @@
-//! `lunar-leap rollout --task plane|platform --policy mptg [--jumps 20] --out DIR`: one episode
-//! of a jump task with the MPTG prior alone (zero residual), written as
+//! `lunar-leap rollout --task plane|platform --policy mptg [--jumps 20] --out DIR`: episodes of
+//! a jump task with the MPTG prior alone, optionally perturbed (`--residual-noise RAD`: a
+//! uniform per-joint residual redrawn every control step; `--friction`, `--kp-scale`,
+//! `--stiffness-scale`) and repeated over `--trials N` seeds (`--seed S`: S, S+1, …; see
+//! `lunar_env::trials`). The first trial is written as
 //!
 //! - `trajectory.csv`: one row per control step (t, stage, trunk pose and velocity, foot forces,
 //!   joint angles and torques, reward);
-//! - `metrics.json`: the jump metrics (3M-DRL Table 2; Table 3's checkpoints on `platform`);
+//! - `metrics.json`: its jump metrics (3M-DRL Table 2; Table 3's checkpoints on `platform`),
+//!   plus `trials` (`n`, `survived` = `--jumps` jumps without a fall, `apex`, `distance` over
+//!   every jump of every trial), `min_clearance_m` (the smallest gap between a non-foot
+//!   collision shape and the ground over all trials) and `return` (mean episode return under
+//!   the task's reward);
 //! - `path_xz.png`: the trunk's x–z path (the paper's Fig. 7);
 //! - `torques_<leg>.png`: hip/thigh/knee torques per leg over the first `--torque-cycles` (2)
 //!   MPTG cycles with the stages as coloured bands (Fig. 8: takeoff, flight, landing,
 //!   recovery = palette colours 0–3).
 //!
-//! The episode ends after `--jumps` jumps, on a fall, or at the time limit (`--jumps` periods
-//! of the prior plus one, unless the settings file sets a longer one).
+//! Each episode ends after `--jumps` jumps, on a fall, or at the time limit (at least
+//! `lunar_env::time_for_jumps`). The output also lists each reward term's mean per control step
+//! of its stage, so a user sees what the reward pays for.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Stage, Task};
+use lunar_env::{
+    Env, JumpEnv, JumpSettings, Perturbation, Stage, Task, noisy_episode, run_trials,
+    time_for_jumps,
+};
 use lunar_mptg::{LEGS, MainPoints};
 
 use crate::commands::common;
@@ -60,9 +71,24 @@ pub struct RolloutArgs {
     /// Main points (TOML) replacing the settings' ones.
     #[arg(long)]
     pub main_points: Option<PathBuf>,
-    /// Reset seed.
+    /// Seed of the first trial (reset noise and residual noise); trial i uses seed + i.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Trials (episodes on seeds seed, seed+1, …) pooled in metrics.json's `trials`.
+    #[arg(long, default_value_t = 1)]
+    pub trials: usize,
+    /// Uniform per-joint residual (rad, ± this) redrawn every control step.
+    #[arg(long, default_value_t = 0.0)]
+    pub residual_noise: f64,
+    /// Contact friction coefficient instead of the settings'.
+    #[arg(long)]
+    pub friction: Option<f64>,
+    /// Multiply every PD gain Kp by this.
+    #[arg(long, default_value_t = 1.0)]
+    pub kp_scale: f64,
+    /// Multiply the contact stiffness (and damping) by this.
+    #[arg(long, default_value_t = 1.0)]
+    pub stiffness_scale: f64,
     /// The torque plots show the first this many MPTG cycles (0: the whole episode).
     #[arg(long, default_value_t = 2)]
     pub torque_cycles: usize,
@@ -98,55 +124,87 @@ pub fn run(args: RolloutArgs) -> Result<()> {
     if let Some(p) = &args.main_points {
         settings.main_points = MainPoints::from_toml_file(p)?;
     }
+    if args.trials == 0 {
+        anyhow::bail!("--trials must be > 0");
+    }
+    if args.jumps == 0 {
+        anyhow::bail!("--jumps must be > 0");
+    }
+    let perturbation = Perturbation {
+        residual_noise: args.residual_noise,
+        friction: args.friction,
+        kp_scale: args.kp_scale,
+        stiffness_scale: args.stiffness_scale,
+    };
+    perturbation
+        .validate(&settings)
+        .context("invalid perturbation")?;
     let period = settings.main_points.period;
-    let needed = (args.jumps as f64 + 1.0) * period;
-    if args.settings.is_none() || settings.time_limit < needed {
-        settings.time_limit = needed;
-    }
-    let mut env = JumpEnv::new(settings).context("cannot build the task")?;
-    let mut obs = [0.0f32; OBS_DIM];
-    env.reset(args.seed, &mut obs)?;
-    let action = [0.0f32; 12];
+    let mut applied = perturbation.apply(&settings);
+    applied.time_limit = applied.time_limit.max(time_for_jumps(args.jumps, period));
+    let mut env = JumpEnv::new(applied).context("cannot build the task")?;
     let mut rows = Vec::new();
-    let mut ret = 0.0;
-    loop {
-        let tr = match args.policy {
-            PolicyArg::Mptg => env.step(&action, &mut obs)?,
-        };
-        ret += tr.reward;
-        let s = env.state();
-        rows.push(Row {
-            t: s.t,
-            stage: env.stage(),
-            pos: s.pos,
-            rpy: s.rpy,
-            vel: s.lin_vel,
-            forces: s.foot_forces,
-            q: s.q,
-            tau: s.tau,
-            reward: tr.reward,
-        });
-        if tr.terminated || tr.truncated || env.tracker().jumps().len() >= args.jumps {
-            break;
-        }
-    }
+    let mut terms = TermMeans::default();
+    let (metrics, ret) = noisy_episode(
+        &mut env,
+        args.seed,
+        args.residual_noise,
+        args.jumps,
+        |env, tr| {
+            let s = env.state();
+            terms.add(env.stage(), env.info());
+            rows.push(Row {
+                t: s.t,
+                stage: env.stage(),
+                pos: s.pos,
+                rpy: s.rpy,
+                vel: s.lin_vel,
+                forces: s.foot_forces,
+                q: s.q,
+                tau: s.tau,
+                reward: tr.reward,
+            });
+        },
+    )?;
+    let trials = run_trials(&settings, &perturbation, args.trials, args.jumps, args.seed)?;
     common::create_dir(&args.out)?;
     write_csv(&args.out.join("trajectory.csv"), &rows)?;
-    let metrics = env.metrics();
-    let json = args.out.join("metrics.json");
-    std::fs::write(&json, serde_json::to_string_pretty(&metrics)?)
-        .with_context(|| format!("cannot write {}", json.display()))?;
+    let mut json = serde_json::to_value(&metrics)?;
+    json["trials"] = serde_json::json!({
+        "n": trials.n,
+        "survived": trials.survived,
+        "jumps_required": trials.jumps_required,
+        "apex": trials.apex,
+        "distance": trials.distance,
+        "perturbation": trials.perturbation,
+        "per_trial": trials.trials,
+    });
+    json["min_clearance_m"] = trials.min_clearance_m.into();
+    json["return"] = trials.mean_return.into();
+    json["first_trial_return"] = ret.into();
+    let path = args.out.join("metrics.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&json)?)
+        .with_context(|| format!("cannot write {}", path.display()))?;
     plots(&args.out, &rows, task, args.torque_cycles as f64 * period)?;
+    let jumps = if metrics.jumps.is_empty() {
+        "no jump".to_string()
+    } else {
+        format!(
+            "apex {:.3} ± {:.3} m, distance {:.3} ± {:.3} m",
+            metrics.apex.mean, metrics.apex.std, metrics.distance.mean, metrics.distance.std
+        )
+    };
     println!(
-        "rollout {}: {} jumps in {:.2} s{}, apex {:.3} ± {:.3} m, distance {:.3} ± {:.3} m, return {:.1} → {}",
+        "rollout {} (seed {}): {} jumps in {:.2} s{}, {jumps}, return {:.1} → {}",
         task.name(),
+        args.seed,
         metrics.jumps.len(),
         metrics.duration,
-        if metrics.fell { " (fell)" } else { "" },
-        metrics.apex.mean,
-        metrics.apex.std,
-        metrics.distance.mean,
-        metrics.distance.std,
+        match (metrics.fell, metrics.jumps.is_empty()) {
+            (true, true) => " (fell before its first jump)",
+            (true, false) => " (fell)",
+            _ => "",
+        },
         ret,
         args.out.display()
     );
@@ -156,7 +214,66 @@ pub fn run(args: RolloutArgs) -> Result<()> {
             c.landed_on_platform, c.jumped_off, c.kept_jumping, c.ground_jumps_after
         );
     }
+    if args.trials > 1 {
+        let pooled = if trials.apex.n == 0 {
+            "no jump in any trial".to_string()
+        } else {
+            format!(
+                "apex {:.3} ± {:.3} m, distance {:.3} ± {:.3} m over {} jumps",
+                trials.apex.mean,
+                trials.apex.std,
+                trials.distance.mean,
+                trials.distance.std,
+                trials.apex.n
+            )
+        };
+        println!(
+            "trials: {}/{} survived {} jumps; {pooled}; mean return {:.1}",
+            trials.survived, trials.n, args.jumps, trials.mean_return
+        );
+    }
+    println!(
+        "min non-foot clearance {:.1} mm",
+        1e3 * trials.min_clearance_m
+    );
+    print!("{}", terms.table());
     Ok(())
+}
+
+/// Each reward term's sum over the control steps of its own stage (first trial).
+#[derive(Default)]
+struct TermMeans {
+    /// Control steps per stage (takeoff, flight, landing, recovery).
+    steps: [usize; 4],
+    /// (term, sum) in `info` order; a term `reward/<stage>/<name>` counts only in its stage.
+    sums: Vec<(&'static str, f64)>,
+}
+
+impl TermMeans {
+    fn add(&mut self, stage: Stage, info: &[(&'static str, f64)]) {
+        self.steps[stage.index()] += 1;
+        for &(k, v) in info.iter().filter(|(k, _)| k.starts_with("reward/")) {
+            match self.sums.iter_mut().find(|(n, _)| *n == k) {
+                Some(e) => e.1 += v,
+                None => self.sums.push((k, v)),
+            }
+        }
+    }
+
+    fn table(&self) -> String {
+        let mut out = String::from(
+            "reward per term (first trial): mean per control step of its stage | sum\n",
+        );
+        for &(k, sum) in &self.sums {
+            let stage = Stage::ALL
+                .iter()
+                .find(|s| k.split('/').nth(1) == Some(s.name()));
+            let n = stage.map_or(self.steps.iter().sum(), |s| self.steps[s.index()]);
+            let mean = if n > 0 { sum / n as f64 } else { 0.0 };
+            out += &format!("  {k:<26} {mean:>9.4} | {sum:>9.2}  ({n} steps)\n");
+        }
+        out
+    }
 }
 
 fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {

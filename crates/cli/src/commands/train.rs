@@ -99,17 +99,52 @@ pub fn main_points(cfg: &TrainConfig) -> Result<MainPoints> {
     }
 }
 
-/// The environments of a run's task, with its main points for the jump tasks.
+/// The settings of jump task `task` in a run: the config's `[env]` table merged onto the
+/// defaults, then its `main_points` file if it names one. Errors name the config value.
+pub fn jump_settings(cfg: &TrainConfig, task: Task) -> Result<JumpSettings> {
+    let mut settings = match &cfg.env {
+        Some(table) => JumpSettings::from_toml_table(table, "the config's [env] table")
+            .context("invalid config value `env`")?,
+        None => JumpSettings::default(),
+    };
+    settings.task = task;
+    if cfg.main_points.is_some() {
+        settings.main_points = main_points(cfg)?;
+    }
+    settings
+        .validate()
+        .context("invalid config value `env` (with `main_points`)")?;
+    Ok(settings)
+}
+
+/// The environments of a run's task, with its `[env]` settings and main points for the jump
+/// tasks (both checked here, before training starts).
 pub fn factory(cfg: &TrainConfig) -> Result<Box<dyn EnvFactory>> {
     let task = cfg.task.as_str();
-    if task == "pendulum" && cfg.main_points.is_some() {
-        bail!("invalid config value `main_points`: the task `pendulum` has no MPTG prior");
+    if task == "pendulum" && (cfg.main_points.is_some() || cfg.env.is_some()) {
+        bail!(
+            "invalid config value `{}`: the task `pendulum` is not a jump task",
+            if cfg.env.is_some() {
+                "env"
+            } else {
+                "main_points"
+            }
+        );
     }
-    let points = main_points(cfg)?;
+    let settings = if task == "pendulum" {
+        None
+    } else {
+        Some((
+            jump_settings(cfg, Task::Plane)?,
+            jump_settings(cfg, Task::Platform)?,
+        ))
+    };
     let jump = move |task: Task| -> Result<Box<dyn Env>, EnvError> {
-        let mut settings = JumpSettings::for_task(task);
-        settings.main_points = points.clone();
-        Ok(Box::new(JumpEnv::new(settings)?))
+        let (plane, platform) = settings.clone().ok_or_else(|| {
+            EnvError::Task("the task `pendulum` has no jump settings".to_string())
+        })?;
+        let s = if task == Task::Plane { plane } else { platform };
+        Ok(Box::new(JumpEnv::new(s)?))
     };
     Ok(match task {
         "pendulum" => Box::new(PendulumTasks::single()),
