@@ -254,3 +254,72 @@ fn rollout_bad_settings_and_main_points_are_named() {
     ]);
     assert_fails_naming(&o, 1, "main point 1");
 }
+
+#[test]
+fn rollout_trials_report_survival_clearance_return_and_terms() {
+    let out = tmp("trials");
+    let o = run(&[
+        "rollout",
+        "--task",
+        "plane",
+        "--policy",
+        "mptg",
+        "--jumps",
+        "2",
+        "--trials",
+        "3",
+        "--residual-noise",
+        "0.003",
+        "--friction",
+        "0.9",
+        "--kp-scale",
+        "1.05",
+        "--stiffness-scale",
+        "1.5",
+        "--seed",
+        "11",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    ok(&o);
+    let text = String::from_utf8_lossy(&o.stdout);
+    for stage in ["takeoff", "flight", "landing", "recovery"] {
+        assert!(text.contains(&format!("reward/{stage}/")), "{text}");
+    }
+    assert!(text.contains("trials: "), "{text}");
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let t = &m["trials"];
+    assert_eq!(t["n"], 3);
+    assert!(t["survived"].as_u64().unwrap() <= 3);
+    assert!(
+        t["apex"]["mean"].is_number() && t["distance"]["std"].is_number(),
+        "{t}"
+    );
+    assert_eq!(t["per_trial"].as_array().unwrap().len(), 3);
+    assert_eq!(t["per_trial"][2]["seed"], 13);
+    assert_eq!(t["perturbation"]["friction"], 0.9);
+    assert!(m["min_clearance_m"].as_f64().unwrap() < 1.0);
+    assert!(m["return"].is_number());
+    // A residual beyond the task's action bound would be clipped: refused, by name.
+    let o = run(&[
+        "rollout",
+        "--task",
+        "plane",
+        "--residual-noise",
+        "0.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&o, 1, "residual_noise");
+    let o = run(&[
+        "rollout",
+        "--task",
+        "plane",
+        "--trials",
+        "0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&o, 1, "--trials");
+}

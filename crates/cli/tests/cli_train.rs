@@ -440,3 +440,73 @@ fn main_points_go_into_the_run_and_eval_uses_them() {
     assert!(!r2.exists(), "nothing written");
     let _ = std::fs::remove_dir_all(d);
 }
+
+/// `train` took no task settings (so every reset was identical and a run could not set its
+/// reward, PD or noise): the config's `[env]` table now goes into the run, and `eval --seed`
+/// picks the evaluation seeds.
+#[test]
+fn env_table_goes_into_the_run_and_eval_takes_a_seed() {
+    let d = tmp("env");
+    let cfg = config(
+        &d,
+        "learning_starts = 20\nbatch_size = 16\neval_every = 0\ncheckpoint_every = 0\n\
+         [env]\naction_bound = 0.1\ntime_limit = 4.0\n[env.reset]\njoint_noise = 0.03\n\
+         angular_velocity_noise = 0.2\n",
+    );
+    let r = d.join("run");
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--task",
+        "plane",
+        "--steps",
+        "30",
+        "--out",
+        p(&r),
+        "--quiet",
+    ]));
+    let saved = std::fs::read_to_string(r.join("config.toml")).unwrap();
+    let back = lunar_rl::TrainConfig::from_toml_str(&saved).unwrap();
+    let env = back.env.expect("the [env] table is kept");
+    assert_eq!(env["action_bound"].as_float(), Some(0.1), "{saved}");
+    let eval = |seed: &str| -> serde_json::Value {
+        let out = ok(&run(&[
+            "eval",
+            "--run",
+            p(&r),
+            "--episodes",
+            "2",
+            "--jumps",
+            "1",
+            "--seed",
+            seed,
+            "--no-plots",
+        ]));
+        serde_json::from_str(&out).unwrap()
+    };
+    let (a, b, c) = (eval("5"), eval("5"), eval("1000"));
+    let ret = |v: &serde_json::Value| v["tasks"][0]["returns"].clone();
+    assert_eq!(ret(&a), ret(&b), "same seeds, same episodes");
+    assert_ne!(ret(&a), ret(&c), "other seeds, other resets");
+    let rs = ret(&a);
+    assert_ne!(rs[0], rs[1], "episodes within one evaluation differ");
+    // A bad [env] value is named and nothing is written.
+    let bad = config(&d, "[env]\naction_bound = -1.0\n");
+    let r2 = d.join("run2");
+    let out = run(&[
+        "train",
+        "--config",
+        p(&bad),
+        "--task",
+        "plane",
+        "--steps",
+        "30",
+        "--out",
+        p(&r2),
+        "--quiet",
+    ]);
+    assert_fails_naming(&out, "action_bound");
+    assert!(!r2.exists(), "nothing written");
+    let _ = std::fs::remove_dir_all(d);
+}

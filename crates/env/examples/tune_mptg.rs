@@ -2,12 +2,13 @@
 //! and interpolant) on the plane task, scored over a scenario set.
 //!
 //! ```sh
-//! cargo run --release -p lunar-env --example tune_mptg -- search [iterations] [seed] [start.toml] [settings.toml]
+//! cargo run --release -p lunar-env --example tune_mptg -- search [iterations] [seed] [start.toml] [settings.toml] [best-out.toml]
 //! cargo run --release -p lunar-env --example tune_mptg -- score [main-points.toml] [settings.toml]
 //! ```
 //!
-//! `search` is a (1+1) random search over the main points (times, x, z of points 2–5, the time
-//! of point 6 and the period; points 1 and 6 stay at the standing posture) maximising
+//! `search` is a (1+1) random search over the main points (times, x, z of points 2–6 and the
+//! period; point 1 stays at the standing posture, point 6 is the landing's absorbing posture)
+//! maximising
 //! [`score`] over [`SCENARIOS`] (each alone, 8 jumps, their own seeds); candidates are kept
 //! valid by `MainPoints::validate`. It prints every improvement and the best set as TOML.
 //! `score` prints one set's per-scenario outcome. The acceptance figures are measured on other
@@ -25,8 +26,9 @@ const MIN_KNOT_GAP: f64 = 0.15;
 const JUMPS: usize = 8;
 /// Clearance (m) beyond which the score gives no more credit.
 const CLEARANCE_GOAL: f64 = 0.03;
-/// Apex (m) beyond which the score gives no more credit.
-const APEX_CAP: f64 = 1.15;
+/// Apex (m) beyond which the score falls gently: a higher jump lands harder and longer after
+/// its take-off errors, so robustness is searched at a moderate height.
+const APEX_CAP: f64 = 1.2;
 /// Apex (m) below which the score falls steeply (the acceptance asks for ≥ 0.95 m).
 const APEX_FLOOR: f64 = 1.0;
 
@@ -40,8 +42,9 @@ fn scenarios() -> Vec<(Perturbation, usize)> {
     };
     vec![
         (p, 1),
-        (res(0.01), 3),
-        (res(0.02), 2),
+        (res(0.006), 2),
+        (res(0.01), 4),
+        (res(0.02), 1),
         (
             Perturbation {
                 friction: Some(0.6),
@@ -90,7 +93,7 @@ fn scenarios() -> Vec<(Perturbation, usize)> {
 /// Per trial: the fraction of the jumps done before a fall, +1 without a fall, +1 at full
 /// clearance (linear below [`CLEARANCE_GOAL`]); averaged, plus 3 × the mean apex up to
 /// [`APEX_CAP`], minus 15 × its shortfall below [`APEX_FLOOR`] (robustness is not bought with
-/// a lower jump).
+/// a lower jump) and 3 × its excess over the cap.
 fn score(reports: &[TrialsReport]) -> f64 {
     let (mut total, mut n, mut apex, mut na) = (0.0, 0.0_f64, 0.0, 0.0_f64);
     for r in reports {
@@ -106,7 +109,9 @@ fn score(reports: &[TrialsReport]) -> f64 {
         }
     }
     let apex = apex / na.max(1.0);
-    total / n.max(1.0) + 3.0 * apex.min(APEX_CAP) - 15.0 * (APEX_FLOOR - apex).max(0.0)
+    total / n.max(1.0) + 3.0 * apex.min(APEX_CAP)
+        - 15.0 * (APEX_FLOOR - apex).max(0.0)
+        - 3.0 * (apex - APEX_CAP).max(0.0)
 }
 
 fn evaluate(settings: &JumpSettings, points: &MainPoints) -> Option<(f64, Vec<TrialsReport>)> {
@@ -153,10 +158,10 @@ fn mutate(best: &MainPoints, rng: &mut ChaCha8Rng) -> MainPoints {
         if rng.random::<f64>() < 0.3 {
             c.points[i].t += scale * rng.random_range(-0.05..0.05);
         }
-        if i < 5 && rng.random::<f64>() < 0.3 {
+        if rng.random::<f64>() < 0.3 {
             c.points[i].x += scale * rng.random_range(-0.015..0.015);
         }
-        if i < 5 && rng.random::<f64>() < 0.3 {
+        if rng.random::<f64>() < 0.3 {
             c.points[i].z += scale * rng.random_range(-0.015..0.015);
         }
     }
@@ -214,6 +219,9 @@ fn main() {
                     best_score = sc;
                     best = cand;
                     println!("it {it}: score {sc:.3} | {}", summary(&reports));
+                    if let Some(out) = args.get(6) {
+                        std::fs::write(out, best.to_toml_string()).expect("write the best set");
+                    }
                 }
             }
             println!("# best score {best_score:.3}\n{}", best.to_toml_string());

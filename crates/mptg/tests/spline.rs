@@ -1,6 +1,6 @@
 //! Periodic cubic spline: interpolation, C² across the seam, wrapping, generic scalars.
 
-use lunar_mptg::{FootSpline, MainPoints, MptgError, PeriodicSpline};
+use lunar_mptg::{FootSpline, Interpolant, MainPoints, MptgError, PeriodicSpline};
 
 fn default_splines() -> (MainPoints, FootSpline<f64>) {
     let mp = MainPoints::default_a1();
@@ -124,4 +124,117 @@ fn constructor_errors() {
     // Two knots work (both neighbours are the same knot).
     let s = PeriodicSpline::<f64>::new(2.0, &[0.0, 1.0], &[0.0, 1.0]).unwrap();
     assert!((s.value(1.0) - 1.0).abs() < 1e-15 && s.value(0.5) > 0.0);
+}
+
+fn pchip_default() -> (MainPoints, FootSpline<f64>) {
+    let mut mp = MainPoints::default_a1();
+    mp.interpolant = Interpolant::Pchip;
+    let s = FootSpline::from_main_points(&mp).unwrap();
+    (mp, s)
+}
+
+#[test]
+fn pchip_passes_through_the_points_and_is_c1() {
+    let (mp, s) = pchip_default();
+    assert_eq!(s.x.interpolant(), Interpolant::Pchip);
+    for p in &mp.points {
+        let (x, z) = s.position(p.t);
+        assert!(
+            (x - p.x).abs() <= 1e-12 && (z - p.z).abs() <= 1e-12,
+            "{p:?}"
+        );
+    }
+    let eps = 1e-10;
+    for sp in [&s.x, &s.z] {
+        for p in &mp.points {
+            let (l, r) = (sp.eval(p.t - eps), sp.eval(p.t));
+            assert!(
+                (l.value - r.value).abs() < 1e-8 && (l.d1 - r.d1).abs() < 1e-6,
+                "{p:?}"
+            );
+        }
+        let (a, b) = (sp.eval(mp.period - eps), sp.eval(0.0));
+        assert!((a.value - b.value).abs() < 1e-8 && (a.d1 - b.d1).abs() < 1e-6);
+    }
+}
+
+/// The regression test of "the spline overshoots point 2 (bottom z −0.105 against −0.182)":
+/// the shape-preserving interpolant stays between the values of each segment's ends, so the
+/// squat bottoms exactly at its main point.
+#[test]
+fn pchip_never_overshoots_a_segment() {
+    let (mp, s) = pchip_default();
+    let (cubic_mp, cubic) = default_splines();
+    let n = mp.points.len();
+    for i in 0..n {
+        let (a, b) = (&mp.points[i], &mp.points[(i + 1) % n]);
+        let t1 = if i + 1 < n { b.t } else { b.t + mp.period };
+        for k in 0..=200 {
+            let t = a.t + (t1 - a.t) * k as f64 / 200.0;
+            let (x, z) = s.position(t);
+            for (v, lo, hi) in [
+                (x, a.x.min(b.x), a.x.max(b.x)),
+                (z, a.z.min(b.z), a.z.max(b.z)),
+            ] {
+                assert!(
+                    v >= lo - 1e-12 && v <= hi + 1e-12,
+                    "segment {i}, t {t}: {v}"
+                );
+            }
+        }
+    }
+    let highest = |s: &FootSpline<f64>, p: f64| {
+        (0..3000)
+            .map(|k| s.position(p * k as f64 / 3000.0).1)
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let top = highest(&s, mp.period);
+    assert!(
+        top <= mp.points[1].z + 1e-12 && top > mp.points[1].z - 1e-4,
+        "{top}"
+    );
+    assert!(
+        highest(&cubic, cubic_mp.period) > mp.points[1].z + 0.05,
+        "the cubic overshoots"
+    );
+}
+
+#[test]
+fn pchip_derivatives_match_finite_differences() {
+    use num_dual::Dual64;
+    let (mp, s) = pchip_default();
+    for k in 0..40 {
+        let t = 0.071 * k as f64;
+        let h = 1e-6;
+        let fd = (s.z.value(t + h) - s.z.value(t - h)) / (2.0 * h);
+        assert!((fd - s.z.d1(t)).abs() < 1e-5, "t {t}");
+    }
+    // d z(t)/d z_2 by a dual seed on the second knot's value, against central FD.
+    let t: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.t)).collect();
+    let z: Vec<Dual64> = mp
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| Dual64::new(p.z, if i == 2 { 1.0 } else { 0.0 }))
+        .collect();
+    let dual =
+        PeriodicSpline::with_interpolant(Interpolant::Pchip, Dual64::from_re(mp.period), &t, &z)
+            .unwrap();
+    for tt in [0.55, 0.6, 0.7, 1.0] {
+        let at = |dz: f64| {
+            let zs: Vec<f64> = mp
+                .points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| p.z + if i == 2 { dz } else { 0.0 })
+                .collect();
+            let ts: Vec<f64> = mp.points.iter().map(|p| p.t).collect();
+            PeriodicSpline::with_interpolant(Interpolant::Pchip, mp.period, &ts, &zs)
+                .unwrap()
+                .value(tt)
+        };
+        let fd = (at(1e-6) - at(-1e-6)) / 2e-6;
+        let d = dual.value(Dual64::from_re(tt)).eps;
+        assert!((d - fd).abs() < 1e-6, "t {tt}: {d} vs {fd}");
+    }
 }
