@@ -90,10 +90,22 @@ fn scenarios() -> Vec<(Perturbation, usize)> {
     ]
 }
 
+/// The apex window `(floor, cap)` (m): [`APEX_FLOOR`], [`APEX_CAP`] unless the environment
+/// variables `APEX_FLOOR` / `APEX_CAP` set others (to search a higher jump).
+fn apex_window() -> (f64, f64) {
+    let var = |k: &str, d: f64| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
+    (var("APEX_FLOOR", APEX_FLOOR), var("APEX_CAP", APEX_CAP))
+}
+
 /// Per trial: the fraction of the jumps done before a fall, +1 without a fall, +1 at full
 /// clearance (linear below [`CLEARANCE_GOAL`]); averaged, plus 3 × the mean apex up to
-/// [`APEX_CAP`], minus 15 × its shortfall below [`APEX_FLOOR`] (robustness is not bought with
-/// a lower jump) and 3 × its excess over the cap.
+/// the cap, minus 15 × its shortfall below the floor (robustness is not bought with a lower
+/// jump) and 3 × its excess over the cap ([`apex_window`]).
 fn score(reports: &[TrialsReport]) -> f64 {
     let (mut total, mut n, mut apex, mut na) = (0.0, 0.0_f64, 0.0, 0.0_f64);
     for r in reports {
@@ -109,9 +121,10 @@ fn score(reports: &[TrialsReport]) -> f64 {
         }
     }
     let apex = apex / na.max(1.0);
-    total / n.max(1.0) + 3.0 * apex.min(APEX_CAP)
-        - 15.0 * (APEX_FLOOR - apex).max(0.0)
-        - 3.0 * (apex - APEX_CAP).max(0.0)
+    let (floor, cap) = apex_window();
+    total / n.max(1.0) + 3.0 * apex.min(cap)
+        - 15.0 * (floor - apex).max(0.0)
+        - 3.0 * (apex - cap).max(0.0)
 }
 
 fn evaluate(settings: &JumpSettings, points: &MainPoints) -> Option<(f64, Vec<TrialsReport>)> {

@@ -99,6 +99,21 @@ pub struct StageWeights {
     pub marginal: f64,
 }
 
+impl StageWeights {
+    /// The take-off and flight stages' weights: core 3.0, important 0.3, marginal 0.1. The
+    /// jump itself — the take-off speed and the height reached — carries the task: with the
+    /// 0.6 core of the other stages a 0.64 m hop earned as much per second as a 0.95 m jump
+    /// (standing in landing and recovery pays ≈ 0.5 per step whatever the jump), with 3.0 the
+    /// returns rank 1.85 m > 0.95 m > 0.64 m (`tests/reward_ranking.rs`).
+    pub fn jumping() -> Self {
+        Self {
+            core: 3.0,
+            important: 0.3,
+            marginal: 0.1,
+        }
+    }
+}
+
 impl Default for StageWeights {
     /// 0.6 / 0.3 / 0.1: ranks 2 : 1 : 1/3, each stage's reward in [0, 1] without the penalty.
     fn default() -> Self {
@@ -186,9 +201,9 @@ pub struct RewardSettings {
     pub target_apex: f64,
     /// Error scales.
     pub scales: TermScales,
-    /// Takeoff weights.
+    /// Takeoff weights. Default [`StageWeights::jumping`].
     pub takeoff: StageWeights,
-    /// Flight weights.
+    /// Flight weights. Default [`StageWeights::jumping`].
     pub flight: StageWeights,
     /// Landing weights.
     pub landing: StageWeights,
@@ -206,8 +221,8 @@ impl Default for RewardSettings {
             contact_penalty: -100.0,
             target_apex: 2.0,
             scales: TermScales::default(),
-            takeoff: StageWeights::default(),
-            flight: StageWeights::default(),
+            takeoff: StageWeights::jumping(),
+            flight: StageWeights::jumping(),
             landing: StageWeights::default(),
             recovery: StageWeights::default(),
             generic: GenericWeights::default(),

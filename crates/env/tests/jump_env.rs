@@ -66,7 +66,7 @@ fn velocity_feedforward_adds_kd_over_kp_times_the_prior_rate() {
     let (mut e, mut obs) = env(JumpSettings::default());
     assert!(e.settings().velocity_feedforward);
     // Step into the push, where the prior moves fast.
-    while e.time() < 0.5 {
+    while e.time() < 0.54 {
         e.step(&[0.0; ACT_DIM], &mut obs).unwrap();
     }
     let dt = e.settings().sim.dt;

@@ -1,15 +1,16 @@
-//! The default main points jump open loop: MPTG alone (zero residual, PD tracking) on the
-//! plane under lunar gravity — at least 5 consecutive jumps without a fall, mean apex (trunk z
-//! above the ground it left) ≥ 0.8 m. Release mode: about 0.2 s of runtime.
+//! The default main points jump open loop: MPTG alone (zero residual, PD tracking, the
+//! touchdown clock) on the plane under lunar gravity — at least 5 consecutive jumps without a
+//! fall, mean apex (trunk z above the ground it left) ≥ 0.95 m, every non-foot collision shape
+//! ≥ 3 cm from the ground. Release mode: about 0.5 s of runtime.
 
-use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, Stage};
+use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, Stage, time_for_jumps};
 
 const JUMPS: usize = 6;
 
 #[test]
 fn default_mptg_alone_jumps_on_the_plane() {
     let mut settings = JumpSettings::default();
-    settings.time_limit = (JUMPS as f64 + 1.0) * settings.main_points.period;
+    settings.time_limit = time_for_jumps(JUMPS, settings.main_points.period);
     let mut env = JumpEnv::new(settings).unwrap();
     let mut obs = [0.0f32; OBS_DIM];
     env.reset(0, &mut obs).unwrap();
@@ -19,11 +20,16 @@ fn default_mptg_alone_jumps_on_the_plane() {
         if *stages.last().unwrap() != env.stage() {
             stages.push(env.stage());
         }
-        if tr.terminated || tr.truncated {
+        if tr.terminated || tr.truncated || env.tracker().jumps().len() >= JUMPS {
             break;
         }
     }
     let m = env.metrics();
+    assert!(
+        env.min_clearance() >= 0.03,
+        "non-foot clearance {:.4} m",
+        env.min_clearance()
+    );
     eprintln!(
         "{} jumps, fell {}, apex {:.3} ± {:.3} m [{:.3}, {:.3}], distance {:.3} ± {:.3} m",
         m.jumps.len(),
@@ -41,7 +47,7 @@ fn default_mptg_alone_jumps_on_the_plane() {
         m.fall_t, m.jumps_before_fall
     );
     assert!(m.jumps_before_fall >= 5, "{} jumps", m.jumps_before_fall);
-    assert!(m.apex.mean >= 0.8, "mean apex {:.3} m", m.apex.mean);
+    assert!(m.apex.mean >= 0.95, "mean apex {:.3} m", m.apex.mean);
     // One jump per cycle, each going through the four stages in order.
     assert!(
         m.jumps.len() <= JUMPS + 1,

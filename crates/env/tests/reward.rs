@@ -95,6 +95,8 @@ fn check_term(stage: Stage, name: &str, w: f64, perturb: impl Fn(&mut Case), u: 
 }
 
 const W: (f64, f64, f64) = (0.6, 0.3, 0.1);
+/// Take-off and flight weights (`StageWeights::jumping`).
+const WJ: (f64, f64, f64) = (3.0, 0.3, 0.1);
 
 /// The regression test of "the reward pays more for lower hops": the takeoff core term is
 /// the paper's linear `(v_z + v_x)/s_v`, so a faster push always earns more, without bound.
@@ -107,7 +109,7 @@ fn takeoff_velocity_core_is_linear() {
         let mut c = Case::new(Stage::Takeoff);
         c.state.lin_vel = [vx, 0.0, vz];
         let (total, out) = c.eval();
-        assert!((out[k] - W.0 * (vz + vx) / s).abs() < 1e-12, "{vz} {vx}");
+        assert!((out[k] - WJ.0 * (vz + vx) / s).abs() < 1e-12, "{vz} {vx}");
         assert!(out[k] > last, "must grow with the take-off speed");
         last = out[k];
         for (i, v) in out.iter().enumerate() {
@@ -148,7 +150,7 @@ fn flight_height_core() {
     check_term(
         Stage::Flight,
         "reward/flight/height",
-        W.0,
+        WJ.0,
         |c| c.state.pos[2] -= 0.3,
         0.6,
     );
@@ -322,6 +324,10 @@ fn weights_come_from_toml() {
     let mut out = [0.0; 13];
     let total = r.compute(&c.ctx(), &mut out);
     assert_eq!(total, 2.0);
+    assert_eq!(
+        RewardSettings::default().takeoff,
+        lunar_env::StageWeights::jumping()
+    );
     let bad: RewardSettings = toml::from_str("[landing]\ncore = -1.0\n").unwrap();
     assert!(
         bad.validate()

@@ -59,21 +59,21 @@ pub struct MainPoints {
 
 impl MainPoints {
     /// The documented default lunar jump for the A1; identical to `assets/mptg/default.toml`
-    /// (see the comments there for the reasoning behind every number). Tuned so that MPTG
-    /// alone jumps open loop in `lunar-env`'s plane task (with its PD gains and velocity
-    /// feedforward): apex ≈ 0.95 m, ≈ 1.09 m per jump, 20 jumps without a fall.
+    /// (see the comments there for the reasoning behind every number). Shape-preserving
+    /// (`pchip`); tuned for robustness with `lunar-env`'s plane task (its PD gains, velocity
+    /// feedforward and touchdown clock): MPTG alone jumps ≈ 2.16 m high and ≈ 3.4 m per jump.
     pub fn default_a1() -> Self {
         let p = |t, x, z| MainPoint { t, x, z };
         Self {
-            period: 2.8909,
-            interpolant: Interpolant::Cubic,
+            period: 2.9585,
+            interpolant: Interpolant::Pchip,
             points: vec![
                 p(0.0000, 0.0000, -0.2500), // 1 initial posture (≈ nominal stand, z = −0.2486)
-                p(0.4994, -0.0025, -0.1820), // 2 squat (the spline's bottom comes earlier, deeper)
-                p(0.6365, -0.0583, -0.3452), // 3 bounce: extended, feet behind → forward push
-                p(0.8322, 0.0009, -0.2308), // 4 flight: back to mid-length soon after liftoff
-                p(1.6797, 0.0425, -0.3215), // 5 pre-landing: extended, feet ahead to brake
-                p(2.7471, 0.0000, -0.2500), // 6 back to the initial posture
+                p(0.5041, 0.0117, -0.2019), // 2 squat (the path's lowest point: no overshoot)
+                p(0.5857, -0.1324, -0.2968), // 3 bounce: extended, feet far behind → forward push
+                p(0.7629, -0.0009, -0.2203), // 4 flight: back to mid-length soon after liftoff
+                p(1.6773, 0.0533, -0.3227), // 5 pre-landing: extended, feet ahead (clock holds)
+                p(1.9759, 0.0004, -0.2061), // 6 landing crouch: absorbs the impact
             ],
         }
     }

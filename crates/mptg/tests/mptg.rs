@@ -73,7 +73,9 @@ fn thigh_dual(mp: &MainPoints, i: usize, t: f64) -> Dual64 {
     times[i] = Dual64::new(mp.points[i].t, 1.0);
     let x: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.x)).collect();
     let z: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.z)).collect();
-    let s = FootSpline::new(Dual64::from_re(mp.period), &times, &x, &z).unwrap();
+    let s =
+        FootSpline::with_interpolant(mp.interpolant, Dual64::from_re(mp.period), &times, &x, &z)
+            .unwrap();
     s.angles(&g, Dual64::from_re(t)).unwrap().0
 }
 
@@ -85,7 +87,7 @@ fn thigh_f64(mp: &MainPoints, t: f64) -> f64 {
 #[test]
 fn dual_derivative_wrt_main_point_time_matches_finite_differences() {
     let mp = MainPoints::default_a1();
-    for (i, t) in [(2, 0.55), (2, 0.8), (3, 1.5), (4, 2.6), (1, 2.95), (5, 0.2)] {
+    for (i, t) in [(2, 0.55), (2, 0.7), (3, 1.2), (4, 1.8), (1, 0.3), (5, 2.3)] {
         let d = thigh_dual(&mp, i, t);
         assert!((d.re - thigh_f64(&mp, t)).abs() < 1e-14);
         let h = 1e-6;
@@ -114,7 +116,9 @@ fn dual_derivative_wrt_coordinate_and_period() {
     let x: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.x)).collect();
     let mut z: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.z)).collect();
     z[2] = Dual64::new(mp.points[2].z, 1.0);
-    let s = FootSpline::new(Dual64::from_re(mp.period), &times, &x, &z).unwrap();
+    let s =
+        FootSpline::with_interpolant(mp.interpolant, Dual64::from_re(mp.period), &times, &x, &z)
+            .unwrap();
     let knee = s.angles(&g, Dual64::from_re(t)).unwrap().1;
     let h = 1e-6;
     let f = |dz: f64| {
@@ -135,7 +139,9 @@ fn dual_derivative_wrt_coordinate_and_period() {
 
     let times: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.t)).collect();
     let z: Vec<Dual64> = mp.points.iter().map(|p| Dual64::from_re(p.z)).collect();
-    let s = FootSpline::new(Dual64::new(mp.period, 1.0), &times, &x, &z).unwrap();
+    let s =
+        FootSpline::with_interpolant(mp.interpolant, Dual64::new(mp.period, 1.0), &times, &x, &z)
+            .unwrap();
     let xv = s.position(Dual64::from_re(2.9)).0;
     let fx = |dp: f64| {
         let mut m = mp.clone();
