@@ -1,0 +1,201 @@
+//! The plane jump vs our PyBullet fixture `tests/fixtures/jump_pb.json`
+//! (`scripts/reference/pybullet_jump.py`, pybullet 3.2.7): the prior alone (zero residual) with
+//! the task's PD law, reset and targets, the fixture's own main points and clock.
+//!
+//! Tolerances (issue 9, item 7), first three jumps: apex height within 1 % of PyBullet's;
+//! liftoff and touchdown within 15 ms, each timed from the previous touchdown (t = 0 for the
+//! first jump). Under the touchdown clock the prior restarts its cycle at every touchdown, so
+//! a jump's own timing is measured from there; absolute times add up the earlier jumps'
+//! differences and are printed, not checked.
+//!
+//! Regenerate the fixture after changing the default main points or task settings:
+//! `python3 scripts/reference/pybullet_jump.py --out tests/fixtures/jump_pb.json`.
+
+use lunar_env::metrics::MIN_RISE;
+use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM};
+use lunar_mptg::{ClockMode, MainPoints};
+use serde_json::Value;
+
+/// The committed fixture; `PYBULLET_JUMP_FIXTURE=path` compares another one (e.g. a candidate
+/// prior's, written by the script with `--main-points FILE --out path`).
+const FIXTURE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../tests/fixtures/jump_pb.json"
+);
+/// Jumps compared.
+const JUMPS: usize = 3;
+/// Apex tolerance, relative to PyBullet's apex.
+const APEX_REL: f64 = 0.01;
+/// Liftoff / touchdown tolerance (s), each from the previous touchdown.
+const TIMING: f64 = 0.015;
+
+fn fixture() -> Value {
+    let path = std::env::var("PYBULLET_JUMP_FIXTURE").unwrap_or_else(|_| FIXTURE.to_string());
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).expect("fixture JSON")
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("fixture: `{key}` is not a number"))
+}
+
+/// The fixture's jumps as (liftoff, touchdown, apex height).
+fn fixture_jumps(fx: &Value) -> Vec<(f64, f64, f64)> {
+    fx["jumps"]
+        .as_array()
+        .expect("fixture: `jumps`")
+        .iter()
+        .map(|j| {
+            (
+                num(j, "liftoff_t"),
+                num(j, "touchdown_t"),
+                num(j, "apex_height"),
+            )
+        })
+        .collect()
+}
+
+/// The default task with the fixture's main points and clock.
+fn settings_of(fx: &Value) -> JumpSettings {
+    let mut s = JumpSettings::default();
+    s.main_points =
+        serde_json::from_value::<MainPoints>(fx["main_points"].clone()).expect("main_points");
+    s.clock = serde_json::from_value::<ClockMode>(fx["clock"].clone()).expect("clock");
+    s.time_limit = num(fx, "duration") + s.main_points.period;
+    s
+}
+
+/// Our prior-alone rollout until `n` jumps, a fall or the time limit: the jumps completed
+/// before any fall as (liftoff, touchdown, apex height), and the fall time.
+fn our_jumps(settings: JumpSettings, n: usize) -> (Vec<(f64, f64, f64)>, Option<f64>) {
+    let mut env = JumpEnv::new(settings).expect("env");
+    let mut obs = [0.0f32; OBS_DIM];
+    env.reset(0, &mut obs).expect("reset");
+    loop {
+        let tr = env.step(&[0.0; ACT_DIM], &mut obs).expect("step");
+        if env.tracker().jumps().len() >= n || tr.terminated || tr.truncated {
+            break;
+        }
+    }
+    let m = env.metrics();
+    let jumps = m.jumps[..m.jumps_before_fall]
+        .iter()
+        .map(|j| (j.liftoff_t, j.touchdown_t, j.apex_height))
+        .collect();
+    (jumps, m.fall_t)
+}
+
+/// Liftoff and touchdown of each jump measured from the previous touchdown.
+fn per_cycle(jumps: &[(f64, f64, f64)]) -> Vec<(f64, f64)> {
+    let mut prev = 0.0;
+    jumps
+        .iter()
+        .map(|&(lo, td, _)| {
+            let r = (lo - prev, td - prev);
+            prev = td;
+            r
+        })
+        .collect()
+}
+
+#[test]
+fn fixture_was_made_with_the_default_task_settings() {
+    let fx = fixture();
+    let st = &fx["settings"];
+    let d = JumpSettings::default();
+    let env = JumpEnv::new(d.clone()).expect("env");
+    let act = env.world().actuation();
+    let uniform = |g: &[f64]| g.iter().all(|&x| x == g[0]).then_some(g[0]);
+    let expected = [
+        ("gravity", d.sim.gravity_magnitude()),
+        ("dt", d.sim.dt),
+        ("control_dt", d.control_dt),
+        ("kp", uniform(&act.kp).expect("one Kp on every joint")),
+        ("kd", uniform(&act.kd).expect("one Kd on every joint")),
+        ("friction", d.sim.contact.friction),
+        ("settle_time", d.settle_time),
+        ("spawn_clearance", d.spawn_clearance),
+        ("contact_force", d.stages.contact_force),
+        ("liftoff_time", d.stages.liftoff_time),
+        ("min_rise", MIN_RISE),
+        ("fall_contacts", d.fall_contacts as f64),
+    ];
+    for (k, v) in expected {
+        let f = num(st, k);
+        assert!(
+            (f - v).abs() <= 1e-12 * v.abs().max(1.0),
+            "fixture made with {k} = {f}, the task's default is {v}: regenerate it \
+             (python3 scripts/reference/pybullet_jump.py --out tests/fixtures/jump_pb.json)"
+        );
+    }
+    assert_eq!(
+        st["velocity_feedforward"].as_bool(),
+        Some(d.velocity_feedforward)
+    );
+    assert!(d.sim.actuation.clip_to_effort, "the script clips to effort");
+    let mp = settings_of(&fx).main_points;
+    if mp != d.main_points {
+        eprintln!(
+            "note: the fixture's main points are not the current default; compared as recorded"
+        );
+    }
+}
+
+#[test]
+fn jump_matches_pybullet_first_three_jumps() {
+    let fx = fixture();
+    let pb = fixture_jumps(&fx);
+    let (ours, our_fall) = our_jumps(settings_of(&fx), JUMPS);
+    let (pc_ours, pc_pb) = (per_cycle(&ours), per_cycle(&pb));
+    let mut worst = (0.0f64, 0.0f64);
+    let mut failures = Vec::new();
+    let pairs = ours.iter().zip(&pb).zip(pc_ours.iter().zip(&pc_pb));
+    for (k, ((o, p), (co, cp))) in pairs.take(JUMPS).enumerate() {
+        let apex_rel = (o.2 - p.2) / p.2;
+        let (d_lo, d_td) = (co.0 - cp.0, co.1 - cp.1);
+        println!(
+            "jump {}: apex {:.4} vs PB {:.4} m ({:+.2} %); liftoff {:.3} vs {:.3} s, touchdown \
+             {:.3} vs {:.3} s; from the previous touchdown: liftoff {:+.1} ms, touchdown {:+.1} ms",
+            k + 1,
+            o.2,
+            p.2,
+            100.0 * apex_rel,
+            o.0,
+            p.0,
+            o.1,
+            p.1,
+            1e3 * d_lo,
+            1e3 * d_td
+        );
+        worst = (
+            worst.0.max(apex_rel.abs()),
+            worst.1.max(d_lo.abs().max(d_td.abs())),
+        );
+        if apex_rel.abs() > APEX_REL {
+            failures.push(format!("jump {}: apex {:+.2} %", k + 1, 100.0 * apex_rel));
+        }
+        if d_lo.abs() > TIMING || d_td.abs() > TIMING {
+            failures.push(format!(
+                "jump {}: liftoff {:+.1} ms, touchdown {:+.1} ms",
+                k + 1,
+                1e3 * d_lo,
+                1e3 * d_td
+            ));
+        }
+    }
+    println!(
+        "worst: apex {:.2} %, timing {:.1} ms",
+        100.0 * worst.0,
+        1e3 * worst.1
+    );
+    if pb.len() < JUMPS {
+        let fall = fx["fall_t"].as_f64();
+        failures.push(format!("PyBullet: {} jumps (fall at {fall:?})", pb.len()));
+    }
+    if ours.len() < JUMPS {
+        failures.push(format!("ours: {} jumps (fall at {our_fall:?})", ours.len()));
+    }
+    assert!(failures.is_empty(), "off PyBullet: {}", failures.join("; "));
+}
