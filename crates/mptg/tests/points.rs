@@ -23,29 +23,35 @@ fn toml_round_trip() {
 #[test]
 fn default_is_a_lunar_jump() {
     let mp = MainPoints::default_a1();
-    assert!((2.5..=3.0).contains(&mp.period));
+    assert_eq!(mp.interpolant, lunar_mptg::Interpolant::Pchip);
+    assert!((2.5..=3.5).contains(&mp.period));
     let p = &mp.points;
     assert!((p[0].z + 0.2486).abs() < 0.005, "initial near nominal");
-    assert!((p[1].z + 0.18).abs() < 0.01, "squat");
+    assert!(p[1].z > p[0].z, "squat");
     assert!(
-        p[2].z < -0.32 && p[2].x < 0.0,
+        p[2].z < -0.28 && p[2].x < -0.05,
         "bounce extended, foot behind"
     );
     assert!(p[3].z > p[2].z, "retracted in flight");
-    assert!(p[4].z < p[3].z, "extended before landing");
-    assert_eq!((p[5].x, p[5].z), (p[0].x, p[0].z), "back to initial");
-    // Long flight: from takeoff (point 3) to the end of the cycle ≥ the lunar flight of the
-    // measured open-loop jump (trunk rise ≈ 0.6 m from takeoff to apex, see default.toml).
-    let flight = 2.0 * (2.0 * 0.6 / lunar_model::LUNAR_GRAVITY).sqrt();
     assert!(
-        mp.period - p[2].t >= flight,
-        "{} < {flight}",
-        mp.period - p[2].t
+        p[4].z < p[3].z && p[4].x > 0.0,
+        "extended, feet ahead before landing"
+    );
+    assert!(p[5].z > p[0].z, "landing crouch");
+    assert!(
+        p[5].t - p[4].t < 0.5,
+        "the crouch follows touchdown quickly"
     );
 }
 
+/// The paper's cubic-spline gait (the previous default): the validation cases below rely on
+/// its overshoot between knots.
 fn base() -> MainPoints {
-    MainPoints::default_a1()
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/fixtures/gaits/paper_0.95m.toml");
+    let mp = MainPoints::from_toml_file(path).unwrap();
+    assert_eq!(mp.interpolant, lunar_mptg::Interpolant::Cubic);
+    mp
 }
 
 fn validate(mp: &MainPoints) -> MptgError {

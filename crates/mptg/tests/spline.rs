@@ -2,8 +2,11 @@
 
 use lunar_mptg::{FootSpline, Interpolant, MainPoints, MptgError, PeriodicSpline};
 
+/// The paper's cubic-spline gait (the previous default main points).
 fn default_splines() -> (MainPoints, FootSpline<f64>) {
-    let mp = MainPoints::default_a1();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/fixtures/gaits/paper_0.95m.toml");
+    let mp = MainPoints::from_toml_file(path).unwrap();
     let s = FootSpline::from_main_points(&mp).unwrap();
     (mp, s)
 }
@@ -126,8 +129,9 @@ fn constructor_errors() {
     assert!((s.value(1.0) - 1.0).abs() < 1e-15 && s.value(0.5) > 0.0);
 }
 
+/// The paper gait's points with the shape-preserving interpolant.
 fn pchip_default() -> (MainPoints, FootSpline<f64>) {
-    let mut mp = MainPoints::default_a1();
+    let (mut mp, _) = default_splines();
     mp.interpolant = Interpolant::Pchip;
     let s = FootSpline::from_main_points(&mp).unwrap();
     (mp, s)

@@ -50,8 +50,9 @@ fn dual_gradient_matches_central_differences() {
     let v = obj.value(&th).unwrap();
     assert!((ev.terms.objective - v.objective).abs() <= 1e-12 * v.objective.abs().max(1.0));
     // Central differences at two steps: the error must shrink like h² toward the dual value
-    // (the spline's 21 ms closing segment makes J sharply curved in the points 1 and 6, so
-    // h = 1e-6 still carries ~1e-4 truncation error; h = 1e-7 is well inside the tolerance).
+    // unless h = 1e-6 has already converged to round-off (the paper's cubic spline made J
+    // sharply curved in points 1 and 6, so h = 1e-6 carried ~1e-4 truncation error; the
+    // default pchip points are within 1e-8 at both steps).
     let central = |h: f64| {
         let mut fd_j = vec![0.0; th.len()];
         let mut fd_g = vec![0.0; th.len()];
@@ -84,7 +85,10 @@ fn dual_gradient_matches_central_differences() {
     );
     let rc = rel(&ev.grad_objective, &coarse_j);
     println!("relative 2-norm difference: dJ {rj:.2e} (h = 1e-6: {rc:.2e}), dg_tau {rg:.2e}");
-    assert!(rj < rc, "FD must converge toward the dual gradient");
+    assert!(
+        rj < rc || rj.max(rc) <= 1e-8,
+        "FD must converge toward the dual gradient: {rj:.2e} at 1e-7, {rc:.2e} at 1e-6"
+    );
     // Non-trivial gradients (the test would pass vacuously on zeros).
     assert!(fd_j.iter().map(|x| x.abs()).fold(0.0, f64::max) > 1e-3);
     assert!(rj <= 1e-4, "dJ/dθ: relative difference {rj:.3e}");
