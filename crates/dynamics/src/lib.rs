@@ -2,7 +2,8 @@
 //!
 //! Pinocchio-style Model/Data split: the immutable `Model<T>` describes the tree, a
 //! [`Data<T>`] owns every buffer, and each algorithm is a free function
-//! `alg(&model, &mut data, q, v, ...)` that never allocates. Algorithms follow Featherstone,
+//! `alg(&model, &mut data, q, v, ...)` that never allocates. Analytic derivatives of RNEA
+//! and ABA keep their buffers in a [`DerivativesData<T>`]. Algorithms follow Featherstone,
 //! *Rigid Body Dynamics Algorithms* (RBDA, 2008); each cites its table/equation.
 //!
 //! Conventions (Pinocchio): floating base `q = [x y z qx qy qz qw, joints]`,
@@ -10,29 +11,35 @@
 //! (see [`spatial`]). Generic over `T: Scalar` (f64, Dual64, DualSVec64<N>, Dual2_64).
 
 pub mod aba;
+pub mod aba_derivatives;
 pub mod centroidal;
 pub mod check;
 pub mod configuration;
 pub mod crba;
 pub mod data;
+pub mod derivatives_data;
 pub mod energy;
 pub mod jacobian;
 pub mod joint;
 pub mod kinematics;
 pub mod rnea;
+pub mod rnea_derivatives;
 pub mod spatial;
 pub mod testing;
 
 pub use aba::aba;
+pub use aba_derivatives::aba_derivatives;
 pub use centroidal::{Centroidal, centroidal_momentum};
 pub use check::{StateError, check_state};
 pub use configuration::{difference, integrate, neutral, random_configuration};
 pub use crba::crba;
 pub use data::Data;
+pub use derivatives_data::DerivativesData;
 pub use energy::{kinetic_energy, potential_energy};
 pub use jacobian::frame_jacobian;
 pub use kinematics::{
     forward_kinematics, forward_kinematics_placements, frame_placement, frame_velocity,
 };
 pub use rnea::{gravity_torques, nonlinear_effects, rnea};
+pub use rnea_derivatives::rnea_derivatives;
 pub use spatial::{ArticulatedInertia, Force, Motion, PlacementExt, SpatialInertia};

@@ -1,0 +1,95 @@
+//! Times the analytic dynamics derivatives on the A1 free flyer (f64) and prints one JSON
+//! line `{"aba_derivatives_us":..,"rnea_derivatives_us":..,"aba_us":..}`: for each of 10 fixed
+//! random states, the median over 10 batches of the per-call time of a batch of 2k calls;
+//! reported is the best (minimum) of these 10 per-state medians.
+//! Run: `cargo run --release -p lunar-dynamics --example derivatives_timing`.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use lunar_dynamics::{
+    Data, DerivativesData, aba, aba_derivatives, random_configuration, rnea_derivatives,
+};
+use lunar_model::{BaseKind, Model};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+const A1: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/a1/a1.urdf");
+const STATES: usize = 10;
+const BATCHES: usize = 10;
+const CALLS: usize = 2_000;
+
+fn time_us(mut f: impl FnMut()) -> f64 {
+    for _ in 0..CALLS {
+        f();
+    }
+    let mut per_call: Vec<f64> = (0..BATCHES)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..CALLS {
+                f();
+            }
+            t.elapsed().as_secs_f64() * 1e6 / CALLS as f64
+        })
+        .collect();
+    per_call.sort_by(f64::total_cmp);
+    per_call[BATCHES / 2]
+}
+
+fn main() {
+    let model = Model::from_urdf_file(A1, BaseKind::Floating)
+        .expect("load A1")
+        .model;
+    let mut data = Data::new(&model);
+    let mut dd = DerivativesData::new(&model);
+    let mut r = ChaCha8Rng::seed_from_u64(2024);
+    let mut best = [f64::INFINITY; 3];
+    for _ in 0..STATES {
+        let mut q = vec![0.0; model.nq];
+        random_configuration(&model, &mut r, &mut q);
+        let v: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
+        let tau: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
+        let t = [
+            time_us(|| {
+                aba_derivatives(
+                    &model,
+                    &mut data,
+                    &mut dd,
+                    black_box(&q),
+                    black_box(&v),
+                    black_box(&tau),
+                );
+                black_box(dd.daba_dq[(0, 0)]);
+            }),
+            time_us(|| {
+                rnea_derivatives(
+                    &model,
+                    &mut dd,
+                    black_box(&q),
+                    black_box(&v),
+                    black_box(&tau),
+                );
+                black_box(dd.dtau_dq[(0, 0)]);
+            }),
+            time_us(|| {
+                black_box(
+                    aba(
+                        &model,
+                        &mut data,
+                        black_box(&q),
+                        black_box(&v),
+                        black_box(&tau),
+                        &[],
+                    )[0],
+                );
+            }),
+        ];
+        for k in 0..3 {
+            best[k] = best[k].min(t[k]);
+        }
+    }
+    println!(
+        "{{\"aba_derivatives_us\":{:.4},\"rnea_derivatives_us\":{:.4},\"aba_us\":{:.4}}}",
+        best[0], best[1], best[2]
+    );
+}

@@ -1,0 +1,103 @@
+//! Analytic derivatives of forward dynamics, `∂q̈/∂q`, `∂q̈/∂v`, `∂q̈/∂τ` (Carpentier &
+//! Mansard, RSS 2018): differentiating `RNEA(q, v, ABA(q, v, τ)) = τ` gives
+//! `∂q̈/∂x = −M⁻¹ ∂τ/∂x` at `a = q̈`, and `∂q̈/∂τ = M⁻¹`, with `M⁻¹` from a Cholesky
+//! factorisation of the `M` that [`rnea_derivatives`] returns alongside.
+
+use lunar_model::{Model, Scalar};
+use nalgebra::DMatrix;
+
+use crate::aba::aba;
+use crate::data::Data;
+use crate::derivatives_data::DerivativesData;
+use crate::rnea_derivatives::rnea_derivatives;
+
+/// `∂q̈/∂q`, `∂q̈/∂v`, `∂q̈/∂τ = M⁻¹` of [`crate::aba`] without external forces at
+/// `(q, v, τ)` into `dd.daba_dq`, `dd.daba_dv`, `dd.minv`; `q̈` into `dd.qdd` (and
+/// `data.qdd`). Rows are `q̈` in our coordinate order; `∂/∂q` columns are tangent.
+/// Also leaves `dd.dtau_dq`, `dd.dtau_dv` (at `a = q̈`) and `dd.mass_matrix`.
+pub fn aba_derivatives<T: Scalar>(
+    model: &Model<T>,
+    data: &mut Data<T>,
+    dd: &mut DerivativesData<T>,
+    q: &[T],
+    v: &[T],
+    tau: &[T],
+) {
+    aba(model, data, q, v, tau, &[]);
+    rnea_derivatives(model, dd, q, v, data.qdd.as_slice());
+    dd.qdd.copy_from(&data.qdd);
+    cholesky(&dd.mass_matrix, &mut dd.chol);
+    lower_inverse(&dd.chol, &mut dd.chol_inv);
+    gram_lower(&dd.chol_inv, &mut dd.minv);
+    dd.daba_dq.gemm(-T::one(), &dd.minv, &dd.dtau_dq, T::zero());
+    dd.daba_dv.gemm(-T::one(), &dd.minv, &dd.dtau_dv, T::zero());
+}
+
+/// Lower Cholesky factor `L` of a symmetric positive-definite `m = LLᵀ` (left-looking,
+/// column axpys; the strict upper triangle of `l` is zeroed).
+pub fn cholesky<T: Scalar>(m: &DMatrix<T>, l: &mut DMatrix<T>) {
+    let n = m.nrows();
+    l.copy_from(m);
+    let s = l.as_mut_slice();
+    for j in 0..n {
+        for k in 0..j {
+            let ljk = s[k * n + j];
+            if ljk == T::zero() {
+                continue; // tree sparsity: unrelated joints
+            }
+            let (left, right) = s.split_at_mut(j * n);
+            let ck = &left[k * n + j..k * n + n];
+            let cj = &mut right[j..n];
+            for (x, &y) in cj.iter_mut().zip(ck) {
+                *x -= ljk * y;
+            }
+        }
+        let d = s[j * n + j].sqrt();
+        let inv = T::one() / d;
+        s[j * n + j] = d;
+        for x in &mut s[j * n + j + 1..j * n + n] {
+            *x *= inv;
+        }
+        for x in &mut s[j * n..j * n + j] {
+            *x = T::zero();
+        }
+    }
+}
+
+/// `w = l⁻¹` for a lower-triangular `l` (column-oriented forward substitution).
+pub fn lower_inverse<T: Scalar>(l: &DMatrix<T>, w: &mut DMatrix<T>) {
+    let n = l.nrows();
+    w.fill(T::zero());
+    let ls = l.as_slice();
+    let ws = w.as_mut_slice();
+    for c in 0..n {
+        let col = &mut ws[c * n..c * n + n];
+        col[c] = T::one();
+        for k in c..n {
+            let x = col[k] / ls[k * n + k];
+            col[k] = x;
+            if x == T::zero() {
+                continue;
+            }
+            for (ci, &li) in col[k + 1..].iter_mut().zip(&ls[k * n + k + 1..k * n + n]) {
+                *ci -= li * x;
+            }
+        }
+    }
+}
+
+/// `out = wᵀ w` for a lower-triangular `w` (both triangles written).
+pub fn gram_lower<T: Scalar>(w: &DMatrix<T>, out: &mut DMatrix<T>) {
+    let n = w.nrows();
+    let ws = w.as_slice();
+    for i in 0..n {
+        for j in i..n {
+            // rows k ≥ j of columns i and j
+            let a = &ws[i * n + j..i * n + n];
+            let b = &ws[j * n + j..j * n + n];
+            let x = a.iter().zip(b).fold(T::zero(), |acc, (&p, &q)| acc + p * q);
+            out[(i, j)] = x;
+            out[(j, i)] = x;
+        }
+    }
+}
