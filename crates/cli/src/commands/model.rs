@@ -36,6 +36,21 @@ pub enum ModelCommand {
         #[arg(long, default_value_t = LUNAR_GRAVITY, allow_negative_numbers = true)]
         gravity: f64,
     },
+    /// Analytic ABA derivatives ∂q̈/∂q, ∂q̈/∂v, ∂q̈/∂τ at a state {q, v, tau} (JSON; nv×nv, rows
+    /// = q̈ in our coordinate order, ∂/∂q columns in the free-flyer tangent space).
+    Derivatives {
+        /// The URDF file.
+        urdf: PathBuf,
+        /// JSON file with `q` (nq), `v` (nv) and `tau` (nv); our coordinate order.
+        #[arg(long)]
+        state: PathBuf,
+        /// Floating or fixed base.
+        #[arg(long, value_enum, default_value_t = Base::Floating)]
+        base: Base,
+        /// Gravity magnitude along −z (m/s²); default lunar.
+        #[arg(long, default_value_t = LUNAR_GRAVITY, allow_negative_numbers = true)]
+        gravity: f64,
+    },
 }
 
 /// The base joint, as chosen on the command line.
@@ -66,6 +81,12 @@ pub fn run(cmd: ModelCommand) -> Result<()> {
             base,
             gravity,
         } => dynamics(&urdf, &state, base.into(), gravity),
+        ModelCommand::Derivatives {
+            urdf,
+            state,
+            base,
+            gravity,
+        } => derivatives(&urdf, &state, base.into(), gravity),
     }
 }
 
@@ -269,7 +290,13 @@ struct DynamicsJson {
     energy: EnergyJson,
 }
 
-fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+/// The model with gravity `(0, 0, −gravity)` and a checked state read from `state`.
+fn model_and_state(
+    urdf: &Path,
+    state: &Path,
+    base: BaseKind,
+    gravity: f64,
+) -> Result<(Model<f64>, State)> {
     if !gravity.is_finite() {
         bail!("--gravity must be finite, got {gravity}");
     }
@@ -289,7 +316,11 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
     };
     lunar_dynamics::check_state(&model, &s.q, &s.v, &s.tau)
         .with_context(|| format!("bad state in {}", state.display()))?;
+    Ok((model, s))
+}
 
+fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+    let (model, s) = model_and_state(urdf, state, base, gravity)?;
     let mut data = lunar_dynamics::Data::new(&model);
     let m = lunar_dynamics::crba(&model, &mut data, &s.q).clone();
     let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
@@ -308,6 +339,37 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
             potential,
             total: kinetic + potential,
         },
+    };
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
+
+#[derive(Debug, Serialize)]
+struct DerivativesJson {
+    joint_names: Vec<String>,
+    qdd_aba: Vec<f64>,
+    daba_dq: Vec<Vec<f64>>,
+    daba_dv: Vec<Vec<f64>>,
+    daba_dtau: Vec<Vec<f64>>,
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
+}
+
+fn derivatives(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+    let (model, s) = model_and_state(urdf, state, base, gravity)?;
+    let mut data = lunar_dynamics::Data::new(&model);
+    let mut dd = lunar_dynamics::DerivativesData::new(&model);
+    lunar_dynamics::aba_derivatives(&model, &mut data, &mut dd, &s.q, &s.v, &s.tau);
+    let out = DerivativesJson {
+        joint_names: model.joint_names.clone(),
+        qdd_aba: dd.qdd.iter().copied().collect(),
+        daba_dq: rows(&dd.daba_dq),
+        daba_dv: rows(&dd.daba_dv),
+        daba_dtau: rows(&dd.minv),
     };
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
