@@ -1,7 +1,8 @@
 //! Times the analytic dynamics derivatives on the A1 free flyer (f64) and prints one JSON
 //! line `{"aba_derivatives_us":..,"rnea_derivatives_us":..,"aba_us":..}`: for each of 10 fixed
-//! random states, the median over 10 batches of the per-call time of a batch of 2k calls;
-//! reported is the best (minimum) of these 10 per-state medians.
+//! random states, the best of 20 batches of the per-call time of a batch of 500 calls (a best-of
+//! as on the Pinocchio side of `scripts/bench/bench_derivatives.py`: on a shared machine short
+//! batches that miss a preemption are the algorithm's time); reported is the best state.
 //! Run: `cargo run --release -p lunar-dynamics --example derivatives_timing`.
 
 use std::hint::black_box;
@@ -16,14 +17,14 @@ use rand_chacha::ChaCha8Rng;
 
 const A1: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/a1/a1.urdf");
 const STATES: usize = 10;
-const BATCHES: usize = 10;
-const CALLS: usize = 2_000;
+const BATCHES: usize = 20;
+const CALLS: usize = 500;
 
 fn time_us(mut f: impl FnMut()) -> f64 {
     for _ in 0..CALLS {
         f();
     }
-    let mut per_call: Vec<f64> = (0..BATCHES)
+    let per_call: Vec<f64> = (0..BATCHES)
         .map(|_| {
             let t = Instant::now();
             for _ in 0..CALLS {
@@ -32,8 +33,7 @@ fn time_us(mut f: impl FnMut()) -> f64 {
             t.elapsed().as_secs_f64() * 1e6 / CALLS as f64
         })
         .collect();
-    per_call.sort_by(f64::total_cmp);
-    per_call[BATCHES / 2]
+    per_call.into_iter().fold(f64::INFINITY, f64::min)
 }
 
 fn main() {

@@ -29,6 +29,7 @@ pub fn aba_derivatives<T: Scalar>(
     cholesky(&dd.mass_matrix, &mut dd.chol);
     lower_inverse(&dd.chol, &mut dd.chol_inv);
     gram_lower(&dd.chol_inv, &mut dd.minv);
+    // dense: a blocked f64 gemm beats skipping the structural zeros at this size
     dd.daba_dq.gemm(-T::one(), &dd.minv, &dd.dtau_dq, T::zero());
     dd.daba_dv.gemm(-T::one(), &dd.minv, &dd.dtau_dv, T::zero());
 }
@@ -74,13 +75,13 @@ pub fn lower_inverse<T: Scalar>(l: &DMatrix<T>, w: &mut DMatrix<T>) {
         let col = &mut ws[c * n..c * n + n];
         col[c] = T::one();
         for k in c..n {
-            let x = col[k] / ls[k * n + k];
+            let lk = &ls[k * n + k..k * n + n];
+            let x = col[k] / lk[0];
             col[k] = x;
-            if x == T::zero() {
-                continue;
-            }
-            for (ci, &li) in col[k + 1..].iter_mut().zip(&ls[k * n + k + 1..k * n + n]) {
-                *ci -= li * x;
+            if x != T::zero() {
+                for (ci, &li) in col[k + 1..].iter_mut().zip(&lk[1..]) {
+                    *ci -= li * x;
+                }
             }
         }
     }
