@@ -165,4 +165,36 @@ impl<T: Scalar> Actuation<T> {
             d_diag[iv] = d;
         }
     }
+
+    /// `∂τ_j/∂q*_j` of [`Actuation::compute`] into `out` (one per joint): `Kp` unless the PD
+    /// torque is clipped (then 0; the soft limits do not depend on the target).
+    pub(crate) fn target_gains(&self, q: &[T], v: &[T], targets: &[T], out: &mut [T]) {
+        for j in 0..self.kp.len() {
+            let (qj, vj) = (q[self.idx_q[j]], v[self.idx_v[j]]);
+            let t = self.kp[j] * (targets[j] - qj) - self.kd[j] * vj;
+            let e = self.effort[j];
+            out[j] = if t > e || t < -e {
+                T::zero()
+            } else {
+                self.kp[j]
+            };
+        }
+    }
+
+    /// `∂d_j/∂q̇_j` of the damping diagonal of [`Actuation::compute`] into `out` (length nv,
+    /// joint entries overwritten): only the regularised Coulomb friction's slope
+    /// `f ε²/(q̇² + ε²)^{3/2}` varies, `∂/∂q̇ = −3 f ε² q̇/(q̇² + ε²)^{5/2}`.
+    pub(crate) fn damping_rate(&self, v: &[T], out: &mut [T]) {
+        for j in 0..self.kp.len() {
+            let iv = self.idx_v[j];
+            let (f, vj) = (self.friction[j], v[iv]);
+            out[iv] = if f > T::zero() {
+                let e2 = self.friction_eps * self.friction_eps;
+                let s2 = vj * vj + e2;
+                -T::of(3.0) * f * e2 * vj / (s2 * s2 * s2.sqrt())
+            } else {
+                T::zero()
+            };
+        }
+    }
 }

@@ -8,6 +8,8 @@
 //! - [`actuation`]: clipped PD, soft joint limits, joint damping/friction.
 //! - [`World`]: allocation-free, transactional `step`, generic over [`lunar_model::Scalar`]
 //!   (a `Dual64` rollout differentiates through contact).
+//! - [`StepDerivatives`]: `World::step_derivatives`, the step Jacobians `∂x⁺/∂x`, `∂x⁺/∂u`
+//!   in tangent coordinates, through contact, for both integrators.
 //! - [`drop_protocol`]: the drop experiment with the reference CSV columns.
 
 pub mod actuation;
@@ -15,6 +17,7 @@ pub mod contact;
 pub mod error;
 pub mod protocol;
 pub mod settings;
+pub mod step_derivatives;
 pub mod terrain;
 pub mod world;
 
@@ -29,5 +32,6 @@ pub use settings::{
     ActuationSettings, BoxSpec, ContactSettings, Gravity, GravityPreset, HeightfieldSpec,
     Integrator, JointGains, SimSettings, TerrainSettings,
 };
+pub use step_derivatives::StepDerivatives;
 pub use terrain::{Feature, Hit, Terrain};
 pub use world::{Energy, Primitive, StepInfo, World};

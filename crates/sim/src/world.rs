@@ -64,24 +64,25 @@ pub struct Energy<T: Scalar> {
 /// The simulated world.
 #[derive(Debug)]
 pub struct World<T: Scalar> {
-    model: Model<T>,
-    data: Data<T>,
+    pub(crate) model: Model<T>,
+    pub(crate) data: Data<T>,
     terrain: Terrain,
-    settings: SimSettings,
-    actuation: Actuation<T>,
-    primitives: Vec<Primitive<T>>,
+    pub(crate) settings: SimSettings,
+    pub(crate) actuation: Actuation<T>,
+    pub(crate) primitives: Vec<Primitive<T>>,
     feet: Vec<FootState<T>>,
-    contacts: Vec<Contact<T>>,
+    pub(crate) contacts: Vec<Contact<T>>,
     q: DVector<T>,
     v: DVector<T>,
     steps: u64,
     // scratch
     q_next: DVector<T>,
-    v_next: DVector<T>,
-    tau: DVector<T>,
-    k_diag: DVector<T>,
-    d_diag: DVector<T>,
-    rhs: DVector<T>,
+    pub(crate) v_next: DVector<T>,
+    pub(crate) tau: DVector<T>,
+    pub(crate) k_diag: DVector<T>,
+    pub(crate) d_diag: DVector<T>,
+    /// Implicit integrator: the solved acceleration `x` after a step (nv).
+    pub(crate) rhs: DVector<T>,
     mat: DMatrix<T>,
     /// Parent of each velocity coordinate in the kinematic tree (nv; `usize::MAX` at a root):
     /// the branch-induced sparsity pattern of the mass matrix (Featherstone 2008, §6.5).

@@ -1,0 +1,510 @@
+//! [`StepDerivatives`]: the Jacobians of one [`World::step`], `A = ∂x⁺/∂x` and `B = ∂x⁺/∂u`,
+//! for the state `x = (q, v)` in tangent coordinates (free flyer: Pinocchio's `q ⊕ δ`, twist
+//! `[linear; angular]` in the base frame) and the PD targets `u`, through Hunt–Crossley
+//! contact, regularised friction and the clipped PD.
+//!
+//! Both integrators solve `Φ(q, v, x, u) = 0` for the acceleration `x`, then
+//! `v⁺ = v + dt·x`, `q⁺ = q ⊕ dt·v⁺`:
+//! - semi-implicit: `Φ = RNEA(q, v, x) − τ(q, v, u) − Σ_c J_cᵀ f_c`;
+//! - implicit damping: `Φ = RNEA(q, v, x) + dt·D x + dt²·K x − τ + dt·K v
+//!   + Σ_c J_cᵀ (W_c J_c x − f_c + dt·K_c J_c v)`, `W_c = dt·D_c + dt²·K_c`.
+//!
+//! so `∂x = −(∂Φ/∂x)⁻¹ ∂Φ` with `∂RNEA` from [`lunar_dynamics::rnea_derivatives`] at `a = x`.
+//! The contact terms are differentiated analytically in the world frame: the probe centre,
+//! contact point and body twist move with the tree (`∂S_j/∂q_k = S_k × S_j`); the local
+//! partials of the terrain probe (w.r.t. the probe centre) and of the contact law (w.r.t.
+//! depth, normal and point velocity) come from small fixed-size dual numbers. Kinks are
+//! handled as the primal does: the active contact set, the clipped joints (`∂τ/∂u = 0`) and
+//! the one-sided soft limits are those of the step's start state.
+
+use lunar_dynamics::aba_derivatives::{cholesky, gram_lower, lower_inverse};
+use lunar_dynamics::spatial::{cross, mat_vec};
+use lunar_dynamics::{DerivativesData, Motion, difference, integrate, rnea_derivatives};
+use lunar_model::{JointType, Model};
+use nalgebra::{Const, DMatrix, DVector, Matrix3, U1, Vector3};
+use num_dual::{Derivative, DualSVec64};
+
+use crate::contact::{Contact, contact_force};
+use crate::error::SimError;
+use crate::settings::{ContactSettings, Integrator};
+use crate::world::{StepInfo, World};
+
+/// Local dual type for the probe partials (3 directions: the probe centre).
+type D3 = DualSVec64<3>;
+/// Local dual type for the contact-law partials (depth, normal, point velocity).
+type D7 = DualSVec64<7>;
+/// Local dual type for the free-flyer integration Jacobians (δq, δw).
+type D12 = DualSVec64<12>;
+
+/// Output and work buffers of [`World::step_derivatives`], sized once by
+/// [`StepDerivatives::new`].
+#[derive(Debug)]
+pub struct StepDerivatives {
+    /// `A = ∂(q⁺, v⁺)/∂(q, v)` (2nv × 2nv), rows and columns `[tangent q; v]`.
+    pub a: DMatrix<f64>,
+    /// `B = ∂(q⁺, v⁺)/∂u` (2nv × n_joints), `u` = PD targets in `model.joint_names` order.
+    pub b: DMatrix<f64>,
+    /// Dynamics derivatives at the step's start state and acceleration.
+    pub dynamics: DerivativesData<f64>,
+    /// `∂Φ/∂(q, v, u)` then `∂x/∂(q, v, u)` (nv × (2nv + n_joints)).
+    rhs: DMatrix<f64>,
+    phi: DMatrix<f64>,
+    /// `∂Φ/∂x` (nv × nv), its Cholesky factor, the factor's inverse, its inverse.
+    solve: DMatrix<f64>,
+    chol: DMatrix<f64>,
+    chol_inv: DMatrix<f64>,
+    inv: DMatrix<f64>,
+    /// Last velocity coordinate of each body or of its nearest ancestor with one (nbodies).
+    body_last_dof: Vec<Option<usize>>,
+    /// Whether a velocity coordinate belongs to the free flyer (nv).
+    is_root: Vec<bool>,
+    /// Start state and acceleration of the step.
+    q0: DVector<f64>,
+    v0: DVector<f64>,
+    x: DVector<f64>,
+    gains: DVector<f64>,
+    rate: DVector<f64>,
+    /// Per contact along the body's root path (nv each): the path, point Jacobian columns at
+    /// the contact point, contact point moves and force changes.
+    chain: Vec<usize>,
+    jp: Vec<Vector3<f64>>,
+    dp: Vec<Vector3<f64>>,
+    dyq: Vec<Vector3<f64>>,
+    dyv: Vec<Vector3<f64>>,
+    /// Integration Jacobians of the free flyer (6×6 each): `∂(q ⊕ w)/∂q`, `∂(q ⊕ w)/∂w`.
+    int_q: DMatrix<f64>,
+    int_w: DMatrix<f64>,
+    dual_model: Model<D12>,
+    dq_0: Vec<D12>,
+    dq_a: Vec<D12>,
+    dq_b: Vec<D12>,
+    dq_1: Vec<D12>,
+    dv_dual: Vec<D12>,
+    d_out: Vec<D12>,
+}
+
+impl StepDerivatives {
+    /// Buffers for `world`'s model.
+    pub fn new(world: &World<f64>) -> Self {
+        let model = &world.model;
+        let (nv, nj, nb) = (model.nv, world.actuation.len(), model.bodies.len());
+        let mut body_last_dof = vec![None; nb];
+        let mut is_root = vec![false; nv];
+        for (i, b) in model.bodies.iter().enumerate() {
+            let up = b.parent.and_then(|p| body_last_dof[p]);
+            let n = b.joint.nv();
+            body_last_dof[i] = if n > 0 { Some(b.idx_v + n - 1) } else { up };
+            if matches!(b.joint, JointType::FreeFlyer) {
+                is_root[b.idx_v..b.idx_v + 6].fill(true);
+            }
+        }
+        let z = D12::from_re(0.0);
+        Self {
+            a: DMatrix::zeros(2 * nv, 2 * nv),
+            b: DMatrix::zeros(2 * nv, nj),
+            dynamics: DerivativesData::new(model),
+            rhs: DMatrix::zeros(nv, 2 * nv + nj),
+            phi: DMatrix::zeros(nv, 2 * nv + nj),
+            solve: DMatrix::zeros(nv, nv),
+            chol: DMatrix::zeros(nv, nv),
+            chol_inv: DMatrix::zeros(nv, nv),
+            inv: DMatrix::zeros(nv, nv),
+            body_last_dof,
+            is_root,
+            q0: DVector::zeros(model.nq),
+            v0: DVector::zeros(nv),
+            x: DVector::zeros(nv),
+            gains: DVector::zeros(nj),
+            rate: DVector::zeros(nv),
+            chain: Vec::with_capacity(nv),
+            jp: vec![Vector3::zeros(); nv],
+            dp: vec![Vector3::zeros(); nv],
+            dyq: vec![Vector3::zeros(); nv],
+            dyv: vec![Vector3::zeros(); nv],
+            int_q: DMatrix::identity(6, 6),
+            int_w: DMatrix::identity(6, 6),
+            dual_model: model.cast(),
+            dq_0: vec![z; model.nq],
+            dq_a: vec![z; model.nq],
+            dq_b: vec![z; model.nq],
+            dq_1: vec![z; model.nq],
+            dv_dual: vec![z; nv],
+            d_out: vec![z; nv],
+        }
+    }
+}
+
+impl World<f64> {
+    /// Takes one [`World::step`] with PD targets `targets` and writes its Jacobians at the
+    /// start state into `sd.a = ∂x⁺/∂x`, `sd.b = ∂x⁺/∂u` (see [`StepDerivatives`]). On error
+    /// the state is unchanged and `sd` is unspecified.
+    pub fn step_derivatives(
+        &mut self,
+        targets: &[f64],
+        sd: &mut StepDerivatives,
+    ) -> Result<StepInfo, SimError> {
+        sd.q0.copy_from(self.q());
+        sd.v0.copy_from(self.v());
+        let info = self.step(targets)?;
+        let implicit = matches!(self.settings.integrator, Integrator::ImplicitDamping);
+        match self.settings.integrator {
+            Integrator::ImplicitDamping => sd.x.copy_from(&self.rhs),
+            Integrator::SemiImplicitEuler => sd.x.copy_from(&self.data.qdd),
+        }
+        let (q0, v0) = (sd.q0.as_slice(), sd.v0.as_slice());
+        rnea_derivatives(&self.model, &mut sd.dynamics, q0, v0, sd.x.as_slice());
+        self.residual_jacobians(sd, targets, implicit);
+        for c in 0..self.contacts.len() {
+            let contact = self.contacts[c];
+            self.contact_jacobians(sd, &contact, implicit);
+        }
+        solve_for_x(sd);
+        self.assemble(sd);
+        Ok(info)
+    }
+
+    /// `∂Φ/∂(q, v, u)` of the rigid body, the actuation and the implicit terms into `sd.rhs`,
+    /// and `∂Φ/∂x` without contacts into `sd.solve`.
+    fn residual_jacobians(&self, sd: &mut StepDerivatives, targets: &[f64], implicit: bool) {
+        let nv = self.model.nv;
+        let dt = self.settings.dt;
+        let dd = &sd.dynamics;
+        sd.rhs.fill(0.0);
+        sd.rhs.view_mut((0, 0), (nv, nv)).copy_from(&dd.dtau_dq);
+        sd.rhs.view_mut((0, nv), (nv, nv)).copy_from(&dd.dtau_dv);
+        sd.solve.copy_from(&dd.mass_matrix);
+        let (k, d) = (&self.k_diag, &self.d_diag);
+        self.actuation
+            .damping_rate(sd.v0.as_slice(), sd.rate.as_mut_slice());
+        for i in 0..nv {
+            // −∂τ/∂q = K, −∂τ/∂v = D (zero on the free flyer)
+            sd.rhs[(i, i)] += k[i];
+            sd.rhs[(i, nv + i)] += d[i];
+            if implicit {
+                sd.rhs[(i, nv + i)] += dt * k[i] + dt * sd.rate[i] * sd.x[i];
+                sd.solve[(i, i)] += dt * d[i] + dt * dt * k[i];
+            }
+        }
+        self.actuation.target_gains(
+            sd.q0.as_slice(),
+            sd.v0.as_slice(),
+            targets,
+            sd.gains.as_mut_slice(),
+        );
+        for (j, &iv) in self.actuation.idx_v.iter().enumerate() {
+            sd.rhs[(iv, 2 * nv + j)] = -sd.gains[j];
+        }
+    }
+
+    /// Adds one contact's `∂(J_cᵀ y_c)/∂(q, v)` to `sd.rhs` and `J_cᵀ W_c J_c` to `sd.solve`
+    /// (`y_c = −f_c`, or `W_c J_c x − f_c + dt·K_c J_c v` for the implicit integrator).
+    fn contact_jacobians(&self, sd: &mut StepDerivatives, c: &Contact<f64>, implicit: bool) {
+        let nv = self.model.nv;
+        let dt = self.settings.dt;
+        let cs = &self.settings.contact;
+        let Some((center, pc)) = self.probe_partials(sd, c) else {
+            return;
+        };
+        // path from the root to the contact body, root first
+        sd.chain.clear();
+        let mut j = sd.body_last_dof[c.body];
+        while let Some(k) = j {
+            sd.chain.push(k);
+            j = sd.dynamics.dof_parent[k];
+        }
+        sd.chain.reverse();
+        let dd = &sd.dynamics;
+        let p = c.point;
+        // body twists under v and x, and their prefix sums along the path
+        let (mut ov, mut ox) = (Motion::zero(), Motion::zero());
+        for &k in &sd.chain {
+            ov += dd.s[k] * sd.v0[k];
+            ox += dd.s[k] * sd.x[k];
+        }
+        let at = |m: &Motion<f64>, pt: &Vector3<f64>| m.linear + cross(&m.angular, pt);
+        let vel = at(&ov, &p);
+        let xi = at(&ox, &p);
+        let law = contact_law_partials(cs, c, &vel, &xi, dt, implicit);
+        let (mut vpre, mut xpre) = (Motion::zero(), Motion::zero());
+        for (i, &k) in sd.chain.iter().enumerate() {
+            let s = dd.s[k];
+            let jc = at(&s, &center);
+            let jp = at(&s, &p);
+            let dp = mat_vec(&pc.point, &jc);
+            let dn = mat_vec(&pc.normal, &jc);
+            let ddepth = pc.depth.dot(&jc);
+            let (dov, dox) = if sd.is_root[k] {
+                (s.cross(&ov), s.cross(&ox))
+            } else {
+                (s.cross(&(ov - vpre)), s.cross(&(ox - xpre)))
+            };
+            let dvel = at(&dov, &p) + cross(&ov.angular, &dp);
+            let dxi = at(&dox, &p) + cross(&ox.angular, &dp);
+            sd.dyq[i] = law.d_depth * ddepth
+                + mat_vec(&law.d_normal, &dn)
+                + mat_vec(&law.d_vel, &dvel)
+                + mat_vec(&law.w, &dxi);
+            sd.dyv[i] = mat_vec(&law.d_vel, &jp);
+            sd.jp[i] = jp;
+            sd.dp[i] = dp;
+            vpre += s * sd.v0[k];
+            xpre += s * sd.x[k];
+        }
+        let y = law.y;
+        let f = lunar_dynamics::Force::new(cross(&p, &y), y);
+        let m = sd.chain.len();
+        for a in 0..m {
+            let j = sd.chain[a];
+            let sj = dd.s[j];
+            for i in 0..m {
+                let k = sd.chain[i];
+                let (dp, dy) = (sd.dp[i], sd.dyq[i]);
+                let mut g = sj.dot(&lunar_dynamics::Force::new(
+                    cross(&dp, &y) + cross(&p, &dy),
+                    dy,
+                ));
+                if sd.is_root[k] || i < a {
+                    g += dd.s[k].cross(&sj).dot(&f);
+                }
+                sd.rhs[(j, k)] += g;
+                let dyv = sd.dyv[i];
+                sd.rhs[(j, nv + k)] += sj.dot(&lunar_dynamics::Force::new(cross(&p, &dyv), dyv));
+                if implicit {
+                    sd.solve[(j, k)] += sd.jp[a].dot(&mat_vec(&law.w, &sd.jp[i]));
+                }
+            }
+        }
+    }
+
+    /// World probe centre of contact `c` and the partials of its hit w.r.t. that centre.
+    fn probe_partials(
+        &self,
+        sd: &StepDerivatives,
+        c: &Contact<f64>,
+    ) -> Option<(Vector3<f64>, ProbePartials)> {
+        let prim = &self.primitives[c.primitive];
+        let x = &sd.dynamics.world_from_body[c.body];
+        let margin = self.settings.contact.margin;
+        let mut best: Option<(f64, Vector3<f64>, ProbePartials)> = None;
+        for pb in &prim.points {
+            let cw = x.rotation * pb + x.translation;
+            let cd = Vector3::from_fn(|i, _| {
+                let mut e = nalgebra::SVector::<f64, 3>::zeros();
+                e[i] = 1.0;
+                D3::new(cw[i], Derivative::some(e))
+            });
+            self.terrain()
+                .probe(&cd, D3::from_re(prim.radius), margin, |hit| {
+                    if hit.feature != c.feature {
+                        return;
+                    }
+                    let pt = hit.point.map(|e| e.re);
+                    let dist = (pt - c.point).norm();
+                    if best.as_ref().is_some_and(|b| b.0 <= dist) {
+                        return;
+                    }
+                    let g = |e: D3| e.eps.unwrap_generic(Const::<3>, U1);
+                    best = Some((
+                        dist,
+                        cw,
+                        ProbePartials {
+                            depth: g(hit.depth),
+                            normal: Matrix3::from_rows(&[
+                                g(hit.normal.x).transpose(),
+                                g(hit.normal.y).transpose(),
+                                g(hit.normal.z).transpose(),
+                            ]),
+                            point: Matrix3::from_rows(&[
+                                g(hit.point.x).transpose(),
+                                g(hit.point.y).transpose(),
+                                g(hit.point.z).transpose(),
+                            ]),
+                        },
+                    ));
+                });
+        }
+        best.map(|(_, cw, pp)| (cw, pp))
+    }
+
+    /// `A` and `B` from `∂x/∂(q, v, u)` (in `sd.rhs`) and the integration Jacobians.
+    fn assemble(&self, sd: &mut StepDerivatives) {
+        let nv = self.model.nv;
+        let nj = self.actuation.len();
+        let dt = self.settings.dt;
+        sd.a.fill(0.0);
+        sd.b.fill(0.0);
+        // v⁺ rows: ∂v⁺/∂q = dt X_q, ∂v⁺/∂v = 1 + dt X_v, ∂v⁺/∂u = dt X_u
+        for c in 0..2 * nv + nj {
+            for r in 0..nv {
+                let x = dt * sd.rhs[(r, c)];
+                if c < 2 * nv {
+                    sd.a[(nv + r, c)] = x;
+                } else {
+                    sd.b[(nv + r, c - 2 * nv)] = x;
+                }
+            }
+        }
+        for i in 0..nv {
+            sd.a[(nv + i, nv + i)] += 1.0;
+        }
+        // q⁺ = q ⊕ w, w = dt v⁺: ∂q⁺ = I_q δq + I_w dt ∂v⁺ (identity on 1-dof joints)
+        let root = self.model.bodies[0].idx_v;
+        let floating = matches!(self.model.bodies[0].joint, JointType::FreeFlyer);
+        if floating {
+            integration_jacobians(&self.model, sd, dt);
+        }
+        for c in 0..2 * nv + nj {
+            for r in 0..nv {
+                let mut x = 0.0;
+                if floating && (root..root + 6).contains(&r) {
+                    for k in 0..6 {
+                        x += sd.int_w[(r - root, k)] * dt * column(sd, nv, root + k, c);
+                    }
+                    if c < nv && (root..root + 6).contains(&c) {
+                        x += sd.int_q[(r - root, c - root)];
+                    }
+                } else {
+                    x = dt * column(sd, nv, r, c);
+                    if c == r {
+                        x += 1.0;
+                    }
+                }
+                if c < 2 * nv {
+                    sd.a[(r, c)] = x;
+                } else {
+                    sd.b[(r, c - 2 * nv)] = x;
+                }
+            }
+        }
+    }
+}
+
+/// Entry `(r, c)` of `∂v⁺/∂(q, v, u)` (from the `v⁺` rows already in `sd.a` / `sd.b`).
+fn column(sd: &StepDerivatives, nv: usize, r: usize, c: usize) -> f64 {
+    if c < 2 * nv {
+        sd.a[(nv + r, c)]
+    } else {
+        sd.b[(nv + r, c - 2 * nv)]
+    }
+}
+
+/// `∂(depth, normal, point)` of a terrain hit w.r.t. the probe centre (world).
+#[derive(Clone, Copy, Debug)]
+struct ProbePartials {
+    depth: Vector3<f64>,
+    normal: Matrix3<f64>,
+    point: Matrix3<f64>,
+}
+
+/// The contact's generalised-force vector `y` and its partials w.r.t. depth, normal and point
+/// velocity (at fixed `ξ = J x`), with `W = ∂y/∂ξ`.
+#[derive(Clone, Copy, Debug)]
+struct LawPartials {
+    y: Vector3<f64>,
+    d_depth: Vector3<f64>,
+    d_normal: Matrix3<f64>,
+    d_vel: Matrix3<f64>,
+    w: Matrix3<f64>,
+}
+
+/// `y = −f` (semi-implicit) or `W ξ − f + dt·K vel` (implicit) by one 7-direction dual pass.
+fn contact_law_partials(
+    cs: &ContactSettings,
+    c: &Contact<f64>,
+    vel: &Vector3<f64>,
+    xi: &Vector3<f64>,
+    dt: f64,
+    implicit: bool,
+) -> LawPartials {
+    let seed = |x: f64, k: usize| {
+        let mut e = nalgebra::SVector::<f64, 7>::zeros();
+        e[k] = 1.0;
+        D7::new(x, Derivative::some(e))
+    };
+    let depth = seed(c.depth, 0);
+    let n = Vector3::new(
+        seed(c.normal.x, 1),
+        seed(c.normal.y, 2),
+        seed(c.normal.z, 3),
+    );
+    let vd = Vector3::new(seed(vel.x, 4), seed(vel.y, 5), seed(vel.z, 6));
+    let cf = contact_force(cs, depth, &n, &vd);
+    let (dt_d, xi_d) = (D7::from_re(dt), xi.map(D7::from_re));
+    let (y, w) = if implicit {
+        let w = cf.damping * dt_d + cf.stiffness * (dt_d * dt_d);
+        (
+            mat_vec(&w, &xi_d) - cf.force + mat_vec(&cf.stiffness, &vd) * dt_d,
+            w.map(|e| e.re),
+        )
+    } else {
+        (-cf.force, Matrix3::zeros())
+    };
+    let g = |e: D7| e.eps.unwrap_generic(Const::<7>, U1);
+    let rows: [nalgebra::SVector<f64, 7>; 3] = [g(y.x), g(y.y), g(y.z)];
+    let m = |c0: usize| Matrix3::from_fn(|r, k| rows[r][c0 + k]);
+    LawPartials {
+        y: y.map(|e| e.re),
+        d_depth: Vector3::new(rows[0][0], rows[1][0], rows[2][0]),
+        d_normal: m(1),
+        d_vel: m(4),
+        w,
+    }
+}
+
+/// `∂x/∂(q, v, u) = −(∂Φ/∂x)⁻¹ ∂Φ/∂(q, v, u)`, in place in `sd.rhs`.
+fn solve_for_x(sd: &mut StepDerivatives) {
+    let nv = sd.solve.nrows();
+    for j in 0..nv {
+        for i in 0..j {
+            sd.solve[(i, j)] = sd.solve[(j, i)];
+        }
+    }
+    cholesky(&sd.solve, &mut sd.chol);
+    lower_inverse(&sd.chol, &mut sd.chol_inv);
+    gram_lower(&sd.chol_inv, &mut sd.inv);
+    sd.phi.copy_from(&sd.rhs);
+    sd.rhs.gemm(-1.0, &sd.inv, &sd.phi, 0.0);
+}
+
+/// Free-flyer blocks of `∂(q ⊕ w)/∂q` and `∂(q ⊕ w)/∂w` (tangent coordinates at `q ⊕ w`,
+/// `w = dt·v⁺`) by one 12-direction dual pass of `integrate` and `difference`.
+fn integration_jacobians(model: &Model<f64>, sd: &mut StepDerivatives, dt: f64) {
+    let nv = model.nv;
+    let root = model.bodies[0].idx_v;
+    let md = &sd.dual_model;
+    let seed = |x: f64, k: Option<usize>| match k {
+        Some(k) => {
+            let mut e = nalgebra::SVector::<f64, 12>::zeros();
+            e[k] = 1.0;
+            D12::new(x, Derivative::some(e))
+        }
+        None => D12::from_re(x),
+    };
+    for (i, &qi) in sd.q0.iter().enumerate() {
+        sd.dq_0[i] = D12::from_re(qi);
+    }
+    // q ⊕ δq
+    for i in 0..nv {
+        let k = (root..root + 6).contains(&i).then(|| i - root);
+        sd.dv_dual[i] = seed(0.0, k);
+    }
+    integrate(md, &sd.dq_0, &sd.dv_dual, D12::from_re(1.0), &mut sd.dq_a);
+    // (q ⊕ δq) ⊕ (w + δw), w = dt·v⁺
+    for i in 0..nv {
+        let k = (root..root + 6).contains(&i).then(|| 6 + i - root);
+        let w = dt * (sd.v0[i] + dt * sd.x[i]);
+        sd.dv_dual[i] = seed(w, k);
+    }
+    integrate(md, &sd.dq_a, &sd.dv_dual, D12::from_re(1.0), &mut sd.dq_b);
+    for (a, b) in sd.dq_1.iter_mut().zip(&sd.dq_b) {
+        *a = D12::from_re(b.re);
+    }
+    difference(md, &sd.dq_1, &sd.dq_b, &mut sd.d_out);
+    for r in 0..6 {
+        let g = sd.d_out[root + r].eps.unwrap_generic(Const::<12>, U1);
+        for k in 0..6 {
+            sd.int_q[(r, k)] = g[k];
+            sd.int_w[(r, k)] = g[6 + k];
+        }
+    }
+}
