@@ -44,6 +44,11 @@ pub struct StepDerivatives {
     pub a: DMatrix<f64>,
     /// `B = ∂(q⁺, v⁺)/∂u` (2nv × n_joints), `u` = PD targets in `model.joint_names` order.
     pub b: DMatrix<f64>,
+    /// `∂(Σ foot normal forces)/∂(q, v)` at the start state (2nv; the feet's contact sensors,
+    /// [`World::feet`]).
+    pub foot_force: DVector<f64>,
+    /// `∂(Σ non-foot normal forces)/∂(q, v)` at the start state (2nv).
+    pub non_foot_force: DVector<f64>,
     /// Dynamics derivatives at the step's start state and acceleration.
     pub dynamics: DerivativesData<f64>,
     /// `∂Φ/∂(q, v, u)` then `∂x/∂(q, v, u)` (nv × (2nv + n_joints)).
@@ -102,6 +107,8 @@ impl StepDerivatives {
         Self {
             a: DMatrix::zeros(2 * nv, 2 * nv),
             b: DMatrix::zeros(2 * nv, nj),
+            foot_force: DVector::zeros(2 * nv),
+            non_foot_force: DVector::zeros(2 * nv),
             dynamics: DerivativesData::new(model),
             rhs: DMatrix::zeros(nv, 2 * nv + nj),
             phi: DMatrix::zeros(nv, 2 * nv + nj),
@@ -154,6 +161,8 @@ impl World<f64> {
         let (q0, v0) = (sd.q0.as_slice(), sd.v0.as_slice());
         rnea_derivatives(&self.model, &mut sd.dynamics, q0, v0, sd.x.as_slice());
         self.residual_jacobians(sd, targets, implicit);
+        sd.foot_force.fill(0.0);
+        sd.non_foot_force.fill(0.0);
         for c in 0..self.contacts.len() {
             let contact = self.contacts[c];
             self.contact_jacobians(sd, &contact, implicit);
@@ -245,6 +254,15 @@ impl World<f64> {
                 + mat_vec(&law.d_vel, &dvel)
                 + mat_vec(&law.w, &dxi);
             sd.dyv[i] = mat_vec(&law.d_vel, &jp);
+            let dfn_q = law.fn_depth * ddepth + law.fn_normal.dot(&dn) + law.fn_vel.dot(&dvel);
+            let dfn_v = law.fn_vel.dot(&jp);
+            let sensor = if c.foot.is_some() {
+                &mut sd.foot_force
+            } else {
+                &mut sd.non_foot_force
+            };
+            sensor[k] += dfn_q;
+            sensor[nv + k] += dfn_v;
             sd.jp[i] = jp;
             sd.dp[i] = dp;
             vpre += s * sd.v0[k];
@@ -405,6 +423,10 @@ struct LawPartials {
     d_normal: Matrix3<f64>,
     d_vel: Matrix3<f64>,
     w: Matrix3<f64>,
+    /// Partials of the normal force `f_n` w.r.t. depth, normal and point velocity.
+    fn_depth: f64,
+    fn_normal: Vector3<f64>,
+    fn_vel: Vector3<f64>,
 }
 
 /// `y = −f` (semi-implicit) or `W ξ − f + dt·K vel` (implicit) by one 7-direction dual pass.
@@ -442,7 +464,11 @@ fn contact_law_partials(
     let g = |e: D7| e.eps.unwrap_generic(Const::<7>, U1);
     let rows: [nalgebra::SVector<f64, 7>; 3] = [g(y.x), g(y.y), g(y.z)];
     let m = |c0: usize| Matrix3::from_fn(|r, k| rows[r][c0 + k]);
+    let gn = g(cf.normal_force);
     LawPartials {
+        fn_depth: gn[0],
+        fn_normal: Vector3::new(gn[1], gn[2], gn[3]),
+        fn_vel: Vector3::new(gn[4], gn[5], gn[6]),
         y: y.map(|e| e.re),
         d_depth: Vector3::new(rows[0][0], rows[1][0], rows[2][0]),
         d_normal: m(1),

@@ -136,3 +136,36 @@ fn step_jacobians_match_fd_implicit() {
 fn step_jacobians_match_fd_semi_implicit() {
     check(Integrator::SemiImplicitEuler);
 }
+
+/// `∂(Σ foot normal forces)/∂x` (the contact sensors the objective reads) vs central FD.
+#[test]
+fn foot_force_gradient_matches_fd() {
+    let (mut w, u) = standing(Integrator::ImplicitDamping);
+    let model = w.model().clone();
+    let nv = model.nv;
+    let (q, v) = (w.q().as_slice().to_vec(), w.v().as_slice().to_vec());
+    let mut sd = StepDerivatives::new(&w);
+    w.step_derivatives(&u, &mut sd).unwrap();
+    let h = 1e-6;
+    let mut force = |k: usize, sign: f64| {
+        let (mut qp, mut vp) = (q.clone(), v.clone());
+        if k < nv {
+            let mut e = vec![0.0; nv];
+            e[k] = sign * h;
+            integrate(&model, &q, &e, 1.0, &mut qp);
+        } else {
+            vp[k - nv] += sign * h;
+        }
+        w.set_state(&qp, &vp, 0.0).unwrap();
+        w.step(&u).unwrap();
+        w.feet().iter().map(|f| f.normal_force).sum::<f64>()
+    };
+    let fd = DVector::from_iterator(
+        2 * nv,
+        (0..2 * nv).map(|k| (force(k, 1.0) - force(k, -1.0)) / (2.0 * h)),
+    );
+    let e = (&sd.foot_force - &fd).norm() / fd.norm();
+    eprintln!("foot force gradient: rel {e:.2e} (‖FD‖ {:.3e})", fd.norm());
+    assert!(e <= TOL, "foot force gradient vs FD rel {e:.2e}");
+    assert_eq!(sd.non_foot_force.norm(), 0.0, "no non-foot contact here");
+}
