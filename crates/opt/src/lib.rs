@@ -9,8 +9,11 @@
 //! - [`params`]: θ (6 times, or 18 = times, x, z) and [`GenericMptg`], the scalar-generic
 //!   prior built from `lunar_mptg`'s generic spline and IK;
 //! - [`settings`]: [`ObjectiveSettings`], [`ScpSettings`], the TOML [`OptimizeConfig`];
+//! - [`adjoint`]: the same gradient by a backward pass over the stored trajectory
+//!   ([`Objective::gradient_adjoint`]), its cost independent of the number of parameters;
 //! - [`metrics`]: per-cycle apex, distance and falls of an `f64` trace.
 
+pub mod adjoint;
 pub mod error;
 pub mod metrics;
 pub mod objective;

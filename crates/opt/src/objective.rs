@@ -123,21 +123,21 @@ pub struct Evaluation {
 
 /// Running log-sum-exp with a primal shift: `smax = m + ln(Σ exp(β(y − m)))/β`.
 #[derive(Clone, Copy, Debug)]
-struct SoftMax<S: Scalar> {
+pub(crate) struct SoftMax<S: Scalar> {
     beta: f64,
     shift: f64,
     sum: S,
 }
 
 impl<S: Scalar> SoftMax<S> {
-    fn new(beta: f64) -> Self {
+    pub(crate) fn new(beta: f64) -> Self {
         Self {
             beta,
             shift: f64::NEG_INFINITY,
             sum: S::zero(),
         }
     }
-    fn push(&mut self, y: S) {
+    pub(crate) fn push(&mut self, y: S) {
         let yv = y.val();
         if yv > self.shift {
             if self.shift.is_finite() {
@@ -147,7 +147,7 @@ impl<S: Scalar> SoftMax<S> {
         }
         self.sum += ((y - S::of(self.shift)) * S::of(self.beta)).exp();
     }
-    fn value(&self) -> S {
+    pub(crate) fn value(&self) -> S {
         if !self.shift.is_finite() {
             return S::zero();
         }
@@ -158,20 +158,20 @@ impl<S: Scalar> SoftMax<S> {
 /// The objective over a fixed model, simulator settings and base main points.
 #[derive(Debug, Clone)]
 pub struct Objective {
-    model: Model<f64>,
-    sim: SimSettings,
-    settings: ObjectiveSettings,
-    base: MainPoints,
-    geometry: LegGeometry,
+    pub(crate) model: Model<f64>,
+    pub(crate) sim: SimSettings,
+    pub(crate) settings: ObjectiveSettings,
+    pub(crate) base: MainPoints,
+    pub(crate) geometry: LegGeometry,
     /// `lowest foot point − z_foot(0)`: the constant part of the spawn height (m).
-    foot_offset: f64,
-    nq: usize,
-    nv: usize,
-    idx_q: Vec<usize>,
-    settle_steps: usize,
-    weight: f64,
-    n_steps: usize,
-    steps_per_cycle: usize,
+    pub(crate) foot_offset: f64,
+    pub(crate) nq: usize,
+    pub(crate) nv: usize,
+    pub(crate) idx_q: Vec<usize>,
+    pub(crate) settle_steps: usize,
+    pub(crate) weight: f64,
+    pub(crate) n_steps: usize,
+    pub(crate) steps_per_cycle: usize,
 }
 
 impl Objective {

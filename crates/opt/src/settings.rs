@@ -70,6 +70,10 @@ pub struct RolloutSettings {
     /// Time (s) the robot settles holding `a_MPTG(0)` before the first cycle (part of the
     /// differentiated rollout: `a_MPTG(0)` depends on θ). Default 0.3 s (the jump tasks').
     pub settle_time: f64,
+    /// Adjoint gradient ([`crate::Objective::gradient_adjoint`]) memory: keep every `L`-th
+    /// state and re-simulate each segment once in the backward pass (`0` or `1`, the default,
+    /// keep every state: `8·(nq + nv)` bytes per step, 4.3 MB for the default A1 rollout).
+    pub adjoint_checkpoint: usize,
 }
 
 impl Default for RolloutSettings {
@@ -80,6 +84,7 @@ impl Default for RolloutSettings {
             stand_clearance: 0.002,
             velocity_feedforward: false,
             settle_time: 0.3,
+            adjoint_checkpoint: 0,
         }
     }
 }
