@@ -3,7 +3,8 @@
 //! `cargo run --release -p lunar-opt --example gradient_cost -- [main_points.toml] [seconds] [reps]`
 //! (defaults: `assets/mptg/default.toml`, one full cycle, 3 repetitions). Prints the ratio for
 //! 6 (times) and 18 (times, x, z) parameters and several chunk sizes (directions per dual
-//! rollout); central finite differences cost `2n + 1` rollouts (13× and 37×).
+//! rollout) and for the adjoint gradient; central finite differences cost `2n + 1` rollouts
+//! (13× and 37×).
 use std::time::Instant;
 
 use lunar_model::{BaseKind, Model};
@@ -82,7 +83,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let g = time(reps, || obj.gradient(&th))?;
         println!(
-            "  Objective::gradient (the default): {:.4} s = {:.1}× primal",
+            "  Objective::gradient (dual, chunks of 6): {:.4} s = {:.1}× primal",
+            g,
+            g / primal
+        );
+        let g = time(reps, || obj.gradient_adjoint(&th))?;
+        println!(
+            "  Objective::gradient_adjoint: {:.4} s = {:.1}× primal",
             g,
             g / primal
         );

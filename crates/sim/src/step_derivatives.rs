@@ -19,7 +19,7 @@
 
 use lunar_dynamics::aba_derivatives::{cholesky, gram_lower, lower_inverse};
 use lunar_dynamics::spatial::{cross, mat_vec};
-use lunar_dynamics::{DerivativesData, Motion, difference, integrate, rnea_derivatives};
+use lunar_dynamics::{DerivativesData, Force, Motion, difference, integrate, rnea_derivatives};
 use lunar_model::{JointType, Model};
 use nalgebra::{Const, DMatrix, DVector, Matrix3, U1, Vector3};
 use num_dual::{Derivative, DualSVec64};
@@ -76,10 +76,16 @@ pub struct StepDerivatives {
     dp: Vec<Vector3<f64>>,
     dyq: Vec<Vector3<f64>>,
     dyv: Vec<Vector3<f64>>,
+    fq: Vec<Force<f64>>,
+    fqr: Vec<Force<f64>>,
+    fv: Vec<Force<f64>>,
+    wjp: Vec<Vector3<f64>>,
     /// Integration Jacobians of the free flyer (6×6 each): `∂(q ⊕ w)/∂q`, `∂(q ⊕ w)/∂w`.
     int_q: DMatrix<f64>,
     int_w: DMatrix<f64>,
     dual_model: Model<D12>,
+    root_q: usize,
+    root_v: usize,
     dq_0: Vec<D12>,
     dq_a: Vec<D12>,
     dq_b: Vec<D12>,
@@ -111,7 +117,7 @@ impl StepDerivatives {
             non_foot_force: DVector::zeros(2 * nv),
             dynamics: DerivativesData::new(model),
             rhs: DMatrix::zeros(nv, 2 * nv + nj),
-            phi: DMatrix::zeros(nv, 2 * nv + nj),
+            phi: DMatrix::zeros(nv, 2 * nv),
             solve: DMatrix::zeros(nv, nv),
             chol: DMatrix::zeros(nv, nv),
             chol_inv: DMatrix::zeros(nv, nv),
@@ -128,15 +134,21 @@ impl StepDerivatives {
             dp: vec![Vector3::zeros(); nv],
             dyq: vec![Vector3::zeros(); nv],
             dyv: vec![Vector3::zeros(); nv],
+            fq: vec![Force::zero(); nv],
+            fqr: vec![Force::zero(); nv],
+            fv: vec![Force::zero(); nv],
+            wjp: vec![Vector3::zeros(); nv],
             int_q: DMatrix::identity(6, 6),
             int_w: DMatrix::identity(6, 6),
-            dual_model: model.cast(),
-            dq_0: vec![z; model.nq],
-            dq_a: vec![z; model.nq],
-            dq_b: vec![z; model.nq],
-            dq_1: vec![z; model.nq],
-            dv_dual: vec![z; nv],
-            d_out: vec![z; nv],
+            dual_model: root_model(model),
+            root_q: model.bodies[0].idx_q,
+            root_v: model.bodies[0].idx_v,
+            dq_0: vec![z; 7],
+            dq_a: vec![z; 7],
+            dq_b: vec![z; 7],
+            dq_1: vec![z; 7],
+            dv_dual: vec![z; 6],
+            d_out: vec![z; 6],
         }
     }
 }
@@ -167,7 +179,7 @@ impl World<f64> {
             let contact = self.contacts[c];
             self.contact_jacobians(sd, &contact, implicit);
         }
-        solve_for_x(sd);
+        solve_for_x(sd, &self.actuation.idx_v);
         self.assemble(sd);
         Ok(info)
     }
@@ -268,27 +280,34 @@ impl World<f64> {
             vpre += s * sd.v0[k];
             xpre += s * sd.x[k];
         }
+        // per path coordinate k, the force-like vectors whose pairing with S_j gives the
+        // entries: the moved point and force, plus the rotation of S_j when k moves it
+        // ((S_k × S_j)·F = −S_j·(S_k ×* F))
         let y = law.y;
-        let f = lunar_dynamics::Force::new(cross(&p, &y), y);
+        let f = Force::new(cross(&p, &y), y);
         let m = sd.chain.len();
+        for i in 0..m {
+            let (dp, dy, dyv) = (sd.dp[i], sd.dyq[i], sd.dyv[i]);
+            let fq = Force::new(cross(&dp, &y) + cross(&p, &dy), dy);
+            sd.fq[i] = fq;
+            sd.fqr[i] = fq - dd.s[sd.chain[i]].cross_force(&f);
+            sd.fv[i] = Force::new(cross(&p, &dyv), dyv);
+            sd.wjp[i] = mat_vec(&law.w, &sd.jp[i]);
+        }
         for a in 0..m {
             let j = sd.chain[a];
             let sj = dd.s[j];
             for i in 0..m {
                 let k = sd.chain[i];
-                let (dp, dy) = (sd.dp[i], sd.dyq[i]);
-                let mut g = sj.dot(&lunar_dynamics::Force::new(
-                    cross(&dp, &y) + cross(&p, &dy),
-                    dy,
-                ));
-                if sd.is_root[k] || i < a {
-                    g += dd.s[k].cross(&sj).dot(&f);
-                }
-                sd.rhs[(j, k)] += g;
-                let dyv = sd.dyv[i];
-                sd.rhs[(j, nv + k)] += sj.dot(&lunar_dynamics::Force::new(cross(&p, &dyv), dyv));
+                let fq = if sd.is_root[k] || i < a {
+                    &sd.fqr[i]
+                } else {
+                    &sd.fq[i]
+                };
+                sd.rhs[(j, k)] += sj.dot(fq);
+                sd.rhs[(j, nv + k)] += sj.dot(&sd.fv[i]);
                 if implicit {
-                    sd.solve[(j, k)] += sd.jp[a].dot(&mat_vec(&law.w, &sd.jp[i]));
+                    sd.solve[(j, k)] += sd.jp[a].dot(&sd.wjp[i]);
                 }
             }
         }
@@ -344,65 +363,52 @@ impl World<f64> {
         best.map(|(_, cw, pp)| (cw, pp))
     }
 
-    /// `A` and `B` from `∂x/∂(q, v, u)` (in `sd.rhs`) and the integration Jacobians.
+    /// `A` and `B` from `∂x/∂(q, v, u)` (in `sd.rhs`) and the integration Jacobians:
+    /// `∂v⁺ = 1·δv + dt ∂x`, `∂q⁺ = I_q δq + I_w dt ∂v⁺` (`I_q`, `I_w` identity on 1-dof
+    /// joints).
     fn assemble(&self, sd: &mut StepDerivatives) {
         let nv = self.model.nv;
         let nj = self.actuation.len();
         let dt = self.settings.dt;
-        sd.a.fill(0.0);
-        sd.b.fill(0.0);
-        // v⁺ rows: ∂v⁺/∂q = dt X_q, ∂v⁺/∂v = 1 + dt X_v, ∂v⁺/∂u = dt X_u
-        for c in 0..2 * nv + nj {
-            for r in 0..nv {
-                let x = dt * sd.rhs[(r, c)];
-                if c < 2 * nv {
-                    sd.a[(nv + r, c)] = x;
-                } else {
-                    sd.b[(nv + r, c - 2 * nv)] = x;
-                }
-            }
-        }
-        for i in 0..nv {
-            sd.a[(nv + i, nv + i)] += 1.0;
-        }
-        // q⁺ = q ⊕ w, w = dt v⁺: ∂q⁺ = I_q δq + I_w dt ∂v⁺ (identity on 1-dof joints)
         let root = self.model.bodies[0].idx_v;
         let floating = matches!(self.model.bodies[0].joint, JointType::FreeFlyer);
         if floating {
-            integration_jacobians(&self.model, sd, dt);
+            integration_jacobians(sd, dt);
         }
-        for c in 0..2 * nv + nj {
+        let n2 = 2 * nv;
+        for c in 0..n2 + nj {
+            let x = &sd.rhs.as_slice()[c * nv..(c + 1) * nv];
+            let col = if c < n2 {
+                &mut sd.a.as_mut_slice()[c * n2..(c + 1) * n2]
+            } else {
+                &mut sd.b.as_mut_slice()[(c - n2) * n2..(c - n2 + 1) * n2]
+            };
+            let (qrows, vrows) = col.split_at_mut(nv);
             for r in 0..nv {
-                let mut x = 0.0;
-                if floating && (root..root + 6).contains(&r) {
+                vrows[r] = dt * x[r];
+            }
+            if (nv..n2).contains(&c) {
+                vrows[c - nv] += 1.0;
+            }
+            for r in 0..nv {
+                qrows[r] = dt * vrows[r];
+            }
+            if c < nv {
+                qrows[c] += 1.0;
+            }
+            if floating {
+                let mut base = [0.0; 6];
+                for (r, b) in base.iter_mut().enumerate() {
                     for k in 0..6 {
-                        x += sd.int_w[(r - root, k)] * dt * column(sd, nv, root + k, c);
+                        *b += sd.int_w[(r, k)] * dt * vrows[root + k];
                     }
-                    if c < nv && (root..root + 6).contains(&c) {
-                        x += sd.int_q[(r - root, c - root)];
-                    }
-                } else {
-                    x = dt * column(sd, nv, r, c);
-                    if c == r {
-                        x += 1.0;
+                    if (root..root + 6).contains(&c) {
+                        *b += sd.int_q[(r, c - root)];
                     }
                 }
-                if c < 2 * nv {
-                    sd.a[(r, c)] = x;
-                } else {
-                    sd.b[(r, c - 2 * nv)] = x;
-                }
+                qrows[root..root + 6].copy_from_slice(&base);
             }
         }
-    }
-}
-
-/// Entry `(r, c)` of `∂v⁺/∂(q, v, u)` (from the `v⁺` rows already in `sd.a` / `sd.b`).
-fn column(sd: &StepDerivatives, nv: usize, r: usize, c: usize) -> f64 {
-    if c < 2 * nv {
-        sd.a[(nv + r, c)]
-    } else {
-        sd.b[(nv + r, c - 2 * nv)]
     }
 }
 
@@ -478,7 +484,7 @@ fn contact_law_partials(
 }
 
 /// `∂x/∂(q, v, u) = −(∂Φ/∂x)⁻¹ ∂Φ/∂(q, v, u)`, in place in `sd.rhs`.
-fn solve_for_x(sd: &mut StepDerivatives) {
+fn solve_for_x(sd: &mut StepDerivatives, idx_v: &[usize]) {
     let nv = sd.solve.nrows();
     for j in 0..nv {
         for i in 0..j {
@@ -488,38 +494,40 @@ fn solve_for_x(sd: &mut StepDerivatives) {
     cholesky(&sd.solve, &mut sd.chol);
     lower_inverse(&sd.chol, &mut sd.chol_inv);
     gram_lower(&sd.chol_inv, &mut sd.inv);
-    sd.phi.copy_from(&sd.rhs);
-    sd.rhs.gemm(-1.0, &sd.inv, &sd.phi, 0.0);
+    // state columns by one gemm; the target columns of `∂Φ/∂u` have one entry, −∂τ_j/∂u_j
+    let n2 = 2 * nv;
+    sd.phi.copy_from(&sd.rhs.columns(0, n2));
+    sd.rhs.columns_mut(0, n2).gemm(-1.0, &sd.inv, &sd.phi, 0.0);
+    for (j, &iv) in idx_v.iter().enumerate() {
+        let g = sd.gains[j];
+        for r in 0..nv {
+            sd.rhs[(r, n2 + j)] = sd.inv[(r, iv)] * g;
+        }
+    }
 }
 
 /// Free-flyer blocks of `∂(q ⊕ w)/∂q` and `∂(q ⊕ w)/∂w` (tangent coordinates at `q ⊕ w`,
-/// `w = dt·v⁺`) by one 12-direction dual pass of `integrate` and `difference`.
-fn integration_jacobians(model: &Model<f64>, sd: &mut StepDerivatives, dt: f64) {
-    let nv = model.nv;
-    let root = model.bodies[0].idx_v;
-    let md = &sd.dual_model;
-    let seed = |x: f64, k: Option<usize>| match k {
-        Some(k) => {
-            let mut e = nalgebra::SVector::<f64, 12>::zeros();
-            e[k] = 1.0;
-            D12::new(x, Derivative::some(e))
-        }
-        None => D12::from_re(x),
+/// `w = dt·v⁺`) by one 12-direction dual pass of `integrate` and `difference` on the root
+/// body alone.
+fn integration_jacobians(sd: &mut StepDerivatives, dt: f64) {
+    let seed = |x: f64, k: usize| {
+        let mut e = nalgebra::SVector::<f64, 12>::zeros();
+        e[k] = 1.0;
+        D12::new(x, Derivative::some(e))
     };
-    for (i, &qi) in sd.q0.iter().enumerate() {
-        sd.dq_0[i] = D12::from_re(qi);
+    let md = &sd.dual_model;
+    let (iq, iv) = (sd.root_q, sd.root_v);
+    for i in 0..7 {
+        sd.dq_0[i] = D12::from_re(sd.q0[iq + i]);
     }
-    // q ⊕ δq
-    for i in 0..nv {
-        let k = (root..root + 6).contains(&i).then(|| i - root);
-        sd.dv_dual[i] = seed(0.0, k);
+    // q ⊕ δq, then ⊕ (w + δw)
+    for i in 0..6 {
+        sd.dv_dual[i] = seed(0.0, i);
     }
     integrate(md, &sd.dq_0, &sd.dv_dual, D12::from_re(1.0), &mut sd.dq_a);
-    // (q ⊕ δq) ⊕ (w + δw), w = dt·v⁺
-    for i in 0..nv {
-        let k = (root..root + 6).contains(&i).then(|| 6 + i - root);
-        let w = dt * (sd.v0[i] + dt * sd.x[i]);
-        sd.dv_dual[i] = seed(w, k);
+    for i in 0..6 {
+        let w = dt * (sd.v0[iv + i] + dt * sd.x[iv + i]);
+        sd.dv_dual[i] = seed(w, 6 + i);
     }
     integrate(md, &sd.dq_a, &sd.dv_dual, D12::from_re(1.0), &mut sd.dq_b);
     for (a, b) in sd.dq_1.iter_mut().zip(&sd.dq_b) {
@@ -527,10 +535,23 @@ fn integration_jacobians(model: &Model<f64>, sd: &mut StepDerivatives, dt: f64) 
     }
     difference(md, &sd.dq_1, &sd.dq_b, &mut sd.d_out);
     for r in 0..6 {
-        let g = sd.d_out[root + r].eps.unwrap_generic(Const::<12>, U1);
+        let g = sd.d_out[r].eps.unwrap_generic(Const::<12>, U1);
         for k in 0..6 {
             sd.int_q[(r, k)] = g[k];
             sd.int_w[(r, k)] = g[6 + k];
         }
     }
+}
+
+/// The root body of `model` alone (a free flyer, nq 7, nv 6), in the dual scalar.
+fn root_model(model: &Model<f64>) -> Model<D12> {
+    let mut m = model.clone();
+    m.bodies.truncate(1);
+    m.bodies[0].idx_q = 0;
+    m.bodies[0].idx_v = 0;
+    m.frames.clear();
+    m.joint_names.clear();
+    m.nq = 7;
+    m.nv = 6;
+    m.cast()
 }
