@@ -147,3 +147,65 @@ fn bad_params_and_unknown_config_keys_are_named() {
     ]);
     assert_fails_naming(&r, "apexx");
 }
+
+/// `--gradient adjoint` and `--gradient dual` see the same first gradient (its norm in
+/// `iterations.csv`, to 1e-8 relative) and record the mode in `metrics.json`.
+#[test]
+fn gradient_modes_agree() {
+    let mp = repo("assets/mptg/default.toml");
+    let grad_norm = |mode: &str| -> f64 {
+        let out = tmp(&format!("grad-{mode}"));
+        let r = run(&[
+            "optimize",
+            "--main-points",
+            mp.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--iterations",
+            "1",
+            "--cycles",
+            "1",
+            "--eval-cycles",
+            "1",
+            "--gradient",
+            mode,
+        ]);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let m: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap())
+                .unwrap();
+        assert_eq!(m["gradient_mode"], mode);
+        let csv = std::fs::read_to_string(out.join("iterations.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let col = header.iter().position(|h| *h == "grad_norm").unwrap();
+        csv.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .nth(col)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (a, d) = (grad_norm("adjoint"), grad_norm("dual"));
+    assert!(
+        (a - d).abs() <= 1e-8 * d.abs(),
+        "grad_norm adjoint {a} vs dual {d}"
+    );
+}
+
+#[test]
+fn unknown_gradient_mode_is_rejected_by_the_parser() {
+    let mp = repo("assets/mptg/default.toml");
+    let out = tmp("grad-bogus");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--gradient",
+        "backprop",
+    ]);
+    common::assert_exit_naming(&r, 2, "backprop");
+}

@@ -15,6 +15,7 @@
 
 pub mod adjoint;
 pub mod error;
+pub mod gradient_mode;
 pub mod metrics;
 pub mod objective;
 pub mod params;
@@ -22,6 +23,7 @@ pub mod scp;
 pub mod settings;
 
 pub use error::OptError;
+pub use gradient_mode::GradientMode;
 pub use metrics::{CycleMetrics, OpenLoopMetrics};
 pub use objective::{Evaluation, GRADIENT_CHUNK, Objective, Terms, TraceRow};
 pub use params::{GenericMptg, ParamSet};

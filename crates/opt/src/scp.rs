@@ -1,7 +1,8 @@
 //! Sequential convex programming (SCP) on `J(θ)` with Clarabel.
 //!
 //! Each iteration `k` linearises the objective and the torque constraint at `θ_k` (exact
-//! dual-number gradients, [`Objective::gradient`]) and solves the convex QP in the step `d`
+//! gradients, by default adjoint, [`Objective::evaluate`] with [`ScpSettings::gradient`]) and
+//! solves the convex QP in the step `d`
 //! and an elastic slack `s`:
 //!
 //! ```text
@@ -305,7 +306,7 @@ pub fn optimize_with(
     let rbar = settings.torque_ratio_limit;
     let (d_lo, d_hi) = extension_bounds(objective.geometry(), settings.reach_margin);
 
-    let mut eval = objective.gradient(&theta)?;
+    let mut eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
     let (mut rollouts, mut gradients) = (0usize, 1usize);
     let initial = eval.terms;
     let mut radius = settings.trust_radius;
@@ -495,7 +496,7 @@ pub fn optimize_with(
         entry.accepted = accepted;
         if accepted {
             theta = trial;
-            eval = objective.gradient(&theta)?;
+            eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
             gradients += 1;
             if ratio > settings.grow_above && step >= radius * (1.0 - 1e-3) {
                 radius = (radius * settings.grow).min(settings.trust_radius_max);

@@ -18,6 +18,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::OptError;
+use crate::gradient_mode::GradientMode;
 use crate::params::ParamSet;
 
 fn check(ok: bool, field: &'static str, value: f64, reason: &str) -> Result<(), OptError> {
@@ -249,6 +250,11 @@ pub struct ScpSettings {
     pub proximal_weight: f64,
     /// Clarabel's iteration limit per subproblem. Default 200.
     pub solver_max_iterations: u32,
+    /// How `∂J/∂θ` and `∂g_τ/∂θ` are computed. Default `adjoint` (the fastest: 6–10× a primal
+    /// rollout against 7–35× for `dual` and 13–37× for `fd`, `examples/gradient_cost.rs`).
+    pub gradient: GradientMode,
+    /// Central-difference step (θ units: s, m) of `gradient = "fd"`. Default 1e-7.
+    pub fd_step: f64,
 }
 
 impl Default for ScpSettings {
@@ -273,6 +279,8 @@ impl Default for ScpSettings {
             constraint_penalty: 10.0,
             proximal_weight: 1.0,
             solver_max_iterations: 200,
+            gradient: GradientMode::Adjoint,
+            fd_step: 1e-7,
         }
     }
 }
@@ -334,6 +342,7 @@ impl ScpSettings {
         )?;
         positive("scp.constraint_penalty", self.constraint_penalty)?;
         non_negative("scp.proximal_weight", self.proximal_weight)?;
+        positive("scp.fd_step", self.fd_step)?;
         check(
             self.solver_max_iterations >= 1,
             "scp.solver_max_iterations",

@@ -21,7 +21,8 @@ use clap::Args;
 use lunar_env::{JumpMetrics, JumpSettings, JumpTracker, Task, TrackSample};
 use lunar_mptg::{LegGeometry, MainPoints, Mptg};
 use lunar_opt::{
-    IterationLog, Objective, OptimizeConfig, ParamSet, Terms, TraceRow, scp::optimize_with,
+    GradientMode, IterationLog, Objective, OptimizeConfig, ParamSet, Terms, TraceRow,
+    scp::optimize_with,
 };
 use serde_json::{Value, json};
 
@@ -58,6 +59,32 @@ pub struct OptimizeArgs {
     /// Robot URDF; default our bundled A1.
     #[arg(long)]
     pub urdf: Option<PathBuf>,
+    /// How the SCP differentiates the objective: `adjoint` (default: backward pass over the
+    /// stored trajectory, the fastest), `dual` (forward-mode dual numbers) or `fd` (central
+    /// differences); overrides `scp.gradient`.
+    #[arg(long, value_enum)]
+    pub gradient: Option<GradientArg>,
+}
+
+/// `--gradient` values.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum GradientArg {
+    /// Adjoint (reverse) mode.
+    Adjoint,
+    /// Forward-mode dual numbers.
+    Dual,
+    /// Central finite differences.
+    Fd,
+}
+
+impl From<GradientArg> for GradientMode {
+    fn from(g: GradientArg) -> Self {
+        match g {
+            GradientArg::Adjoint => GradientMode::Adjoint,
+            GradientArg::Dual => GradientMode::Dual,
+            GradientArg::Fd => GradientMode::Fd,
+        }
+    }
 }
 
 fn terms_json(t: &Terms<f64>) -> Value {
@@ -179,6 +206,9 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     if let Some(k) = args.cycles {
         config.rollout.cycles = k;
     }
+    if let Some(g) = args.gradient {
+        config.scp.gradient = g.into();
+    }
     config.objective().validate()?;
     config.scp.validate()?;
     config.scp.check_feasible(points.period)?;
@@ -192,12 +222,13 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     )?;
     common::create_dir(&args.out)?;
     eprintln!(
-        "optimize: {} parameters ({}), K = {} cycles ({} steps per rollout), ≤ {} iterations",
+        "optimize: {} parameters ({}), K = {} cycles ({} steps per rollout), ≤ {} iterations, {} gradient",
         config.params.len(),
         config.params.name(),
         config.rollout.cycles,
         objective.n_steps(),
-        config.scp.max_iterations
+        config.scp.max_iterations,
+        config.scp.gradient.name()
     );
     let result = optimize_with(&objective, &config.scp, |l| {
         eprintln!(
@@ -294,6 +325,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         "accepted_steps": result.log.iter().filter(|l| l.accepted).count(),
         "rollouts": result.rollouts,
         "gradients": result.gradients,
+        "gradient_mode": config.scp.gradient.name(),
         "objective": {"before": terms_json(&result.initial), "after": terms_json(&result.last)},
         "open_loop_objective": {"before": terms_json(&bt), "after": terms_json(&at)},
         "jump_metrics": {"before": bm, "after": am},
