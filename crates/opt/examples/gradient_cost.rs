@@ -1,10 +1,10 @@
-//! Cost of one exact gradient of `J` (dual numbers) as a multiple of one primal rollout.
+//! Cost of one exact gradient of `J` as a multiple of one primal rollout, for the three
+//! gradient modes (adjoint, forward-mode dual numbers, central finite differences).
 //!
 //! `cargo run --release -p lunar-opt --example gradient_cost -- [main_points.toml] [seconds] [reps]`
-//! (defaults: `assets/mptg/default.toml`, one full cycle, 3 repetitions). Prints the ratio for
-//! 6 (times) and 18 (times, x, z) parameters and several chunk sizes (directions per dual
-//! rollout) and for the adjoint gradient; central finite differences cost `2n + 1` rollouts
-//! (13× and 37×).
+//! (defaults: `assets/mptg/default.toml`, the default K = 5 cycles, 2 repetitions; `seconds`
+//! overrides the horizon). Prints a table per parameter set (6 = times; 18 = times, x, z),
+//! the dual chunk sizes for reference, and one JSON line with every figure.
 use std::time::Instant;
 
 use lunar_model::{BaseKind, Model};
@@ -17,11 +17,13 @@ type GradFn<'a> = Box<dyn Fn() -> Result<Evaluation, OptError> + 'a>;
 
 fn time<T>(reps: usize, mut f: impl FnMut() -> Result<T, OptError>) -> Result<f64, OptError> {
     f()?; // warm-up
-    let t0 = Instant::now();
+    let mut best = f64::INFINITY;
     for _ in 0..reps {
+        let t0 = Instant::now();
         std::hint::black_box(f()?);
+        best = best.min(t0.elapsed().as_secs_f64());
     }
-    Ok(t0.elapsed().as_secs_f64() / reps as f64)
+    Ok(best)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -36,10 +38,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .get(3)
         .map(|s| s.parse())
         .transpose()?
-        .unwrap_or(3)
+        .unwrap_or(2)
         .max(1);
     let model =
         Model::from_urdf_file(format!("{root}/assets/a1/a1.urdf"), BaseKind::Floating)?.model;
+    let mut json = Vec::new();
     for set in [ParamSet::Times, ParamSet::TimesAndPositions] {
         let mut s = ObjectiveSettings {
             params: set,
@@ -56,43 +59,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let th = obj.theta0();
         let n = th.len();
         let primal = time(reps, || obj.value(&th))?;
+        let adjoint = time(reps, || obj.gradient_adjoint(&th))?;
+        let dual = time(reps, || obj.gradient(&th))?;
+        let fd = time(1, || obj.gradient_fd(&th, 1e-7))?;
         println!(
-            "{} (n = {n}), {} steps: primal rollout {:.4} s; central FD = {}×",
+            "{} (n = {n}), {} steps: primal rollout {primal:.4} s",
             set.name(),
-            obj.n_steps(),
-            primal,
-            2 * n + 1
+            obj.n_steps()
         );
+        println!("  mode     | time (s) | × primal");
+        for (mode, t) in [("adjoint", adjoint), ("dual", dual), ("fd", fd)] {
+            println!("  {mode:<8} | {t:8.4} | {:8.1}", t / primal);
+        }
         let chunks: Vec<(usize, GradFn)> = vec![
             (3, Box::new(|| obj.gradient_chunked::<3>(&th))),
-            (6, Box::new(|| obj.gradient_chunked::<6>(&th))),
             (9, Box::new(|| obj.gradient_chunked::<9>(&th))),
-            (18, Box::new(|| obj.gradient_chunked::<18>(&th))),
         ];
         for (c, f) in chunks {
             if c > n {
                 continue;
             }
-            let g = time(reps, &f)?;
+            let g = time(1, &f)?;
             println!(
-                "  DualSVec64<{c:>2}> × {} rollouts: gradient {:.4} s = {:.1}× primal",
+                "  (dual, DualSVec64<{c}> × {}: {:.1}× primal)",
                 n.div_ceil(c),
-                g,
                 g / primal
             );
         }
-        let g = time(reps, || obj.gradient(&th))?;
-        println!(
-            "  Objective::gradient (dual, chunks of 6): {:.4} s = {:.1}× primal",
-            g,
-            g / primal
-        );
-        let g = time(reps, || obj.gradient_adjoint(&th))?;
-        println!(
-            "  Objective::gradient_adjoint: {:.4} s = {:.1}× primal",
-            g,
-            g / primal
-        );
+        json.push(format!(
+            "{{\"params\":{n},\"steps\":{},\"primal_s\":{primal:.6},\"adjoint_x\":{:.3},\"dual_x\":{:.3},\"fd_x\":{:.3}}}",
+            obj.n_steps(),
+            adjoint / primal,
+            dual / primal,
+            fd / primal
+        ));
     }
+    println!("[{}]", json.join(","));
     Ok(())
 }

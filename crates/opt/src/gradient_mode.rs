@@ -47,7 +47,9 @@ impl Objective {
         }
     }
 
-    /// `∂J/∂θ`, `∂g_τ/∂θ` by central differences with step `h` (`2n + 1` primal rollouts).
+    /// `∂J/∂θ`, `∂g_τ/∂θ` by central differences with step `h` (`2n + 1` primal rollouts). A
+    /// coordinate whose `θ ± h` leaves the valid main points (e.g. `t_1 = 0`, where `t_1 − h`
+    /// is outside the period) gets a one-sided difference on the valid side.
     pub fn gradient_fd(&self, theta: &[f64], h: f64) -> Result<Evaluation, OptError> {
         self.settings().params.check_len(theta.len())?;
         let terms = self.value(theta)?;
@@ -56,12 +58,18 @@ impl Objective {
         let mut p = theta.to_vec();
         for i in 0..n {
             p[i] = theta[i] + h;
-            let up = self.value(&p)?;
+            let up = self.value(&p);
             p[i] = theta[i] - h;
-            let dn = self.value(&p)?;
+            let dn = self.value(&p);
             p[i] = theta[i];
-            gj[i] = (up.objective - dn.objective) / (2.0 * h);
-            gg[i] = (up.torque_ratio - dn.torque_ratio) / (2.0 * h);
+            let (a, b, w) = match (up, dn) {
+                (Ok(u), Ok(d)) => (u, d, 2.0 * h),
+                (Ok(u), Err(_)) => (u, terms, h),
+                (Err(_), Ok(d)) => (terms, d, h),
+                (Err(e), Err(_)) => return Err(e),
+            };
+            gj[i] = (a.objective - b.objective) / w;
+            gg[i] = (a.torque_ratio - b.torque_ratio) / w;
         }
         Ok(Evaluation {
             terms,
