@@ -28,7 +28,9 @@ pub fn aba_derivatives<T: Scalar>(
     dd.qdd.copy_from(&data.qdd);
     cholesky(&dd.mass_matrix, &mut dd.chol);
     lower_inverse(&dd.chol, &mut dd.chol_inv);
-    gram_lower(&dd.chol_inv, &mut dd.minv);
+    // M⁻¹ = L⁻ᵀ L⁻¹ by one blocked gemm (L is no longer needed: its buffer takes L⁻ᵀ)
+    dd.chol_inv.transpose_to(&mut dd.chol);
+    dd.minv.gemm(T::one(), &dd.chol, &dd.chol_inv, T::zero());
     // dense: a blocked f64 gemm beats skipping the structural zeros at this size
     dd.daba_dq.gemm(-T::one(), &dd.minv, &dd.dtau_dq, T::zero());
     dd.daba_dv.gemm(-T::one(), &dd.minv, &dd.dtau_dv, T::zero());
@@ -65,40 +67,32 @@ pub fn cholesky<T: Scalar>(m: &DMatrix<T>, l: &mut DMatrix<T>) {
     }
 }
 
-/// `w = l⁻¹` for a lower-triangular `l` (column-oriented forward substitution).
+/// `w = l⁻¹` for a lower-triangular `l` (column-oriented forward substitution; the
+/// reciprocals of the diagonal are parked on `w`'s diagonal until their column is reached, so
+/// the dependent chain multiplies instead of dividing).
 pub fn lower_inverse<T: Scalar>(l: &DMatrix<T>, w: &mut DMatrix<T>) {
     let n = l.nrows();
     w.fill(T::zero());
     let ls = l.as_slice();
     let ws = w.as_mut_slice();
+    for k in 0..n {
+        ws[k * n + k] = T::one() / ls[k * n + k];
+    }
     for c in 0..n {
-        let col = &mut ws[c * n..c * n + n];
-        col[c] = T::one();
         for k in c..n {
-            let lk = &ls[k * n + k..k * n + n];
-            let x = col[k] / lk[0];
-            col[k] = x;
+            let x = if k == c {
+                ws[c * n + c]
+            } else {
+                ws[c * n + k] * ws[k * n + k]
+            };
+            ws[c * n + k] = x;
             if x != T::zero() {
-                for (ci, &li) in col[k + 1..].iter_mut().zip(&lk[1..]) {
+                let lk = &ls[k * n + k + 1..k * n + n];
+                let col = &mut ws[c * n + k + 1..c * n + n];
+                for (ci, &li) in col.iter_mut().zip(lk) {
                     *ci -= li * x;
                 }
             }
-        }
-    }
-}
-
-/// `out = wᵀ w` for a lower-triangular `w` (both triangles written).
-pub fn gram_lower<T: Scalar>(w: &DMatrix<T>, out: &mut DMatrix<T>) {
-    let n = w.nrows();
-    let ws = w.as_slice();
-    for i in 0..n {
-        for j in i..n {
-            // rows k ≥ j of columns i and j
-            let a = &ws[i * n + j..i * n + n];
-            let b = &ws[j * n + j..j * n + n];
-            let x = a.iter().zip(b).fold(T::zero(), |acc, (&p, &q)| acc + p * q);
-            out[(i, j)] = x;
-            out[(j, i)] = x;
         }
     }
 }

@@ -67,7 +67,7 @@ pub struct DerivativesData<T: Scalar> {
     pub mass_matrix: DMatrix<T>,
     /// Joint accelerations of the ABA pass (nv).
     pub qdd: DVector<T>,
-    /// Cholesky factor `L` of `M = LLᵀ` (nv×nv, lower triangle).
+    /// Cholesky factor `L` of `M = LLᵀ` (nv×nv, lower triangle), then `L⁻ᵀ` (upper).
     pub chol: DMatrix<T>,
     /// `L⁻¹` (nv×nv, lower triangle).
     pub chol_inv: DMatrix<T>,

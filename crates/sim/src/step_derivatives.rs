@@ -17,7 +17,7 @@
 //! handled as the primal does: the active contact set, the clipped joints (`∂τ/∂u = 0`) and
 //! the one-sided soft limits are those of the step's start state.
 
-use lunar_dynamics::aba_derivatives::{cholesky, gram_lower, lower_inverse};
+use lunar_dynamics::aba_derivatives::{cholesky, lower_inverse};
 use lunar_dynamics::spatial::{cross, mat_vec};
 use lunar_dynamics::{DerivativesData, Force, Motion, difference, integrate, rnea_derivatives};
 use lunar_model::{JointType, Model};
@@ -33,8 +33,8 @@ use crate::world::{StepInfo, World};
 type D3 = DualSVec64<3>;
 /// Local dual type for the contact-law partials (depth, normal, point velocity).
 type D7 = DualSVec64<7>;
-/// Local dual type for the free-flyer integration Jacobians (δq, δw).
-type D12 = DualSVec64<12>;
+/// Local dual type for the free-flyer integration Jacobian `∂(q ⊕ w)/∂w`.
+type D6 = DualSVec64<6>;
 
 /// Output and work buffers of [`World::step_derivatives`], sized once by
 /// [`StepDerivatives::new`].
@@ -54,7 +54,7 @@ pub struct StepDerivatives {
     /// `∂Φ/∂(q, v, u)` then `∂x/∂(q, v, u)` (nv × (2nv + n_joints)).
     rhs: DMatrix<f64>,
     phi: DMatrix<f64>,
-    /// `∂Φ/∂x` (nv × nv), its Cholesky factor, the factor's inverse, its inverse.
+    /// `∂Φ/∂x` (nv × nv), its Cholesky factor `L`, `L⁻¹` and `L⁻ᵀ`.
     solve: DMatrix<f64>,
     chol: DMatrix<f64>,
     chol_inv: DMatrix<f64>,
@@ -83,15 +83,15 @@ pub struct StepDerivatives {
     /// Integration Jacobians of the free flyer (6×6 each): `∂(q ⊕ w)/∂q`, `∂(q ⊕ w)/∂w`.
     int_q: DMatrix<f64>,
     int_w: DMatrix<f64>,
-    dual_model: Model<D12>,
+    dual_model: Model<D6>,
     root_q: usize,
     root_v: usize,
-    dq_0: Vec<D12>,
-    dq_a: Vec<D12>,
-    dq_b: Vec<D12>,
-    dq_1: Vec<D12>,
-    dv_dual: Vec<D12>,
-    d_out: Vec<D12>,
+    dq_0: Vec<D6>,
+    dq_a: Vec<D6>,
+    dq_b: Vec<D6>,
+    dq_1: Vec<D6>,
+    dv_dual: Vec<D6>,
+    d_out: Vec<D6>,
 }
 
 impl StepDerivatives {
@@ -109,7 +109,7 @@ impl StepDerivatives {
                 is_root[b.idx_v..b.idx_v + 6].fill(true);
             }
         }
-        let z = D12::from_re(0.0);
+        let z = D6::from_re(0.0);
         Self {
             a: DMatrix::zeros(2 * nv, 2 * nv),
             b: DMatrix::zeros(2 * nv, nj),
@@ -117,7 +117,7 @@ impl StepDerivatives {
             non_foot_force: DVector::zeros(2 * nv),
             dynamics: DerivativesData::new(model),
             rhs: DMatrix::zeros(nv, 2 * nv + nj),
-            phi: DMatrix::zeros(nv, 2 * nv),
+            phi: DMatrix::zeros(nv, 2 * nv + nj),
             solve: DMatrix::zeros(nv, nv),
             chol: DMatrix::zeros(nv, nv),
             chol_inv: DMatrix::zeros(nv, nv),
@@ -179,7 +179,7 @@ impl World<f64> {
             let contact = self.contacts[c];
             self.contact_jacobians(sd, &contact, implicit);
         }
-        solve_for_x(sd, &self.actuation.idx_v);
+        solve_for_x(sd);
         self.assemble(sd);
         Ok(info)
     }
@@ -483,68 +483,67 @@ fn contact_law_partials(
     }
 }
 
-/// `∂x/∂(q, v, u) = −(∂Φ/∂x)⁻¹ ∂Φ/∂(q, v, u)`, in place in `sd.rhs`.
-fn solve_for_x(sd: &mut StepDerivatives, idx_v: &[usize]) {
-    let nv = sd.solve.nrows();
-    for j in 0..nv {
-        for i in 0..j {
-            sd.solve[(i, j)] = sd.solve[(j, i)];
-        }
-    }
+/// `∂x/∂(q, v, u) = −(∂Φ/∂x)⁻¹ ∂Φ/∂(q, v, u)`, in place in `sd.rhs`: with `∂Φ/∂x = LLᵀ`
+/// and `W = L⁻¹`, two dense products `X = −Wᵀ(WΦ)` (blocked gemm; no explicit inverse).
+fn solve_for_x(sd: &mut StepDerivatives) {
+    // the factorisation reads the lower triangle only
     cholesky(&sd.solve, &mut sd.chol);
     lower_inverse(&sd.chol, &mut sd.chol_inv);
-    gram_lower(&sd.chol_inv, &mut sd.inv);
-    // state columns by one gemm; the target columns of `∂Φ/∂u` have one entry, −∂τ_j/∂u_j
-    let n2 = 2 * nv;
-    sd.phi.copy_from(&sd.rhs.columns(0, n2));
-    sd.rhs.columns_mut(0, n2).gemm(-1.0, &sd.inv, &sd.phi, 0.0);
-    for (j, &iv) in idx_v.iter().enumerate() {
-        let g = sd.gains[j];
-        for r in 0..nv {
-            sd.rhs[(r, n2 + j)] = sd.inv[(r, iv)] * g;
-        }
-    }
+    sd.chol_inv.transpose_to(&mut sd.inv);
+    sd.phi.gemm(1.0, &sd.chol_inv, &sd.rhs, 0.0);
+    sd.rhs.gemm(-1.0, &sd.inv, &sd.phi, 0.0);
 }
 
 /// Free-flyer blocks of `∂(q ⊕ w)/∂q` and `∂(q ⊕ w)/∂w` (tangent coordinates at `q ⊕ w`,
-/// `w = dt·v⁺`) by one 12-direction dual pass of `integrate` and `difference` on the root
-/// body alone.
+/// `w = dt·v⁺`): `∂/∂q = Ad(exp(w))⁻¹ = [Rᵀ, −Rᵀ[p]×; 0, Rᵀ]` with `exp(w) = (R, p)`, and
+/// `∂/∂w` (the right Jacobian of the SE(3) exponential) by one 6-direction dual pass of
+/// `integrate` and `difference` on the root body alone.
 fn integration_jacobians(sd: &mut StepDerivatives, dt: f64) {
-    let seed = |x: f64, k: usize| {
-        let mut e = nalgebra::SVector::<f64, 12>::zeros();
-        e[k] = 1.0;
-        D12::new(x, Derivative::some(e))
-    };
     let md = &sd.dual_model;
     let (iq, iv) = (sd.root_q, sd.root_v);
+    // exp(w) from the identity pose
     for i in 0..7 {
-        sd.dq_0[i] = D12::from_re(sd.q0[iq + i]);
+        sd.dq_0[i] = D6::from_re(if i == 6 { 1.0 } else { 0.0 });
     }
-    // q ⊕ δq, then ⊕ (w + δw)
-    for i in 0..6 {
-        sd.dv_dual[i] = seed(0.0, i);
-    }
-    integrate(md, &sd.dq_0, &sd.dv_dual, D12::from_re(1.0), &mut sd.dq_a);
     for i in 0..6 {
         let w = dt * (sd.v0[iv + i] + dt * sd.x[iv + i]);
-        sd.dv_dual[i] = seed(w, 6 + i);
+        let mut e = nalgebra::SVector::<f64, 6>::zeros();
+        e[i] = 1.0;
+        sd.dv_dual[i] = D6::new(w, Derivative::some(e));
     }
-    integrate(md, &sd.dq_a, &sd.dv_dual, D12::from_re(1.0), &mut sd.dq_b);
+    integrate(md, &sd.dq_0, &sd.dv_dual, D6::from_re(1.0), &mut sd.dq_a);
+    let re = |k: usize| sd.dq_a[k].re;
+    let r = lunar_dynamics::joint::quat_to_matrix(re(3), re(4), re(5), re(6));
+    let p = Vector3::new(re(0), re(1), re(2));
+    let rt = r.transpose();
+    let rtp = -rt * lunar_dynamics::spatial::skew(&p);
+    sd.int_q.fill(0.0);
+    for a in 0..3 {
+        for b in 0..3 {
+            sd.int_q[(a, b)] = rt[(a, b)];
+            sd.int_q[(3 + a, 3 + b)] = rt[(a, b)];
+            sd.int_q[(a, 3 + b)] = rtp[(a, b)];
+        }
+    }
+    // ∂/∂w: q ⊕ (w + δw) against q ⊕ w
+    for i in 0..7 {
+        sd.dq_0[i] = D6::from_re(sd.q0[iq + i]);
+    }
+    integrate(md, &sd.dq_0, &sd.dv_dual, D6::from_re(1.0), &mut sd.dq_b);
     for (a, b) in sd.dq_1.iter_mut().zip(&sd.dq_b) {
-        *a = D12::from_re(b.re);
+        *a = D6::from_re(b.re);
     }
     difference(md, &sd.dq_1, &sd.dq_b, &mut sd.d_out);
     for r in 0..6 {
-        let g = sd.d_out[r].eps.unwrap_generic(Const::<12>, U1);
+        let g = sd.d_out[r].eps.unwrap_generic(Const::<6>, U1);
         for k in 0..6 {
-            sd.int_q[(r, k)] = g[k];
-            sd.int_w[(r, k)] = g[6 + k];
+            sd.int_w[(r, k)] = g[k];
         }
     }
 }
 
 /// The root body of `model` alone (a free flyer, nq 7, nv 6), in the dual scalar.
-fn root_model(model: &Model<f64>) -> Model<D12> {
+fn root_model(model: &Model<f64>) -> Model<D6> {
     let mut m = model.clone();
     m.bodies.truncate(1);
     m.bodies[0].idx_q = 0;
