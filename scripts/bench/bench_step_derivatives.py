@@ -13,7 +13,7 @@ clipped to the URDF efforts.
 
 Ours    `cargo run --release -p lunar-sim --example step_derivatives_timing`: World::step and
         World::step_derivatives (one step plus A = dx+/dx, B = dx+/du, analytic, both integrators),
-        best of 7 runs of 2000 calls.
+        best of 40 batches of 200 calls.
 MuJoCo  the bench_sim.py model (PD as actuators, ctrl = targets), mj_step and
         mjd_transitionFD(m, d, eps=1e-6, centered) -> A, B, best of R repeats of N calls from the
         same state; forward differences (flg_centered = 0) timed too. The loop is Python (state reset
@@ -155,8 +155,8 @@ def flight_values(ours):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--calls", type=int, default=2000)
-    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--calls", type=int, default=200)
+    ap.add_argument("--repeats", type=int, default=40)
     ap.add_argument("--json", default=os.path.join(REPO, "results", "bench_step_derivatives.json"))
     args = ap.parse_args()
 

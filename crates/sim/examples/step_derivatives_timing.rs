@@ -1,6 +1,7 @@
 //! Times `World::step` and `World::step_derivatives` of the A1 standing on 4 feet (the scene of
 //! `step_timing`: dt 1 ms, PD kp 100 / kd 1,2,2, lunar gravity) for both integrators and prints
-//! one JSON line (µs per call, best of 7 runs of 2 000 calls from the same state). Used by
+//! one JSON line (µs per call, best of 40 batches of 200 calls from the same state: on a shared
+//! machine short batches that miss a preemption are the algorithm's time). Used by
 //! scripts/bench/bench_step_derivatives.py.
 //! `cargo run --release -p lunar-sim --example step_derivatives_timing`
 
@@ -9,8 +10,8 @@ use std::time::Instant;
 use lunar_model::{BaseKind, Model};
 use lunar_sim::{DropOptions, Integrator, SimSettings, StepDerivatives, drop_world};
 
-const CALLS: usize = 2_000;
-const REPEATS: usize = 7;
+const CALLS: usize = 200;
+const REPEATS: usize = 40;
 
 fn main() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/a1/a1.urdf");
