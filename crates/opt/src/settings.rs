@@ -250,9 +250,9 @@ pub struct ScpSettings {
     pub proximal_weight: f64,
     /// Clarabel's iteration limit per subproblem. Default 200.
     pub solver_max_iterations: u32,
-    /// How `∂J/∂θ` and `∂g_τ/∂θ` are computed. Default `adjoint`, the fastest at K = 5: 7.2× /
-    /// 8.7× a primal rollout for 6 / 18 parameters against 11.5× / 34.6× for `dual` and 12.8× /
-    /// 36.3× for `fd` (`examples/gradient_cost.rs`, `results/gradient_cost.md`).
+    /// How `∂J/∂θ` and `∂g_τ/∂θ` are computed. Default `adjoint`, the fastest at K = 5: 7.7× /
+    /// 7.5× a primal rollout for 6 / 18 parameters against 12.1× / 34.7× for `dual` and 12.8× /
+    /// 36.0× for `fd` (`examples/gradient_cost.rs`, `results/gradient_cost.md`).
     pub gradient: GradientMode,
     /// Central-difference step (θ units: s, m) of `gradient = "fd"`. Default 1e-7.
     pub fd_step: f64,
