@@ -190,10 +190,14 @@ impl World<f64> {
         let nv = self.model.nv;
         let dt = self.settings.dt;
         let dd = &sd.dynamics;
-        sd.rhs.fill(0.0);
-        sd.rhs.view_mut((0, 0), (nv, nv)).copy_from(&dd.dtau_dq);
-        sd.rhs.view_mut((0, nv), (nv, nv)).copy_from(&dd.dtau_dv);
-        sd.solve.copy_from(&dd.mass_matrix);
+        // column-major: the q and v column blocks are the first 2·nv² entries
+        let (qv, u) = sd.rhs.as_mut_slice().split_at_mut(2 * nv * nv);
+        qv[..nv * nv].copy_from_slice(dd.dtau_dq.as_slice());
+        qv[nv * nv..].copy_from_slice(dd.dtau_dv.as_slice());
+        u.fill(0.0);
+        sd.solve
+            .as_mut_slice()
+            .copy_from_slice(dd.mass_matrix.as_slice());
         let (k, d) = (&self.k_diag, &self.d_diag);
         self.actuation
             .damping_rate(sd.v0.as_slice(), sd.rate.as_mut_slice());
