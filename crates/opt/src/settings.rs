@@ -18,6 +18,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::OptError;
+use crate::gradient_mode::GradientMode;
 use crate::params::ParamSet;
 
 fn check(ok: bool, field: &'static str, value: f64, reason: &str) -> Result<(), OptError> {
@@ -70,6 +71,10 @@ pub struct RolloutSettings {
     /// Time (s) the robot settles holding `a_MPTG(0)` before the first cycle (part of the
     /// differentiated rollout: `a_MPTG(0)` depends on θ). Default 0.3 s (the jump tasks').
     pub settle_time: f64,
+    /// Adjoint gradient ([`crate::Objective::gradient_adjoint`]) memory: keep every `L`-th
+    /// state and re-simulate each segment once in the backward pass (`0` or `1`, the default,
+    /// keep every state: `8·(nq + nv)` bytes per step, 4.3 MB for the default A1 rollout).
+    pub adjoint_checkpoint: usize,
 }
 
 impl Default for RolloutSettings {
@@ -80,6 +85,7 @@ impl Default for RolloutSettings {
             stand_clearance: 0.002,
             velocity_feedforward: false,
             settle_time: 0.3,
+            adjoint_checkpoint: 0,
         }
     }
 }
@@ -244,6 +250,12 @@ pub struct ScpSettings {
     pub proximal_weight: f64,
     /// Clarabel's iteration limit per subproblem. Default 200.
     pub solver_max_iterations: u32,
+    /// How `∂J/∂θ` and `∂g_τ/∂θ` are computed. Default `adjoint`, the fastest at K = 5: 7.7× /
+    /// 7.5× a primal rollout for 6 / 18 parameters against 12.1× / 34.7× for `dual` and 12.8× /
+    /// 36.0× for `fd` (`examples/gradient_cost.rs`, `results/gradient_cost.md`).
+    pub gradient: GradientMode,
+    /// Central-difference step (θ units: s, m) of `gradient = "fd"`. Default 1e-7.
+    pub fd_step: f64,
 }
 
 impl Default for ScpSettings {
@@ -268,6 +280,8 @@ impl Default for ScpSettings {
             constraint_penalty: 10.0,
             proximal_weight: 1.0,
             solver_max_iterations: 200,
+            gradient: GradientMode::Adjoint,
+            fd_step: 1e-7,
         }
     }
 }
@@ -329,6 +343,7 @@ impl ScpSettings {
         )?;
         positive("scp.constraint_penalty", self.constraint_penalty)?;
         non_negative("scp.proximal_weight", self.proximal_weight)?;
+        positive("scp.fd_step", self.fd_step)?;
         check(
             self.solver_max_iterations >= 1,
             "scp.solver_max_iterations",
