@@ -79,23 +79,45 @@ pub enum ModelError {
         /// The joint whose child is `link`.
         joint: String,
     },
-    /// An `<inertial>` with a mass that is zero, negative or not finite.
-    #[error("link `{link}` has invalid mass {mass} (must be finite and > 0)")]
+    /// An `<inertial>` with a mass that is negative or not finite.
+    #[error("link `{link}` has invalid mass {mass} (must be finite and >= 0)")]
     InvalidMass {
         /// The link.
         link: String,
         /// The mass read.
         mass: f64,
     },
-    /// An `<inertia>` tensor that is not symmetric positive definite.
+    /// An `<inertia>` tensor with a negative eigenvalue (beyond the relative tolerance).
     #[error(
-        "link `{link}` has an inertia tensor that is not positive definite (smallest eigenvalue {min_eigenvalue:e})"
+        "link `{link}` has an inertia tensor that is not positive semi-definite (smallest eigenvalue {min_eigenvalue:e})"
     )]
-    InertiaNotPositiveDefinite {
+    InertiaNotPositiveSemidefinite {
         /// The link.
         link: String,
         /// The smallest eigenvalue of the 3×3 tensor.
         min_eigenvalue: f64,
+    },
+    /// Principal moments `a ≤ b ≤ c` with `a + b < c` beyond the relative tolerance: no
+    /// physical body has this inertia.
+    #[error(
+        "link `{link}` has principal moments of inertia {moments:?} that violate the triangle inequality a + b >= c"
+    )]
+    InertiaTriangleInequality {
+        /// The link.
+        link: String,
+        /// The principal moments, ascending (kg·m²).
+        moments: [f64; 3],
+    },
+    /// A movable joint (or the floating base, joint `root`) that moves no inertia along its
+    /// motion once fixed links are merged: its ABA pivot is zero and forward dynamics singular.
+    #[error(
+        "joint `{joint}` (link `{link}`) moves no inertia along its motion: its subtree is massless or carries only mass on the joint axis, so forward dynamics would divide by zero"
+    )]
+    ZeroJointInertia {
+        /// The joint (`root` for the floating base).
+        joint: String,
+        /// The link carried by the joint.
+        link: String,
     },
     /// A joint type the model cannot represent (`planar`, `floating`, `spherical`).
     #[error(
@@ -174,19 +196,6 @@ pub enum ModelWarning {
         /// The joint.
         joint: String,
     },
-    /// A movable body whose whole subtree is massless: its joint has zero inertia, so forward
-    /// dynamics (ABA) is singular.
-    MasslessSubtree {
-        /// The body (its URDF link).
-        body: String,
-        /// The joint carrying it.
-        joint: String,
-    },
-    /// Principal moments violating the triangle inequality `a + b ≥ c` (not a physical body).
-    InertiaTriangleInequality {
-        /// The link.
-        link: String,
-    },
 }
 
 impl fmt::Display for ModelWarning {
@@ -198,14 +207,6 @@ impl fmt::Display for ModelWarning {
             ModelWarning::MissingLimit { joint } => {
                 write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
             }
-            ModelWarning::MasslessSubtree { body, joint } => write!(
-                f,
-                "body `{body}` (joint `{joint}`) and its subtree are massless: forward dynamics is singular"
-            ),
-            ModelWarning::InertiaTriangleInequality { link } => write!(
-                f,
-                "link `{link}`: principal moments of inertia violate the triangle inequality"
-            ),
         }
     }
 }

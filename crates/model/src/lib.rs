@@ -9,6 +9,7 @@
 
 pub mod error;
 pub mod model;
+pub mod pivot;
 pub mod random;
 pub mod scalar;
 pub mod urdf;
@@ -20,4 +21,4 @@ pub use model::{
 };
 pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
-pub use urdf::Loaded;
+pub use urdf::{INERTIA_TOLERANCE, Loaded};

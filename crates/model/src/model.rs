@@ -25,7 +25,7 @@ pub struct Placement<T: Scalar> {
 /// Rigid-body inertia expressed in its body frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inertia<T: Scalar> {
-    /// Mass (kg), > 0.
+    /// Mass (kg), ≥ 0 (a massless frame or a rotor-only inertia has mass 0).
     pub mass: T,
     /// Centre of mass in the body frame (m).
     pub com: Vector3<T>,
@@ -348,7 +348,12 @@ impl<T: Scalar> Inertia<T> {
     pub fn merged(&self, other: &Self) -> Self {
         let mass = self.mass + other.mass;
         if mass.val() <= 0.0 {
-            return Self::zero();
+            // massless: rotational inertia is the same about every point
+            return Self {
+                mass,
+                com: Vector3::zeros(),
+                inertia_com: self.inertia_com + other.inertia_com,
+            };
         }
         let com = (self.com * self.mass + other.com * other.mass) / mass;
         let shift =

@@ -8,9 +8,11 @@
 //!   defaults to (1, 0, 0). We normalise it (a zero axis is an error).
 //! - `<inertial><origin>` places the centre of mass and the axes of `<inertia>` in the link frame;
 //!   the tensor is about the centre of mass. A link without `<inertial>` is massless (spec
-//!   default). urdf-rs reports a missing `<inertial>` as mass 0 with a zero tensor at the
-//!   origin, so exactly that all-zero pattern is read as "absent"; any other zero/negative mass
-//!   is an error.
+//!   default; urdf-rs reports it as mass 0 with a zero tensor). Mass ≥ 0 and a positive
+//!   semi-definite tensor satisfying the triangle inequality (both within
+//!   [`INERTIA_TOLERANCE`]) are accepted: massless frames and point masses are real robot
+//!   content. After fixed links are merged, a joint whose ABA pivot is zero (it moves no
+//!   inertia along its motion) is an error naming it ([`crate::pivot`]).
 //! - Cylinders and capsules are along the shape's z axis; `<box size>` is full extents.
 //!
 //! Limits: `continuous` joints get ±∞ positions. A `velocity` or `effort` of 0 (what urdf-rs
@@ -33,6 +35,7 @@ use crate::model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
     Placement, Shape,
 };
+use crate::pivot::first_zero_pivot;
 
 /// A loaded model together with the non-fatal findings of the loader.
 #[derive(Clone, Debug)]
@@ -86,24 +89,24 @@ fn pose(p: &urdf_rs::Pose, element: &dyn Fn() -> String) -> Result<Placement<f64
     Ok(Placement::from_xyz_rpy(&v3(&p.xyz), &v3(&p.rpy)))
 }
 
-/// The link's inertia in its own frame (`None` when the link has no `<inertial>`).
-fn link_inertia(
-    link: &urdf_rs::Link,
-    warnings: &mut Vec<ModelWarning>,
-) -> Result<Option<Inertia<f64>>, ModelError> {
+/// Relative tolerance of the inertia checks, as a fraction of the largest principal moment:
+/// a smallest eigenvalue down to `−INERTIA_TOLERANCE · max` still counts as positive
+/// semi-definite, and `a + b ≥ c − INERTIA_TOLERANCE · c` as the triangle inequality (URDF files
+/// print inertias with 6–7 significant digits; a thin rod sits exactly on the boundary).
+pub const INERTIA_TOLERANCE: f64 = 1e-6;
+
+/// The link's inertia in its own frame (`None` when the link has no `<inertial>`, or a zero
+/// one). Mass ≥ 0 and a positive semi-definite tensor (a point mass, a massless frame) are
+/// accepted; whether every joint still moves some inertia is checked on the whole tree.
+/// `physical`: check the tensor (PSD, triangle inequality); false for links welded to a fixed
+/// base, whose inertia never enters the dynamics.
+fn link_inertia(link: &urdf_rs::Link, physical: bool) -> Result<Option<Inertia<f64>>, ModelError> {
     let inl = &link.inertial;
     let i = &inl.inertia;
     let tensor = [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz];
     let m = inl.mass.value;
-    let absent = m == 0.0
-        && tensor.iter().all(|&x| x == 0.0)
-        && inl.origin.xyz.0 == [0.0; 3]
-        && inl.origin.rpy.0 == [0.0; 3];
-    if absent {
-        return Ok(None);
-    }
     let element = || format!("link `{}` <inertial>", link.name);
-    if !(m.is_finite() && m > 0.0) {
+    if !(m.is_finite() && m >= 0.0) {
         return Err(ModelError::InvalidMass {
             link: link.name.clone(),
             mass: m,
@@ -111,26 +114,14 @@ fn link_inertia(
     }
     check_finite(&tensor, element, "inertia")?;
     let origin = pose(&inl.origin, &element)?;
+    if m == 0.0 && tensor.iter().all(|&x| x == 0.0) {
+        return Ok(None);
+    }
     let local = Matrix3::new(
         i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
     );
-    let eig = local.symmetric_eigenvalues();
-    let min = eig.min();
-    if min.is_nan() || min <= 0.0 {
-        return Err(ModelError::InertiaNotPositiveDefinite {
-            link: link.name.clone(),
-            min_eigenvalue: min,
-        });
-    }
-    let (a, b, c) = {
-        let mut e = [eig[0], eig[1], eig[2]];
-        e.sort_by(f64::total_cmp);
-        (e[0], e[1], e[2])
-    };
-    if a + b < c * (1.0 - 1e-9) {
-        warnings.push(ModelWarning::InertiaTriangleInequality {
-            link: link.name.clone(),
-        });
+    if physical {
+        check_physical(&link.name, &local)?;
     }
     let r = origin.rotation;
     Ok(Some(Inertia {
@@ -138,6 +129,29 @@ fn link_inertia(
         com: origin.translation,
         inertia_com: r * local * r.transpose(),
     }))
+}
+
+/// A tensor is positive semi-definite and satisfies the triangle inequality (both within
+/// [`INERTIA_TOLERANCE`] of its largest principal moment).
+fn check_physical(link: &str, local: &Matrix3<f64>) -> Result<(), ModelError> {
+    let eig = local.symmetric_eigenvalues();
+    let mut e = [eig[0], eig[1], eig[2]];
+    e.sort_by(f64::total_cmp);
+    let (a, b, c) = (e[0], e[1], e[2]);
+    let tol = INERTIA_TOLERANCE * c.abs().max(a.abs());
+    if a.is_nan() || a < -tol {
+        return Err(ModelError::InertiaNotPositiveSemidefinite {
+            link: link.to_string(),
+            min_eigenvalue: a,
+        });
+    }
+    if a + b < c - tol {
+        return Err(ModelError::InertiaTriangleInequality {
+            link: link.to_string(),
+            moments: [a, b, c],
+        });
+    }
+    Ok(())
 }
 
 fn positive(link: &str, what: &str, x: f64) -> Result<f64, ModelError> {
@@ -481,7 +495,8 @@ fn load(
             }
         }
         let b = owner[l];
-        if let Some(inertia) = link_inertia(link, &mut warnings)? {
+        let welded = b == 0 && base == BaseKind::Fixed;
+        if let Some(inertia) = link_inertia(link, !welded)? {
             let merged = bodies[b]
                 .inertia
                 .merged(&inertia.transformed(&body_from_link[l]));
@@ -511,22 +526,6 @@ fn load(
         }
     }
 
-    // Massless subtrees make the joint inertia singular.
-    let mut subtree_mass: Vec<f64> = bodies.iter().map(|b| b.inertia.mass).collect();
-    for i in (1..bodies.len()).rev() {
-        if let Some(p) = bodies[i].parent {
-            subtree_mass[p] += subtree_mass[i];
-        }
-    }
-    for (i, b) in bodies.iter().enumerate().skip(1) {
-        if subtree_mass[i] <= 0.0 {
-            warnings.push(ModelWarning::MasslessSubtree {
-                body: b.name.clone(),
-                joint: b.joint_name.clone(),
-            });
-        }
-    }
-
     let frames = links
         .iter()
         .enumerate()
@@ -537,19 +536,23 @@ fn load(
         })
         .collect();
 
-    Ok(Loaded {
-        model: Model {
-            name: robot.name.clone(),
-            base,
-            bodies,
-            frames,
-            joint_names,
-            nq,
-            nv,
-            gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
-        },
-        warnings,
-    })
+    let model = Model {
+        name: robot.name.clone(),
+        base,
+        bodies,
+        frames,
+        joint_names,
+        nq,
+        nv,
+        gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
+    };
+    if let Some((b, joint)) = first_zero_pivot(&model) {
+        return Err(ModelError::ZeroJointInertia {
+            joint,
+            link: model.bodies[b].name.clone(),
+        });
+    }
+    Ok(Loaded { model, warnings })
 }
 
 #[cfg(test)]

@@ -108,12 +108,15 @@ fn close_m<const R: usize, const C: usize>(
 /// Our authored asset reproduces the pybullet_data A1 (the shared reference) to 1e-12.
 #[test]
 fn a1_matches_shared_reference() {
+    // The shared reference sits beside the clone (`<dir>/shared` next to `<dir>/<clone>`), in
+    // development as in CI; a missing copy is a failure, not a skip.
     let reference =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/reference/a1/a1.urdf");
-    if !reference.is_file() {
-        println!("SKIPPED: reference A1 not found at {}", reference.display());
-        return;
-    }
+    assert!(
+        reference.is_file(),
+        "reference A1 not found at {} (copy the shared reference directory beside the clone)",
+        reference.display()
+    );
     let r = Model::from_urdf_file(&reference, BaseKind::Floating).unwrap();
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     let r = r.model;

@@ -183,16 +183,6 @@ fn no_links() {
 }
 
 #[test]
-fn zero_mass() {
-    let e = err(&arm_with_mass("0"));
-    assert!(
-        matches!(e, ModelError::InvalidMass { mass, .. } if mass == 0.0),
-        "{e:?}"
-    );
-    assert_names(&e, "`arm`");
-}
-
-#[test]
 fn negative_mass() {
     let e = err(&arm_with_mass("-2"));
     assert!(
@@ -212,7 +202,7 @@ fn non_finite_mass() {
 }
 
 #[test]
-fn inertia_not_positive_definite() {
+fn inertia_not_positive_semidefinite() {
     // Diagonal 1, ixy 2: eigenvalues −1, 1, 3.
     let e = err(&two_links(
         "fixed",
@@ -220,20 +210,10 @@ fn inertia_not_positive_definite() {
         r#"<inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>"#,
     ));
     assert!(
-        matches!(e, ModelError::InertiaNotPositiveDefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12),
+        matches!(e, ModelError::InertiaNotPositiveSemidefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12),
         "{e:?}"
     );
     assert_names(&e, "`arm`");
-    // A zero tensor with positive mass is not positive definite either.
-    let e = err(&two_links(
-        "fixed",
-        "",
-        r#"<inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>"#,
-    ));
-    assert!(
-        matches!(e, ModelError::InertiaNotPositiveDefinite { .. }),
-        "{e:?}"
-    );
 }
 
 #[test]
@@ -424,18 +404,6 @@ fn missing_limit_is_a_warning() {
     assert_eq!(
         loaded.model.bodies[1].joint.axis(),
         Some(nalgebra::Vector3::x())
-    );
-}
-
-#[test]
-fn massless_movable_leaf_is_a_warning() {
-    let loaded = Model::from_urdf_str(
-        &two_links("continuous", r#"<axis xyz="0 1 0"/>"#, ""),
-        BaseKind::Fixed,
-    )
-    .unwrap();
-    assert!(
-        matches!(&loaded.warnings[..], [ModelWarning::MasslessSubtree { body, .. }] if body == "arm")
     );
 }
 
