@@ -17,7 +17,7 @@ fn benches(c: &mut Criterion) {
     let mut data = Data::new(&model);
     let mut r = ChaCha8Rng::seed_from_u64(1);
     let mut q = vec![0.0; model.nq];
-    random_configuration(&model, &mut r, &mut q);
+    random_configuration(&model, &mut r, &mut q).expect("q fits the A1");
     let v: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
     let tau: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
     let a: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
@@ -31,7 +31,8 @@ fn benches(c: &mut Criterion) {
                     black_box(&v),
                     black_box(&tau),
                     &[],
-                )[0],
+                )
+                .expect("sizes fit the A1")[0],
             )
         })
     });
@@ -45,16 +46,18 @@ fn benches(c: &mut Criterion) {
                     black_box(&v),
                     black_box(&a),
                     &[],
-                )[0],
+                )
+                .expect("sizes fit the A1")[0],
             )
         })
     });
     c.bench_function("crba_a1", |b| {
-        b.iter(|| black_box(crba(&model, &mut data, black_box(&q))[(0, 0)]))
+        b.iter(|| black_box(crba(&model, &mut data, black_box(&q)).expect("q fits the A1")[(0, 0)]))
     });
     c.bench_function("fk_a1", |b| {
         b.iter(|| {
-            forward_kinematics(&model, &mut data, black_box(&q), black_box(&v));
+            forward_kinematics(&model, &mut data, black_box(&q), black_box(&v))
+                .expect("sizes fit the A1");
             black_box(data.world_from_body[12].translation.x)
         })
     });

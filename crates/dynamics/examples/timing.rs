@@ -43,7 +43,7 @@ fn main() {
     let mut best = [f64::INFINITY; 4];
     for _ in 0..STATES {
         let mut q = vec![0.0; model.nq];
-        random_configuration(&model, &mut r, &mut q);
+        random_configuration(&model, &mut r, &mut q).expect("q fits the A1");
         let v: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
         let tau: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
         let t = [
@@ -56,7 +56,8 @@ fn main() {
                         black_box(&v),
                         black_box(&tau),
                         &[],
-                    )[0],
+                    )
+                    .expect("sizes fit the A1")[0],
                 );
             }),
             time_us(|| {
@@ -68,14 +69,16 @@ fn main() {
                         black_box(&v),
                         black_box(&tau),
                         &[],
-                    )[0],
+                    )
+                    .expect("sizes fit the A1")[0],
                 );
             }),
             time_us(|| {
-                black_box(crba(&model, &mut data, black_box(&q))[(0, 0)]);
+                black_box(crba(&model, &mut data, black_box(&q)).expect("q fits the A1")[(0, 0)]);
             }),
             time_us(|| {
-                forward_kinematics(&model, &mut data, black_box(&q), black_box(&v));
+                forward_kinematics(&model, &mut data, black_box(&q), black_box(&v))
+                    .expect("sizes fit the A1");
                 black_box(data.world_from_body[model.bodies.len() - 1].translation.x);
             }),
         ];

@@ -8,6 +8,7 @@ use lunar_model::{Model, Scalar};
 use nalgebra::{DVector, Vector3};
 
 use crate::data::Data;
+use crate::error::{self, DynamicsError};
 use crate::joint::JointKind;
 use crate::kinematics::base_twist;
 use crate::spatial::{ArticulatedInertia, Force, Motion, PlacementExt, solve_spd6};
@@ -16,6 +17,10 @@ use crate::spatial::{ArticulatedInertia, Force, Motion, PlacementExt, solve_spd6
 /// `fext` is empty or one force per body (body frame, about the body origin).
 /// Writes `parent_from_body`, `world_from_body`, `ov`, `os`, `oc`, `articulated`, `bias`,
 /// `aba_*`, `oa_gf` and returns `data.qdd`.
+///
+/// # Errors
+/// [`DynamicsError`] naming `q` (nq), `v`, `tau` (nv), `fext` (0 or nbodies) or `data` when a
+/// length does not fit the model; nothing is written then.
 pub fn aba<'a, T: Scalar>(
     model: &Model<T>,
     data: &'a mut Data<T>,
@@ -23,11 +28,10 @@ pub fn aba<'a, T: Scalar>(
     v: &[T],
     tau: &[T],
     fext: &[Force<T>],
-) -> &'a DVector<T> {
-    debug_assert_eq!(q.len(), model.nq);
-    debug_assert_eq!(v.len(), model.nv);
-    debug_assert_eq!(tau.len(), model.nv);
-    debug_assert!(fext.is_empty() || fext.len() == model.bodies.len());
+) -> Result<&'a DVector<T>, DynamicsError> {
+    error::state(model, data, q, v)?;
+    error::length("tau", tau, model.nv)?;
+    error::external_forces(model.bodies.len(), fext)?;
     let n = model.bodies.len();
     // pass 1 (root → leaves): X, v, c, I^A = I, p^A = v ×* I v − f_ext (RBDA eqs. 7.34–7.37)
     for (i, b) in model.bodies.iter().enumerate() {
@@ -145,5 +149,5 @@ pub fn aba<'a, T: Scalar>(
             }
         };
     }
-    &data.qdd
+    Ok(&data.qdd)
 }

@@ -4,6 +4,7 @@ use lunar_model::{Model, Scalar};
 use nalgebra::Vector3;
 
 use crate::data::Data;
+use crate::error::DynamicsError;
 use crate::kinematics::forward_kinematics;
 use crate::spatial::{Force, PlacementExt};
 
@@ -20,14 +21,15 @@ pub struct Centroidal<T: lunar_model::Scalar> {
 
 /// COM and centroidal momentum: world spatial momentum `h_O = Σ ᵒX*ᵢ (Iᵢ vᵢ)` shifted to
 /// the COM, `k = h_O.angular − c × h_O.linear`. Runs [`forward_kinematics`]; also stores the
-/// result in `data.com`, `data.momentum_linear`, `data.momentum_angular`.
+/// result in `data.com`, `data.momentum_linear`, `data.momentum_angular`. Errors as
+/// [`forward_kinematics`].
 pub fn centroidal_momentum<T: Scalar>(
     model: &Model<T>,
     data: &mut Data<T>,
     q: &[T],
     v: &[T],
-) -> Centroidal<T> {
-    forward_kinematics(model, data, q, v);
+) -> Result<Centroidal<T>, DynamicsError> {
+    forward_kinematics(model, data, q, v)?;
     let mut h = Force::zero();
     let mut mc = Vector3::zeros();
     let mut m = T::zero();
@@ -47,5 +49,5 @@ pub fn centroidal_momentum<T: Scalar>(
     data.com = out.com;
     data.momentum_linear = out.linear;
     data.momentum_angular = out.angular;
-    out
+    Ok(out)
 }

@@ -5,6 +5,7 @@
 use lunar_model::{JointType, Model, Scalar};
 use nalgebra::Vector3;
 
+use crate::error::{self, DynamicsError};
 use crate::joint::quat_to_matrix;
 
 /// Below this θ² (rad²) the SE(3) exp/log coefficients use their Taylor series. The
@@ -14,10 +15,19 @@ const SMALL_ANGLE2: f64 = 1e-8;
 /// `q_out = q ⊕ v·dt`: the free flyer moves by `world_from_base · exp(v_base · dt)` (twist in
 /// the base frame, exactly as Pinocchio's `integrate`), the quaternion is renormalised;
 /// 1-dof joints add `v·dt`.
-pub fn integrate<T: Scalar>(model: &Model<T>, q: &[T], v: &[T], dt: T, q_out: &mut [T]) {
-    debug_assert_eq!(q.len(), model.nq);
-    debug_assert_eq!(v.len(), model.nv);
-    debug_assert_eq!(q_out.len(), model.nq);
+///
+/// # Errors
+/// [`DynamicsError::WrongLength`] naming `q`, `q_out` (nq) or `v` (nv); nothing is written then.
+pub fn integrate<T: Scalar>(
+    model: &Model<T>,
+    q: &[T],
+    v: &[T],
+    dt: T,
+    q_out: &mut [T],
+) -> Result<(), DynamicsError> {
+    error::length("q", q, model.nq)?;
+    error::length("v", v, model.nv)?;
+    error::length("q_out", q_out, model.nq)?;
     for b in &model.bodies {
         let (iq, iv) = (b.idx_q, b.idx_v);
         match b.joint {
@@ -60,12 +70,23 @@ pub fn integrate<T: Scalar>(model: &Model<T>, q: &[T], v: &[T], dt: T, q_out: &m
             _ => q_out[iq] = q[iq] + v[iv] * dt,
         }
     }
+    Ok(())
 }
 
 /// `v_out = q1 ⊖ q0`, the velocity with `integrate(q0, v_out, 1) = q1` (SE(3) log of
 /// `base0⁻¹ base1`, shortest rotation).
-pub fn difference<T: Scalar>(model: &Model<T>, q0: &[T], q1: &[T], v_out: &mut [T]) {
-    debug_assert_eq!(v_out.len(), model.nv);
+///
+/// # Errors
+/// [`DynamicsError::WrongLength`] naming `q0`, `q1` (nq) or `v_out` (nv).
+pub fn difference<T: Scalar>(
+    model: &Model<T>,
+    q0: &[T],
+    q1: &[T],
+    v_out: &mut [T],
+) -> Result<(), DynamicsError> {
+    error::length("q0", q0, model.nq)?;
+    error::length("q1", q1, model.nq)?;
+    error::length("v_out", v_out, model.nv)?;
     for b in &model.bodies {
         let (iq, iv) = (b.idx_q, b.idx_v);
         match b.joint {
@@ -115,26 +136,36 @@ pub fn difference<T: Scalar>(model: &Model<T>, q0: &[T], q1: &[T], v_out: &mut [
             _ => v_out[iv] = q1[iq] - q0[iq],
         }
     }
+    Ok(())
 }
 
 /// The neutral configuration: base at the origin with identity orientation, joints at 0.
-pub fn neutral<T: Scalar>(model: &Model<T>, q_out: &mut [T]) {
+///
+/// # Errors
+/// [`DynamicsError::WrongLength`] naming `q_out` (nq).
+pub fn neutral<T: Scalar>(model: &Model<T>, q_out: &mut [T]) -> Result<(), DynamicsError> {
+    error::length("q_out", q_out, model.nq)?;
     q_out.fill(T::zero());
     for b in &model.bodies {
         if matches!(b.joint, JointType::FreeFlyer) {
             q_out[b.idx_q + 6] = T::one();
         }
     }
+    Ok(())
 }
 
 /// A random configuration: base position uniform in [−1, 1]³ m, orientation uniform on SO(3)
 /// (Shoemake), joints uniform within finite limits, else in [−π, π].
+///
+/// # Errors
+/// [`DynamicsError::WrongLength`] naming `q_out` (nq); the generator is not advanced then.
 pub fn random_configuration<T: Scalar, R: rand::Rng + ?Sized>(
     model: &Model<T>,
     rng: &mut R,
     q_out: &mut [T],
-) {
+) -> Result<(), DynamicsError> {
     use core::f64::consts::PI;
+    error::length("q_out", q_out, model.nq)?;
     for b in &model.bodies {
         let iq = b.idx_q;
         match b.joint {
@@ -166,4 +197,5 @@ pub fn random_configuration<T: Scalar, R: rand::Rng + ?Sized>(
             }
         }
     }
+    Ok(())
 }

@@ -6,6 +6,7 @@ use lunar_model::{Model, Scalar};
 use nalgebra::DMatrix;
 
 use crate::data::Data;
+use crate::error::{self, DynamicsError};
 use crate::joint::JointKind;
 use crate::spatial::{Force, PlacementExt, skew};
 
@@ -13,8 +14,15 @@ use crate::spatial::{Force, PlacementExt, skew};
 /// (RBDA Table 6.2). Writes `parent_from_body`, `world_from_body`, `os`, `composite`.
 /// Entries of joint pairs that are not ancestor-related are structurally zero and are left
 /// as set by `Data::new` (zero).
-pub fn crba<'a, T: Scalar>(model: &Model<T>, data: &'a mut Data<T>, q: &[T]) -> &'a DMatrix<T> {
-    debug_assert_eq!(q.len(), model.nq);
+///
+/// # Errors
+/// [`DynamicsError`] naming `q` (nq) or `data`; nothing is written then.
+pub fn crba<'a, T: Scalar>(
+    model: &Model<T>,
+    data: &'a mut Data<T>,
+    q: &[T],
+) -> Result<&'a DMatrix<T>, DynamicsError> {
+    error::configuration(model, data, q)?;
     let n = model.bodies.len();
     let nv = model.nv;
     // pass 1: placements, world motion subspaces, world inertias
@@ -82,7 +90,7 @@ pub fn crba<'a, T: Scalar>(model: &Model<T>, data: &'a mut Data<T>, q: &[T]) -> 
             }
         }
     }
-    &data.mass_matrix
+    Ok(&data.mass_matrix)
 }
 
 /// Write base-frame force `fb` (a column of Sᵀ_root F) into rows `iv..iv+6` of column `col`

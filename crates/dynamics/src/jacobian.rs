@@ -4,8 +4,9 @@ use lunar_model::{Model, Scalar};
 use nalgebra::{DMatrix, Vector3};
 
 use crate::data::Data;
+use crate::error::{self, DynamicsError};
 use crate::joint::JointKind;
-use crate::kinematics::frame_placement;
+use crate::kinematics::placement_of_frame;
 use crate::spatial::{Motion, PlacementExt};
 
 /// 6×nv Jacobian of `model.frames[frame_id]` in LOCAL_WORLD_ALIGNED (Pinocchio):
@@ -14,19 +15,27 @@ use crate::spatial::{Motion, PlacementExt};
 /// Requires a prior forward-kinematics pass (uses `data.world_from_body`).
 /// Column j is the world-frame motion subspace `ᵒS_j` shifted to the frame origin p:
 /// `[ᵒS_lin + ᵒS_ang × p; ᵒS_ang]`.
+///
+/// # Errors
+/// [`DynamicsError`]: `FrameOutOfRange`, `WrongShape` naming `out` (must be 6×nv), or
+/// `DataMismatch`; `out` is untouched then.
 pub fn frame_jacobian<T: Scalar>(
     model: &Model<T>,
     data: &Data<T>,
     frame_id: usize,
     out: &mut DMatrix<T>,
-) {
-    assert!(
-        out.nrows() == 6 && out.ncols() == model.nv,
-        "frame_jacobian: out must be 6×nv"
-    );
-    let p = frame_placement(model, data, frame_id).translation;
+) -> Result<(), DynamicsError> {
+    error::data_fits(model, data)?;
+    error::frame(model, frame_id)?;
+    if out.shape() != (6, model.nv) {
+        return Err(DynamicsError::WrongShape {
+            argument: "out",
+            expected: (6, model.nv),
+            got: out.shape(),
+        });
+    }
+    let p = placement_of_frame(model, data, frame_id).translation;
     out.fill(T::zero());
-    let nv = model.nv;
     let o = out.as_mut_slice();
     let mut put = |col: usize, s: &Motion<T>| {
         let lin = s.linear + s.angular.cross(&p);
@@ -60,5 +69,5 @@ pub fn frame_jacobian<T: Scalar>(
         }
         j = body.parent;
     }
-    debug_assert!(nv == 0 || o.len() == 6 * nv);
+    Ok(())
 }

@@ -8,6 +8,13 @@
 //! Conventions (Pinocchio): floating base `q = [x y z qx qy qz qw, joints]`,
 //! `v = [linear, angular (base frame), joint rates]`; spatial vectors are `[angular; linear]`
 //! (see [`spatial`]). Generic over `T: Scalar` (f64, Dual64, DualSVec64<N>, Dual2_64).
+//!
+//! Arguments are checked in release builds too: every public algorithm returns
+//! `Result<_, DynamicsError>` and refuses, before writing anything, a slice whose length does not
+//! fit the model (naming it: `q`, `v`, `a`, `tau`, `fext`, `q_out`, ...), a frame index out of
+//! range, an output of the wrong shape, or a `Data` built for another model. The checks are O(1)
+//! (a few length comparisons). Values (NaN, non-unit quaternions) are checked by
+//! [`check_state`], O(n), for user input at the boundary.
 
 pub mod aba;
 pub mod centroidal;
@@ -16,12 +23,12 @@ pub mod configuration;
 pub mod crba;
 pub mod data;
 pub mod energy;
+pub mod error;
 pub mod jacobian;
 pub mod joint;
 pub mod kinematics;
 pub mod rnea;
 pub mod spatial;
-pub mod testing;
 
 pub use aba::aba;
 pub use centroidal::{Centroidal, centroidal_momentum};
@@ -30,6 +37,7 @@ pub use configuration::{difference, integrate, neutral, random_configuration};
 pub use crba::crba;
 pub use data::Data;
 pub use energy::{kinetic_energy, potential_energy};
+pub use error::DynamicsError;
 pub use jacobian::frame_jacobian;
 pub use kinematics::{
     forward_kinematics, forward_kinematics_placements, frame_placement, frame_velocity,

@@ -5,6 +5,7 @@ use lunar_model::{Model, Scalar};
 use nalgebra::{DVector, Vector3};
 
 use crate::data::Data;
+use crate::error::{self, DynamicsError};
 use crate::joint::JointKind;
 use crate::kinematics::base_twist;
 use crate::spatial::{Force, Motion, PlacementExt};
@@ -12,6 +13,10 @@ use crate::spatial::{Force, Motion, PlacementExt};
 /// Inverse dynamics `τ = M(q) a + C(q,v)v + g(q) − Σ Jᵢᵀ fextᵢ` (RBDA Table 5.1).
 /// `fext` is empty or one force per body (body frame, about the body origin).
 /// Writes `data.parent_from_body`, `data.v`, `data.a_gf`, `data.f`, `data.tau`.
+///
+/// # Errors
+/// [`DynamicsError`] naming `q` (nq), `v`, `a` (nv), `fext` (0 or nbodies) or `data`; nothing
+/// is written then.
 pub fn rnea<'a, T: Scalar>(
     model: &Model<T>,
     data: &'a mut Data<T>,
@@ -19,32 +24,38 @@ pub fn rnea<'a, T: Scalar>(
     v: &[T],
     a: &[T],
     fext: &[Force<T>],
-) -> &'a DVector<T> {
-    debug_assert_eq!(a.len(), model.nv);
+) -> Result<&'a DVector<T>, DynamicsError> {
+    error::state(model, data, q, v)?;
+    error::length("a", a, model.nv)?;
+    error::external_forces(model.bodies.len(), fext)?;
     rnea_impl(model, data, q, v, Some(a), fext);
-    &data.tau
+    Ok(&data.tau)
 }
 
 /// Nonlinear effects `C(q,v)v + g(q)` = `rnea(q, v, 0, [])` into `data.nle` (RBDA §5.3).
+/// Errors as [`rnea`] (`q`, `v`, `data`).
 pub fn nonlinear_effects<'a, T: Scalar>(
     model: &Model<T>,
     data: &'a mut Data<T>,
     q: &[T],
     v: &[T],
-) -> &'a DVector<T> {
+) -> Result<&'a DVector<T>, DynamicsError> {
+    error::state(model, data, q, v)?;
     rnea_impl(model, data, q, v, None, &[]);
     data.nle.copy_from(&data.tau);
-    &data.nle
+    Ok(&data.nle)
 }
 
 /// Generalised gravity `g(q)` = `rnea(q, 0, 0, [])` into `data.tau` (RBDA §5.3).
+/// Errors as [`rnea`] (`q`, `data`).
 pub fn gravity_torques<'a, T: Scalar>(
     model: &Model<T>,
     data: &'a mut Data<T>,
     q: &[T],
-) -> &'a DVector<T> {
+) -> Result<&'a DVector<T>, DynamicsError> {
+    error::configuration(model, data, q)?;
     rnea_impl_zero_v(model, data, q);
-    &data.tau
+    Ok(&data.tau)
 }
 
 fn rnea_impl_zero_v<T: Scalar>(model: &Model<T>, data: &mut Data<T>, q: &[T]) {
@@ -72,9 +83,6 @@ fn rnea_impl<T: Scalar>(
     a: Option<&[T]>,
     fext: &[Force<T>],
 ) {
-    debug_assert_eq!(q.len(), model.nq);
-    debug_assert_eq!(v.len(), model.nv);
-    debug_assert!(fext.is_empty() || fext.len() == model.bodies.len());
     let g = model.gravity;
     let acc = |k: usize| a.map_or(T::zero(), |a| a[k]);
     for (i, b) in model.bodies.iter().enumerate() {

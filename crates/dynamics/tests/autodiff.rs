@@ -25,7 +25,7 @@ fn fd_qdd(
             Some(i) => q[i] += s * h,
             None => t[it] += s * h,
         }
-        aba(model, data, &q, v, &t, &[]).clone()
+        aba(model, data, &q, v, &t, &[]).unwrap().clone()
     };
     let p = eval(1.0, &mut data);
     let m = eval(-1.0, &mut data);
@@ -74,7 +74,7 @@ fn dual64_qdd_wrt_q_and_tau_matches_fd() {
                 })
                 .collect();
             let td: Vec<Dual64> = tau.iter().map(|&x| Dual64::from_re(x)).collect();
-            let out = aba(&md, &mut data, &qd, &vd, &td, &[]);
+            let out = aba(&md, &mut data, &qd, &vd, &td, &[]).unwrap();
             let ad: Vec<f64> = out.iter().map(|x| x.eps).collect();
             assert!(
                 ad.iter().all(|x| x.is_finite()),
@@ -118,7 +118,7 @@ fn dual64_qdd_wrt_q_and_tau_matches_fd() {
                     }
                 })
                 .collect();
-            let out = aba(&md, &mut data, &qd, &vd, &td, &[]);
+            let out = aba(&md, &mut data, &qd, &vd, &td, &[]).unwrap();
             let ad: Vec<f64> = out.iter().map(|x| x.eps).collect();
             let fd = fd_qdd(&model, &q, &v, &tau, None, it);
             let e = rel(&ad, &fd);
@@ -134,7 +134,7 @@ fn dual64_qdd_wrt_q_and_tau_matches_fd() {
 fn dualsvec_multi_direction_matches_dual64() {
     // DualSVec64<3> carrying ∂/∂q for 3 joint coordinates at once equals three Dual64 runs
     // to 1e-12 relative and FD to 1e-6.
-    let model = lunar_dynamics::testing::a1();
+    let model = common::models::a1();
     let (q, v, tau) = state_at_zero(&model);
     let md: Model<DualSVec64<3>> = model.cast();
     let mut data = Data::new(&md);
@@ -153,7 +153,7 @@ fn dualsvec_multi_direction_matches_dual64() {
         .collect();
     let vd: Vec<_> = v.iter().map(|&x| DualSVec64::<3>::from_re(x)).collect();
     let td: Vec<_> = tau.iter().map(|&x| DualSVec64::<3>::from_re(x)).collect();
-    let out = aba(&md, &mut data, &qd, &vd, &td, &[]).clone();
+    let out = aba(&md, &mut data, &qd, &vd, &td, &[]).unwrap().clone();
     for (j, &i) in idx.iter().enumerate() {
         let ad: Vec<f64> = out
             .iter()
@@ -178,20 +178,20 @@ fn jacobian_equals_dual_derivative_of_frame_position_at_zero() {
     for (name, model) in models() {
         let (q, _, _) = state_at_zero(&model);
         let mut data = Data::new(&model);
-        forward_kinematics(&model, &mut data, &q, &vec![0.0; model.nv]);
+        forward_kinematics(&model, &mut data, &q, &vec![0.0; model.nv]).unwrap();
         let md: Model<Dual64> = model.cast();
         let mut dd = Data::new(&md);
         let fid = model.frames.len() - 1;
         let mut j = DMatrix::zeros(6, model.nv);
-        frame_jacobian(&model, &data, fid, &mut j);
+        frame_jacobian(&model, &data, fid, &mut j).unwrap();
         for col in 0..model.nv {
             let mut vd = vec![Dual64::from_re(0.0); model.nv];
             vd[col] = Dual64::new(0.0, 1.0);
             let qd0: Vec<Dual64> = q.iter().map(|&x| Dual64::from_re(x)).collect();
             let mut qd = qd0.clone();
-            integrate(&md, &qd0, &vd, Dual64::from_re(1.0), &mut qd);
-            lunar_dynamics::forward_kinematics_placements(&md, &mut dd, &qd);
-            let p: Vector3<Dual64> = frame_placement(&md, &dd, fid).translation;
+            integrate(&md, &qd0, &vd, Dual64::from_re(1.0), &mut qd).unwrap();
+            lunar_dynamics::forward_kinematics_placements(&md, &mut dd, &qd).unwrap();
+            let p: Vector3<Dual64> = frame_placement(&md, &dd, fid).unwrap().translation;
             for r in 0..3 {
                 let e = (p[r].eps - j[(r, col)]).abs();
                 assert!(
@@ -202,7 +202,8 @@ fn jacobian_equals_dual_derivative_of_frame_position_at_zero() {
                 );
             }
             assert!(
-                (p[0].val() - frame_placement(&model, &data, fid).translation.x).abs() < 1e-14,
+                (p[0].val() - frame_placement(&model, &data, fid).unwrap().translation.x).abs()
+                    < 1e-14,
                 "primal unchanged by a zero step"
             );
         }

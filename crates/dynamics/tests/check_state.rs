@@ -1,12 +1,15 @@
 //! check_state names the offending vector and index.
 
-use lunar_dynamics::{StateError, check_state, neutral, testing};
+mod common;
+
+use common::models as testing;
+use lunar_dynamics::{StateError, check_state, neutral};
 
 #[test]
 fn check_state_reports_vector_and_index() {
     let model = testing::a1();
     let mut q = vec![0.0; model.nq];
-    neutral(&model, &mut q);
+    neutral(&model, &mut q).unwrap();
     let v = vec![0.0; model.nv];
     let tau = vec![0.0; model.nv];
     assert_eq!(check_state(&model, &q, &v, &tau), Ok(()));

@@ -12,7 +12,7 @@ fn difference_inverts_integrate() {
         for k in 0..10 {
             let (q, v, _) = random_state(&model, &mut r);
             let mut q1 = vec![0.0; model.nq];
-            integrate(&model, &q, &v, 0.7, &mut q1);
+            integrate(&model, &q, &v, 0.7, &mut q1).unwrap();
             if model.nq >= 7 && model.bodies[0].joint.nq() == 7 {
                 let n: f64 = q1[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
                 assert!(
@@ -21,16 +21,16 @@ fn difference_inverts_integrate() {
                 );
             }
             let mut d = vec![0.0; model.nv];
-            difference(&model, &q, &q1, &mut d);
+            difference(&model, &q, &q1, &mut d).unwrap();
             let want: Vec<f64> = v.iter().map(|x| x * 0.7).collect();
             let e = rel(&d, &want);
             assert!(
                 e <= 1e-12,
-                "{name} state {k}: difference(q, q ⊕ 0.7v) vs 0.7v: rel {e:.2e} > 1e-12"
+                "{name} state {k}: difference(q, q ⊕ 0.7v).unwrap() vs 0.7v: rel {e:.2e} > 1e-12"
             );
             // tiny steps exercise the small-angle series
-            integrate(&model, &q, &v, 1e-6, &mut q1);
-            difference(&model, &q, &q1, &mut d);
+            integrate(&model, &q, &v, 1e-6, &mut q1).unwrap();
+            difference(&model, &q, &q1, &mut d).unwrap();
             let want: Vec<f64> = v.iter().map(|x| x * 1e-6).collect();
             let e = rel(&d, &want);
             assert!(e <= 1e-9, "{name} state {k}: small step rel {e:.2e} > 1e-9");

@@ -8,7 +8,7 @@ use lunar_model::Model;
 use nalgebra::Vector3;
 
 /// Embedded ODE for RK4: ẋ = (q̇, v̇) with q̇ = G(q)v (ṗ = R v_lin, quaternion
-/// q̇ = ½ q ⊗ (ω, 0), joints q̇ = v) and v̇ = aba(q, v, 0).
+/// q̇ = ½ q ⊗ (ω, 0), joints q̇ = v) and v̇ = aba(q, v, 0).unwrap().
 fn deriv(
     model: &Model<f64>,
     data: &mut Data<f64>,
@@ -30,7 +30,7 @@ fn deriv(
         dq[b.idx_q] = v[b.idx_v];
     }
     let zero = vec![0.0; model.nv];
-    dv.copy_from_slice(aba(model, data, q, v, &zero, &[]).as_slice());
+    dv.copy_from_slice(aba(model, data, q, v, &zero, &[]).unwrap().as_slice());
 }
 
 #[test]
@@ -41,8 +41,8 @@ fn free_floating_a1_conserves_energy_and_momentum() {
     let mut r = rng(11);
     let (mut q, mut v, _) = random_state(&model, &mut r);
     let (nq, nv) = (model.nq, model.nv);
-    let e0 = kinetic_energy(&model, &mut data, &q, &v);
-    let h0 = centroidal_momentum(&model, &mut data, &q, &v);
+    let e0 = kinetic_energy(&model, &mut data, &q, &v).unwrap();
+    let h0 = centroidal_momentum(&model, &mut data, &q, &v).unwrap();
     // RK4, dt = 1e-3 s for T = 5 s (N = 5000 steps). Local error per step ≈ (Ω dt)⁵/5!
     // relative, Ω the fastest rate of the motion; with |v| ≤ 1 the light calves spin at
     // Ω ≲ 20 rad/s: N (Ω dt)⁵ / 120 = 5000 · 3.2e-9 / 120 ≈ 1.3e-10. We assert 1e-9
@@ -74,8 +74,8 @@ fn free_floating_a1_conserves_energy_and_momentum() {
         let n = (q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]).sqrt();
         q[3..7].iter_mut().for_each(|x| *x /= n);
     }
-    let e1 = kinetic_energy(&model, &mut data, &q, &v);
-    let h1 = centroidal_momentum(&model, &mut data, &q, &v);
+    let e1 = kinetic_energy(&model, &mut data, &q, &v).unwrap();
+    let h1 = centroidal_momentum(&model, &mut data, &q, &v).unwrap();
     let de = ((e1 - e0) / e0).abs();
     eprintln!(
         "energy drift {de:.2e}, momenta {:.2e} {:.2e}",
@@ -99,7 +99,7 @@ fn free_floating_a1_conserves_energy_and_momentum() {
 }
 
 fn testing_a1() -> Model<f64> {
-    lunar_dynamics::testing::a1()
+    common::models::a1()
 }
 
 #[test]
@@ -112,18 +112,18 @@ fn power_balance_gravity_free() {
         let mut r = rng(5);
         for k in 0..5 {
             let (q, v, tau) = random_state(&model, &mut r);
-            let qdd = aba(&model, &mut data, &q, &v, &tau, &[]).clone();
+            let qdd = aba(&model, &mut data, &q, &v, &tau, &[]).unwrap().clone();
             let h = 1e-5;
             let mut e = [0.0; 2];
             for (j, s) in [1.0, -1.0].into_iter().enumerate() {
                 let mut qh = vec![0.0; model.nq];
-                integrate(&model, &q, &v, s * h, &mut qh);
+                integrate(&model, &q, &v, s * h, &mut qh).unwrap();
                 let vh: Vec<f64> = v
                     .iter()
                     .zip(qdd.iter())
                     .map(|(a, b)| a + s * h * b)
                     .collect();
-                e[j] = kinetic_energy(&model, &mut data, &qh, &vh);
+                e[j] = kinetic_energy(&model, &mut data, &qh, &vh).unwrap();
             }
             let dke = (e[0] - e[1]) / (2.0 * h);
             let power: f64 = v.iter().zip(&tau).map(|(a, b)| a * b).sum();
@@ -138,19 +138,21 @@ fn power_balance_gravity_free() {
 
 #[test]
 fn potential_energy_gradient_is_gravity_torque() {
-    // ∂PE/∂q_j (joints) = g(q)_j = rnea(q, 0, 0)_j; central differences h = 1e-6, tol 1e-6 rel.
+    // ∂PE/∂q_j (joints) = g(q)_j = rnea(q, 0, 0).unwrap()_j; central differences h = 1e-6, tol 1e-6 rel.
     for (name, model) in models() {
         let mut data = Data::new(&model);
         let mut r = rng(9);
         let (q, _, _) = random_state(&model, &mut r);
-        let g = lunar_dynamics::gravity_torques(&model, &mut data, &q).clone();
+        let g = lunar_dynamics::gravity_torques(&model, &mut data, &q)
+            .unwrap()
+            .clone();
         for b in model.bodies.iter().filter(|b| b.joint.nv() == 1) {
             let h = 1e-6;
             let mut qp = q.clone();
             qp[b.idx_q] += h;
-            let ep = potential_energy(&model, &mut data, &qp);
+            let ep = potential_energy(&model, &mut data, &qp).unwrap();
             qp[b.idx_q] -= 2.0 * h;
-            let em = potential_energy(&model, &mut data, &qp);
+            let em = potential_energy(&model, &mut data, &qp).unwrap();
             let d = (ep - em) / (2.0 * h);
             let err = (d - g[b.idx_v]).abs() / g.norm().max(1e-12);
             assert!(

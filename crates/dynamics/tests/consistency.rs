@@ -1,4 +1,4 @@
-//! ABA ≡ CRBA/RNEA, RNEA∘ABA = id, M SPD, nle = rnea(q, v, 0); spatial-algebra identities.
+//! ABA ≡ CRBA/RNEA, RNEA∘ABA = id, M SPD, nle = rnea(q, v, 0).unwrap(); spatial-algebra identities.
 
 mod common;
 
@@ -26,17 +26,19 @@ fn aba_matches_crba_rnea() {
             } else {
                 Vec::new()
             };
-            let qdd = aba(&model, &mut data, &q, &v, &tau, &fext).clone();
-            let m = crba(&model, &mut data, &q).clone();
-            // τ − rnea(q, v, 0, fext) = τ − nle + Jᵀfext
+            let qdd = aba(&model, &mut data, &q, &v, &tau, &fext).unwrap().clone();
+            let m = crba(&model, &mut data, &q).unwrap().clone();
+            // τ − rnea(q, v, 0, fext).unwrap() = τ − nle + Jᵀfext
             let zero = vec![0.0; model.nv];
-            let bias = rnea(&model, &mut data, &q, &v, &zero, &fext).clone();
+            let bias = rnea(&model, &mut data, &q, &v, &zero, &fext)
+                .unwrap()
+                .clone();
             let expect = solve_spd(&m, &(dvec(&tau) - bias));
             let e = rel(qdd.as_slice(), expect.as_slice());
             worst = worst.max(e);
             assert!(
                 e <= tol,
-                "{name} state {k} (fext: {}): ‖qdd_aba − M⁻¹(τ − rnea(q,v,0,fext))‖/‖·‖ = {e:.3e} > {tol:e}",
+                "{name} state {k} (fext: {}): ‖qdd_aba − M⁻¹(τ − rnea(q,v,0,fext).unwrap())‖/‖·‖ = {e:.3e} > {tol:e}",
                 !fext.is_empty()
             );
             count += 1;
@@ -58,15 +60,17 @@ fn rnea_inverts_aba_and_mass_matrix_spd() {
             } else {
                 Vec::new()
             };
-            let qdd = aba(&model, &mut data, &q, &v, &tau, &fext).clone();
-            let t = rnea(&model, &mut data, &q, &v, qdd.as_slice(), &fext).clone();
+            let qdd = aba(&model, &mut data, &q, &v, &tau, &fext).unwrap().clone();
+            let t = rnea(&model, &mut data, &q, &v, qdd.as_slice(), &fext)
+                .unwrap()
+                .clone();
             let e = rel(t.as_slice(), &tau);
             assert!(
                 e <= 1e-10,
-                "{name} state {k}: ‖rnea(aba(τ)) − τ‖/‖τ‖ = {e:.3e} > 1e-10"
+                "{name} state {k}: ‖rnea(aba(τ)).unwrap() − τ‖/‖τ‖ = {e:.3e} > 1e-10"
             );
 
-            let m = crba(&model, &mut data, &q).clone();
+            let m = crba(&model, &mut data, &q).unwrap().clone();
             let asym = (&m - m.transpose()).norm() / m.norm();
             assert!(
                 asym <= 1e-14,
@@ -80,22 +84,24 @@ fn rnea_inverts_aba_and_mass_matrix_spd() {
             );
 
             let zero = vec![0.0; model.nv];
-            let r0 = rnea(&model, &mut data, &q, &v, &zero, &[]).clone();
-            let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
+            let r0 = rnea(&model, &mut data, &q, &v, &zero, &[]).unwrap().clone();
+            let nle = nonlinear_effects(&model, &mut data, &q, &v)
+                .unwrap()
+                .clone();
             let e = rel(nle.as_slice(), r0.as_slice());
             assert!(
                 e <= 1e-15,
-                "{name} state {k}: nle vs rnea(q,v,0) relative {e:.3e} > 1e-15"
+                "{name} state {k}: nle vs rnea(q,v,0).unwrap() relative {e:.3e} > 1e-15"
             );
 
-            // M a = rnea(q, v, a) − rnea(q, v, 0)
+            // M a = rnea(q, v, a).unwrap() − rnea(q, v, 0).unwrap()
             let a: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
-            let ra = rnea(&model, &mut data, &q, &v, &a, &[]).clone();
+            let ra = rnea(&model, &mut data, &q, &v, &a, &[]).unwrap().clone();
             let ma = &m * dvec(&a);
             let e = rel(ma.as_slice(), (ra - nle).as_slice());
             assert!(
                 e <= 1e-12,
-                "{name} state {k}: ‖M a − (rnea(a) − nle)‖/‖·‖ = {e:.3e} > 1e-12"
+                "{name} state {k}: ‖M a − (rnea(a).unwrap() − nle)‖/‖·‖ = {e:.3e} > 1e-12"
             );
         }
     }

@@ -31,11 +31,11 @@ fn jacobian_times_v_is_frame_velocity() {
         let mut j = DMatrix::zeros(6, model.nv);
         for k in 0..10 {
             let (q, v, _) = random_state(&model, &mut r);
-            forward_kinematics(&model, &mut data, &q, &v);
+            forward_kinematics(&model, &mut data, &q, &v).unwrap();
             for fid in [0, model.frames.len() / 2, model.frames.len() - 1] {
-                frame_jacobian(&model, &data, fid, &mut j);
+                frame_jacobian(&model, &data, fid, &mut j).unwrap();
                 let jv = &j * dvec(&v);
-                let fv = frame_velocity(&model, &data, fid);
+                let fv = frame_velocity(&model, &data, fid).unwrap();
                 let want = [
                     fv.linear.x,
                     fv.linear.y,
@@ -64,19 +64,19 @@ fn jacobian_matches_finite_differences_of_placement() {
         let (q, _, _) = random_state(&model, &mut r);
         let zero = vec![0.0; model.nv];
         let fid = model.frames.len() - 1;
-        forward_kinematics(&model, &mut data, &q, &zero);
+        forward_kinematics(&model, &mut data, &q, &zero).unwrap();
         let mut j = DMatrix::zeros(6, model.nv);
-        frame_jacobian(&model, &data, fid, &mut j);
+        frame_jacobian(&model, &data, fid, &mut j).unwrap();
         let h = 1e-6;
         for col in 0..model.nv {
-            let mut pl = [frame_placement(&model, &data, fid); 2];
+            let mut pl = [frame_placement(&model, &data, fid).unwrap(); 2];
             for (s, sign) in [1.0, -1.0].into_iter().enumerate() {
                 let mut dv = zero.clone();
                 dv[col] = sign * h;
                 let mut qh = q.clone();
-                integrate(&model, &q, &dv, 1.0, &mut qh);
-                forward_kinematics(&model, &mut data, &qh, &zero);
-                pl[s] = frame_placement(&model, &data, fid);
+                integrate(&model, &q, &dv, 1.0, &mut qh).unwrap();
+                forward_kinematics(&model, &mut data, &qh, &zero).unwrap();
+                pl[s] = frame_placement(&model, &data, fid).unwrap();
             }
             let lin = (pl[0].translation - pl[1].translation) / (2.0 * h);
             let ang = log3(&(pl[0].rotation * pl[1].rotation.transpose())) / (2.0 * h);

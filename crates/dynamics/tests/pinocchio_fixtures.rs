@@ -62,19 +62,21 @@ fn check_fixture(file: &str) {
             .iter()
             .flat_map(|row| nums(row, "row"))
             .collect();
-        let m = crba(&model, &mut data, &q).transpose(); // row-major compare
+        let m = crba(&model, &mut data, &q).unwrap().transpose(); // row-major compare
         let e = rel(m.as_slice(), &m_ref);
         assert!(
             e <= TOL,
             "{file} state {k}: mass matrix ‖ΔM‖_F/‖M‖_F = {e:.2e} > {TOL:e}"
         );
-        let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
+        let nle = nonlinear_effects(&model, &mut data, &q, &v)
+            .unwrap()
+            .clone();
         let e = rel(nle.as_slice(), &nums(&s["nle"], "nle"));
         assert!(
             e <= TOL,
             "{file} state {k}: nle ‖Δ‖/‖·‖ = {e:.2e} > {TOL:e}"
         );
-        let qdd = aba(&model, &mut data, &q, &v, &tau, &[]).clone();
+        let qdd = aba(&model, &mut data, &q, &v, &tau, &[]).unwrap().clone();
         let e = rel(qdd.as_slice(), &nums(&s["qdd"], "qdd"));
         assert!(
             e <= TOL,

@@ -497,7 +497,7 @@ impl Env for JumpEnv {
         let v = vec![0.0; self.world.model().nv];
         let sim_err = |e: lunar_sim::SimError| EnvError::Sim(e.to_string());
         self.world.set_state(&q, &v, 0.0).map_err(sim_err)?;
-        self.world.update_kinematics();
+        self.world.update_kinematics().map_err(sim_err)?;
         let mut lowest = f64::INFINITY;
         for f in self.world.feet() {
             let p = &self.world.primitives()[f.primitive];
@@ -513,7 +513,7 @@ impl Env for JumpEnv {
             info = self.world.step(&pose).map_err(sim_err)?;
         }
         self.t0 = self.world.time();
-        self.world.update_kinematics();
+        self.world.update_kinematics().map_err(sim_err)?;
         let tau = self.pd_torques(&pose);
         self.targets = pose;
         self.read_state(&tau, &info);

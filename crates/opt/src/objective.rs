@@ -224,7 +224,7 @@ impl Objective {
         }
         let v = vec![0.0; model.nv];
         world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
-        world.update_kinematics();
+        world.update_kinematics().map_err(OptError::World)?;
         let lowest = world
             .feet()
             .iter()

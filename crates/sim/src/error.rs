@@ -49,6 +49,9 @@ pub enum SimError {
     /// The model cannot be simulated (e.g. a joint named in the settings does not exist).
     #[error("model: {0}")]
     Model(String),
+    /// A dynamics call refused its arguments (a buffer of the world does not fit its model).
+    #[error("dynamics: {0}")]
+    Dynamics(#[from] lunar_dynamics::DynamicsError),
 }
 
 /// Index of the first non-finite entry (by primal value), if any.

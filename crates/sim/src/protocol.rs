@@ -144,7 +144,7 @@ pub fn drop_world(
         q[iq] = targets[j];
     }
     world.set_state(q.as_slice(), v.as_slice(), 0.0)?;
-    world.update_kinematics();
+    world.update_kinematics()?;
     Ok((world, targets))
 }
 
@@ -187,7 +187,7 @@ pub fn drop_protocol(
         max_penetration = max_penetration.max(info.max_penetration);
         max_nontactile = max_nontactile.max(info.nontactile_contacts);
         if k % every == 0 || touchdown.is_none() {
-            world.update_kinematics();
+            world.update_kinematics()?;
             let toe = toe_min_z(&world);
             if touchdown.is_none() && toe <= 0.0 {
                 let t1 = world.time();

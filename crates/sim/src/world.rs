@@ -323,27 +323,30 @@ impl<T: Scalar> World<T> {
     }
 
     /// Recomputes `data` placements and velocities at the current state (after a step `data`
-    /// holds the step's start state).
-    pub fn update_kinematics(&mut self) {
+    /// holds the step's start state). The world sizes every buffer from its model, so the
+    /// error ([`SimError::Dynamics`]) would be a bug of the world.
+    pub fn update_kinematics(&mut self) -> Result<(), SimError> {
         lunar_dynamics::forward_kinematics(
             &self.model,
             &mut self.data,
             self.q.as_slice(),
             self.v.as_slice(),
-        );
+        )?;
+        Ok(())
     }
 
-    /// Kinetic and gravitational potential energy of the current state.
-    pub fn energy(&mut self) -> Energy<T> {
+    /// Kinetic and gravitational potential energy of the current state (errors as
+    /// [`World::update_kinematics`]).
+    pub fn energy(&mut self) -> Result<Energy<T>, SimError> {
         let kinetic = lunar_dynamics::kinetic_energy(
             &self.model,
             &mut self.data,
             self.q.as_slice(),
             self.v.as_slice(),
-        );
+        )?;
         let potential =
-            lunar_dynamics::potential_energy(&self.model, &mut self.data, self.q.as_slice());
-        Energy { kinetic, potential }
+            lunar_dynamics::potential_energy(&self.model, &mut self.data, self.q.as_slice())?;
+        Ok(Energy { kinetic, potential })
     }
 
     /// Advances one step with PD position targets `targets` (one per actuated joint, rad).
@@ -382,7 +385,7 @@ impl<T: Scalar> World<T> {
         let dt = T::of(self.settings.dt);
         let (model, data) = (&self.model, &mut self.data);
         let (q, v) = (self.q.as_slice(), self.v.as_slice());
-        lunar_dynamics::forward_kinematics(model, data, q, v);
+        lunar_dynamics::forward_kinematics(model, data, q, v)?;
         let info = detect(
             &self.terrain,
             &self.settings,
@@ -417,15 +420,15 @@ impl<T: Scalar> World<T> {
                     f.linear += lin;
                     f.angular += ang;
                 }
-                let qdd = lunar_dynamics::aba(model, data, q, v, self.tau.as_slice(), &self.fext);
+                let qdd = lunar_dynamics::aba(model, data, q, v, self.tau.as_slice(), &self.fext)?;
                 for i in 0..self.v_next.len() {
                     self.v_next[i] = v[i] + dt * qdd[i];
                 }
             }
             Integrator::ImplicitDamping => {
-                lunar_dynamics::crba(model, data, q);
+                lunar_dynamics::crba(model, data, q)?;
                 self.mat.copy_from(&data.mass_matrix);
-                lunar_dynamics::nonlinear_effects(model, data, q, v);
+                lunar_dynamics::nonlinear_effects(model, data, q, v)?;
                 let dt2 = dt * dt;
                 for i in 0..self.rhs.len() {
                     self.rhs[i] = self.tau[i] - data.nle[i] - dt * self.k_diag[i] * v[i];
@@ -456,7 +459,7 @@ impl<T: Scalar> World<T> {
             self.v_next.as_slice(),
             dt,
             self.q_next.as_mut_slice(),
-        );
+        )?;
         if let Some(index) = first_non_finite(self.v_next.as_slice()) {
             return Err(SimError::NonFinite {
                 what: "next v",

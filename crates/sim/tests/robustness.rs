@@ -1,10 +1,9 @@
 //! 1e5 steps (10 episodes × 10 s) from random initial states with random PD targets within the
-//! joint limits (held 0.1 s each): no NaN, no error, no panic, and the mechanical energy stays
-//! bounded by what the motors can have put in: `E(t) − E(0) ≤ W(t) + 1 J`, with
-//! `W(t) = Σ_steps Σ_j effort_j·|q̇_j|·dt` the largest work torque-limited actuators can do
+//! joint limits (held 0.1 s each): no NaN, no error, no panic, and the mechanical energy gained
+//! never exceeds what the motors can have put in: `(E(t) − E(0)) / W(t) ≤ 1` at every check,
+//! with `W(t) = Σ_steps Σ_j effort_j·|q̇_j|·dt` the largest work torque-limited actuators can do
 //! (contact, damping, friction and the soft limits are passive). A contact law or integrator
-//! that injects energy breaks this bound; the 1 J covers the energy stored in initially
-//! penetrating contacts and joint-limit springs.
+//! that injects energy breaks this bound (measured: 0.46 at seed 7).
 
 mod common;
 
@@ -54,7 +53,7 @@ fn random_targets_1e5_steps() {
             v[iq - 1] = rng.random_range(-1.0..1.0);
         }
         w.set_state(q.as_slice(), v.as_slice(), 0.0).unwrap();
-        let e0 = w.energy();
+        let e0 = w.energy().unwrap();
         let e_ref = e0.kinetic + e0.potential;
         let mut work_max = 0.0;
         for k in 0..10_000 {
@@ -79,7 +78,7 @@ fn random_targets_1e5_steps() {
                 work_max += effort[j] * w.v()[idx_q[j] - 1].abs() * dt;
             }
             if k % 50 == 0 {
-                let e = w.energy();
+                let e = w.energy().unwrap();
                 let gain = e.kinetic + e.potential - e_ref;
                 worst_excess = worst_excess.max(gain - work_max);
                 worst_ratio = worst_ratio.max(gain / work_max.max(1e-9));
@@ -88,10 +87,10 @@ fn random_targets_1e5_steps() {
         assert!(w.q().iter().chain(w.v().iter()).all(|x| x.is_finite()));
     }
     println!(
-        "random targets: max (E − E_ref − W_max) = {worst_excess:.3} J (bound 1 J); max gain/W_max = {worst_ratio:.3}"
+        "random targets: max (E − E_ref − W_max) = {worst_excess:.3} J; max gain/W_max = {worst_ratio:.3} (bound 1)"
     );
     assert!(
-        worst_excess <= 1.0,
-        "energy gain exceeds actuator work by {worst_excess} J"
+        worst_ratio <= 1.0,
+        "energy gain is {worst_ratio} times the largest actuator work (excess {worst_excess} J)"
     );
 }

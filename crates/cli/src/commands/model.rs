@@ -291,11 +291,11 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
         .with_context(|| format!("bad state in {}", state.display()))?;
 
     let mut data = lunar_dynamics::Data::new(&model);
-    let m = lunar_dynamics::crba(&model, &mut data, &s.q).clone();
-    let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
-    let qdd = lunar_dynamics::aba(&model, &mut data, &s.q, &s.v, &s.tau, &[]).clone();
-    let kinetic = lunar_dynamics::kinetic_energy(&model, &mut data, &s.q, &s.v);
-    let potential = lunar_dynamics::potential_energy(&model, &mut data, &s.q);
+    let m = lunar_dynamics::crba(&model, &mut data, &s.q)?.clone();
+    let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v)?.clone();
+    let qdd = lunar_dynamics::aba(&model, &mut data, &s.q, &s.v, &s.tau, &[])?.clone();
+    let kinetic = lunar_dynamics::kinetic_energy(&model, &mut data, &s.q, &s.v)?;
+    let potential = lunar_dynamics::potential_energy(&model, &mut data, &s.q)?;
     let out = DynamicsJson {
         joint_names: model.joint_names.clone(),
         mass_matrix: (0..model.nv)

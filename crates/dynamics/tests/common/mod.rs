@@ -1,9 +1,11 @@
 //! Shared helpers for the dynamics tests (deterministic seeds everywhere).
 #![allow(dead_code)]
 
-use lunar_dynamics::testing;
+pub mod models;
+
 use lunar_dynamics::{Force, Motion, random_configuration};
 use lunar_model::{BaseKind, Model, RandomTreeOptions, random_tree_urdf};
+use models as testing;
 use nalgebra::{DMatrix, DVector, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -57,7 +59,7 @@ pub fn models() -> Vec<(String, Model<f64>)> {
 /// Random (q, v, tau): q by `random_configuration`, v and tau uniform in [−1, 1]·scale.
 pub fn random_state(model: &Model<f64>, r: &mut ChaCha8Rng) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let mut q = vec![0.0; model.nq];
-    random_configuration(model, r, &mut q);
+    random_configuration(model, r, &mut q).unwrap();
     let v = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
     let tau = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
     (q, v, tau)

@@ -1,5 +1,5 @@
-//! Programmatic test models (no URDF needed): seeded random trees, an A1-like quadruped,
-//! and a cast of `Model<f64>` to any scalar (for dual-number AD).
+//! Programmatic test models (no URDF needed): seeded random trees and the repository's A1.
+//! Test support only (it panics and compiles in repository paths): not part of the library.
 
 use lunar_model::{
     BaseKind, Body, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model, Placement,
