@@ -7,9 +7,15 @@ What
       - joint-space mass matrix M(q)            (pin.crba, upper triangle symmetrised)
       - nonlinear effects   nle = C(q,v)v + g(q) (pin.nonLinearEffects)
       - forward dynamics    qdd = ABA(q,v,tau)   (pin.aba)
+      - inverse dynamics    tau_rnea = RNEA(q,v,a) for a random a (pin.rnea)
       - kinetic energy      (pin.computeKineticEnergy)
       - potential energy    (pin.computePotentialEnergy) = -sum_i m_i g . c_i,
         i.e. m*|g|*z_com for g = (0,0,-g), zero at the world origin z = 0.
+      - frame placements    world_from_frame of up to FRAMES_PER_ROBOT URDF links (the leaves
+                            first, in document order), pin.updateFramePlacements: rotation
+                            (3x3, row-major) and translation
+      - frame Jacobians     6 x nv, LOCAL_WORLD_ALIGNED (rows [linear; angular] of the frame
+                            origin, world axes; columns in our v order), pin.computeFrameJacobian
     Everything is written in OUR coordinate order (see crates/model/src/model.rs):
       floating base  q = [x y z qx qy qz qw, joints], v = [lin, ang (both in the BASE frame), joint rates]
                      -- identical to Pinocchio's free-flyer layout, base block first;
@@ -34,12 +40,18 @@ How to run (from the repo root)
     Defaults: assets/a1/a1.urdf  -> tests/fixtures/pinocchio_a1.json   (floating, 64 states, seed 1)
               assets/arm7/arm7.urdf -> tests/fixtures/pinocchio_arm7.json (fixed, 64 states, seed 2)
 
+Robots (DEFAULTS): our assets (A1, arm7), URDFs copied verbatim from the pybullet_data package
+(pybullet 3.2.7) into tests/fixtures/urdf/pybullet_data/ (see PROVENANCE.md there; --copy-urdfs
+refreshes them from the installed package), and a humanoid-like tree this script writes itself
+(tests/fixtures/urdf/humanoid_tree.urdf: massless frames, point-mass hands).
+
 Seeds / sampling (numpy.random.default_rng(seed), drawn in this order per state)
     joint positions  U[lower, upper] from the URDF limits; U[-pi, pi] for continuous/unbounded
     base position    U[-1, 1]^3 (m)                     (floating only)
     base quaternion  normalised N(0, I4) (uniform on SO(3)), stored [qx qy qz qw], qw >= 0
     v                N(0, 1) * 1.0 (base linear, m/s), * 1.0 (base angular, rad/s), * 2.0 (joints)
     tau              N(0, 5^2) for all nv entries
+    a                N(0, 1) for all nv entries (the RNEA acceleration)
     Gravity is lunar, (0, 0, -1.633) m/s^2, for every robot (written in the JSON).
 
 Self-check: qdd = M^-1 (tau - nle) recomputed in our order must match ABA to 1e-10 relative
@@ -65,11 +77,34 @@ MOVABLE = ("revolute", "continuous", "prismatic")
 V_SCALE_LIN, V_SCALE_ANG, V_SCALE_JOINT = 1.0, 1.0, 2.0
 TAU_STD = 5.0
 SELF_CHECK_TOL = 1e-10
+FRAMES_PER_ROBOT = 3
 
+PB = "tests/fixtures/urdf/pybullet_data"
 DEFAULTS = [
-    # (urdf, out, base, seed)
-    ("assets/a1/a1.urdf", "tests/fixtures/pinocchio_a1.json", "floating", 1),
-    ("assets/arm7/arm7.urdf", "tests/fixtures/pinocchio_arm7.json", "fixed", 2),
+    # (urdf, out, base, seed, states)
+    ("assets/a1/a1.urdf", "tests/fixtures/pinocchio_a1.json", "floating", 1, 8),
+    ("assets/arm7/arm7.urdf", "tests/fixtures/pinocchio_arm7.json", "fixed", 2, 8),
+    (f"{PB}/panda.urdf", "tests/fixtures/pinocchio_panda.json", "fixed", 3, 3),
+    (f"{PB}/kuka_iiwa.urdf", "tests/fixtures/pinocchio_kuka_iiwa.json", "fixed", 4, 3),
+    (f"{PB}/cartpole.urdf", "tests/fixtures/pinocchio_cartpole.json", "fixed", 5, 3),
+    (f"{PB}/laikago_toes.urdf", "tests/fixtures/pinocchio_laikago.json", "floating", 6, 3),
+    (f"{PB}/aliengo.urdf", "tests/fixtures/pinocchio_aliengo.json", "floating", 7, 3),
+    (f"{PB}/minitaur.urdf", "tests/fixtures/pinocchio_minitaur.json", "floating", 8, 3),
+    (f"{PB}/r2d2.urdf", "tests/fixtures/pinocchio_r2d2.json", "floating", 9, 3),
+    ("tests/fixtures/urdf/humanoid_tree.urdf", "tests/fixtures/pinocchio_humanoid_tree.json", "floating", 10, 3),
+]
+
+# (file in the installed pybullet_data package, name under tests/fixtures/urdf/pybullet_data)
+PYBULLET_URDFS = [
+    ("franka_panda/panda.urdf", "panda.urdf"),
+    ("franka_panda/LICENSE.txt", "panda.LICENSE.txt"),
+    ("kuka_iiwa/model.urdf", "kuka_iiwa.urdf"),
+    ("cartpole.urdf", "cartpole.urdf"),
+    ("laikago/laikago_toes.urdf", "laikago_toes.urdf"),
+    ("laikago/license.txt", "laikago.license.txt"),
+    ("aliengo/aliengo.urdf", "aliengo.urdf"),
+    ("quadruped/minitaur.urdf", "minitaur.urdf"),
+    ("r2d2.urdf", "r2d2.urdf"),
 ]
 
 
@@ -92,6 +127,22 @@ def urdf_joints(path):
                 lower, upper = float(lo), float(up)
         joints.append({"name": j.get("name"), "type": jtype, "lower": lower, "upper": upper})
     return joints
+
+
+def urdf_links(path):
+    """Link names in document order and the set of links that are some joint's parent."""
+    root = ET.parse(path).getroot()
+    links = [l.get("name") for l in root.iter("link")]
+    parents = {j.find("parent").get("link") for j in root.iter("joint")}
+    return links, parents
+
+
+def pick_frames(path):
+    """Up to FRAMES_PER_ROBOT links: leaves first (document order), then the other links."""
+    links, parents = urdf_links(path)
+    leaves = [l for l in links if l not in parents]
+    rest = [l for l in reversed(links) if l in parents]
+    return (leaves + rest)[:FRAMES_PER_ROBOT]
 
 
 def rel_path(path):
@@ -184,23 +235,49 @@ def sample_state(rng, cm):
     else:
         v *= V_SCALE_JOINT
     tau = rng.normal(0.0, TAU_STD, cm.nv)
-    return q, v, tau
+    a = rng.normal(size=cm.nv)
+    return q, v, tau, a
 
 
-def compute(model, data, cm, q, v, tau):
-    qp, vp, tp = cm.q_to_pin(q), cm.v_to_pin(v), cm.v_to_pin(tau)
+def frame_values(model, data, cm, qp, frames):
+    """world_from_frame and the LOCAL_WORLD_ALIGNED Jacobian (our column order) per frame."""
+    pin.forwardKinematics(model, data, qp)
+    pin.updateFramePlacements(model, data)
+    out = []
+    for name in frames:
+        fid = model.getFrameId(name, pin.FrameType.BODY)
+        assert fid < len(model.frames), f"no BODY frame {name}"
+        oMf = data.oMf[fid]
+        J = pin.computeFrameJacobian(model, data, qp, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        J = np.asarray(J)[:, cm.vperm]
+        out.append(
+            {
+                "name": name,
+                "rotation": [fl(row) for row in np.asarray(oMf.rotation)],
+                "translation": fl(oMf.translation),
+                "jacobian": [fl(row) for row in J],
+            }
+        )
+    return out
+
+
+def compute(model, data, cm, q, v, tau, a, frames):
+    qp, vp, tp, ap = cm.q_to_pin(q), cm.v_to_pin(v), cm.v_to_pin(tau), cm.v_to_pin(a)
     Mp = pin.crba(model, data, qp).copy()
     Mp = np.triu(Mp) + np.triu(Mp, 1).T  # crba fills the upper triangle only
     nle = pin.nonLinearEffects(model, data, qp, vp).copy()
     qdd = pin.aba(model, data, qp, vp, tp).copy()
     ke = float(pin.computeKineticEnergy(model, data, qp, vp))
     pe = float(pin.computePotentialEnergy(model, data, qp))
+    tau_rnea = pin.rnea(model, data, qp, vp, ap).copy()
     return {
         "mass_matrix": cm.mat_from_pin(Mp),
         "nle": cm.v_from_pin(nle),
         "qdd": cm.v_from_pin(qdd),
         "kinetic_energy": ke,
         "potential_energy": pe,
+        "rnea": cm.v_from_pin(tau_rnea),
+        "frames": frame_values(model, data, cm, qp, frames),
     }
 
 
@@ -232,6 +309,7 @@ def write_json(path, header, states):
 
 def generate(urdf, out, base, n_states, seed):
     joints = urdf_joints(urdf)
+    frames = pick_frames(urdf)
     if base == "auto":
         base = "floating" if "a1" in os.path.basename(urdf) else "fixed"
     floating = base == "floating"
@@ -246,8 +324,8 @@ def generate(urdf, out, base, n_states, seed):
     rng = np.random.default_rng(seed)
     states, max_err, max_ke_err = [], 0.0, 0.0
     for _ in range(n_states):
-        q, v, tau = sample_state(rng, cm)
-        r = compute(model, data, cm, q, v, tau)
+        q, v, tau, a = sample_state(rng, cm)
+        r = compute(model, data, cm, q, v, tau, a, frames)
         M = r["mass_matrix"]
         assert np.array_equal(M, M.T)
         qdd_solve = np.linalg.solve(M, tau - r["nle"])
@@ -265,6 +343,9 @@ def generate(urdf, out, base, n_states, seed):
                 "qdd": fl(r["qdd"]),
                 "kinetic_energy": r["kinetic_energy"],
                 "potential_energy": r["potential_energy"],
+                "a": fl(a),
+                "rnea": fl(r["rnea"]),
+                "frames": r["frames"],
             }
         )
     header = {
@@ -282,6 +363,8 @@ def generate(urdf, out, base, n_states, seed):
             "qdd": "dv/dt (Pinocchio aba), same layout as v",
             "passive": "rigid-body dynamics only: URDF joint damping/friction NOT applied (as Pinocchio aba/nle)",
             "potential_energy": "-sum_i m_i g.c_i (Pinocchio computePotentialEnergy): m |g| z_com, zero at world z = 0",
+            "rnea": "tau = RNEA(q, v, a) (Pinocchio rnea), no external forces, same layout as v",
+            "frames": "per URDF link: world_from_frame rotation (row-major) and translation; jacobian 6 x nv LOCAL_WORLD_ALIGNED, rows [linear; angular], columns in our v order",
             "seed": seed,
         },
     }
@@ -381,17 +464,92 @@ def mujoco_crosscheck(urdf, cm, states, n=20, root="trunk"):
     return worst
 
 
+def copy_pybullet_urdfs():
+    """Copy the PYBULLET_URDFS verbatim from the installed pybullet_data package."""
+    import shutil
+
+    import pybullet_data
+
+    src = pybullet_data.getDataPath()
+    dst = os.path.join(REPO, PB)
+    os.makedirs(dst, exist_ok=True)
+    for rel, name in PYBULLET_URDFS:
+        shutil.copyfile(os.path.join(src, rel), os.path.join(dst, name))
+        print(f"copied pybullet_data/{rel} -> {PB}/{name}")
+
+
+def write_humanoid_tree(path):
+    """A floating humanoid-like tree: pelvis (massless root frame) -> torso -> head, 2 arms
+    (shoulder pitch/roll, elbow; point-mass hands on fixed joints), 2 legs (hip yaw/roll/pitch,
+    knee, ankle), a massless IMU frame: 18 movable joints. Deterministic; rewritten on every run."""
+
+    def inertial(m, xyz, d):
+        return (
+            f'<inertial><origin xyz="{xyz}"/><mass value="{m}"/>'
+            f'<inertia ixx="{d[0]}" ixy="0" ixz="0" iyy="{d[1]}" iyz="0" izz="{d[2]}"/></inertial>'
+        )
+
+    links = [("pelvis", ""), ("torso", inertial(8.0, "0 0 0.15", (0.12, 0.1, 0.05))),
+             ("head", inertial(1.5, "0 0 0.1", (0.006, 0.006, 0.005))), ("imu", "")]
+    joints = [
+        ("waist", "revolute", "pelvis", "torso", "0 0 0.1", "0 0 1"),
+        ("neck", "revolute", "torso", "head", "0 0 0.35", "0 1 0"),
+        ("imu_joint", "fixed", "torso", "imu", "0.05 0 0.2", "1 0 0"),
+    ]
+    for side, s in (("l", 1), ("r", -1)):
+        links += [
+            (f"{side}_shoulder", ""),
+            (f"{side}_upper_arm", inertial(1.2, "0 0 -0.13", (0.007, 0.007, 0.001))),
+            (f"{side}_forearm", inertial(0.8, "0 0 -0.12", (0.004, 0.004, 0.0006))),
+            (f"{side}_hand", inertial(0.4, "0 0 0", (0, 0, 0))),
+            (f"{side}_hip", ""),
+            (f"{side}_hip_roll_link", inertial(0.5, "0 0 -0.03", (0.0005, 0.0005, 0.0004))),
+            (f"{side}_thigh", inertial(3.0, "0 0 -0.18", (0.03, 0.03, 0.005))),
+            (f"{side}_shin", inertial(2.0, "0 0 -0.18", (0.02, 0.02, 0.003))),
+            (f"{side}_foot", inertial(0.6, "0.04 0 -0.03", (0.0006, 0.002, 0.002))),
+        ]
+        joints += [
+            (f"{side}_shoulder_pitch", "revolute", "torso", f"{side}_shoulder", f"0 {0.2 * s} 0.3", "0 1 0"),
+            (f"{side}_shoulder_roll", "revolute", f"{side}_shoulder", f"{side}_upper_arm", "0 0 0", "1 0 0"),
+            (f"{side}_elbow", "revolute", f"{side}_upper_arm", f"{side}_forearm", "0 0 -0.26", "0 1 0"),
+            (f"{side}_wrist", "fixed", f"{side}_forearm", f"{side}_hand", "0 0 -0.25", "1 0 0"),
+            (f"{side}_hip_yaw", "revolute", "pelvis", f"{side}_hip", f"0 {0.1 * s} -0.05", "0 0 1"),
+            (f"{side}_hip_roll", "revolute", f"{side}_hip", f"{side}_hip_roll_link", "0 0 0", "1 0 0"),
+            (f"{side}_hip_pitch", "revolute", f"{side}_hip_roll_link", f"{side}_thigh", "0 0 -0.05", "0 1 0"),
+            (f"{side}_knee", "revolute", f"{side}_thigh", f"{side}_shin", "0 0 -0.38", "0 1 0"),
+            (f"{side}_ankle", "revolute", f"{side}_shin", f"{side}_foot", "0 0 -0.38", "0 1 0"),
+        ]
+    lines = ['<?xml version="1.0"?>', "<!-- Written by scripts/reference/pinocchio_fixtures.py (write_humanoid_tree). -->",
+             '<robot name="humanoid_tree">']
+    for name, body in links:
+        lines.append(f'  <link name="{name}">{body}</link>')
+    for name, ty, parent, child, xyz, axis in joints:
+        limit = '<limit lower="-1.5" upper="1.5" effort="50" velocity="10"/>' if ty == "revolute" else ""
+        lines.append(
+            f'  <joint name="{name}" type="{ty}"><parent link="{parent}"/><child link="{child}"/>'
+            f'<origin xyz="{xyz}"/><axis xyz="{axis}"/>{limit}</joint>'
+        )
+    lines.append("</robot>")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--urdf", action="append", help="URDF path (repeatable)")
     ap.add_argument("--out", action="append", help="output JSON (one per --urdf)")
     ap.add_argument("--base", choices=["floating", "fixed", "auto"], default=None)
-    ap.add_argument("--states", type=int, default=64)
+    ap.add_argument("--states", type=int, default=None, help="states per robot (default: per robot, DEFAULTS)")
+    ap.add_argument("--copy-urdfs", action="store_true", help="refresh the pybullet_data URDF copies first")
     ap.add_argument("--seed", type=int, default=None)
     ap.add_argument("--mujoco", dest="mujoco", action="store_true", default=True)
     ap.add_argument("--no-mujoco", dest="mujoco", action="store_false")
     args = ap.parse_args(argv)
 
+    if args.copy_urdfs:
+        copy_pybullet_urdfs()
+    write_humanoid_tree(os.path.join(REPO, "tests/fixtures/urdf/humanoid_tree.urdf"))
     if args.urdf:
         outs = args.out or []
         if len(outs) != len(args.urdf):
@@ -401,23 +559,30 @@ def main(argv=None):
             d = next((d for d in DEFAULTS if os.path.basename(d[0]) == os.path.basename(u)), None)
             base = args.base or (d[2] if d else "auto")
             seed = args.seed if args.seed is not None else (d[3] if d else 0)
-            jobs.append((u, o, base, seed))
+            jobs.append((u, o, base, seed, args.states or (d[4] if d else 8)))
     else:
         jobs = [
-            (os.path.join(REPO, u), os.path.join(REPO, o), args.base or b, args.seed if args.seed is not None else s)
-            for (u, o, b, s) in DEFAULTS
+            (
+                os.path.join(REPO, u),
+                os.path.join(REPO, o),
+                args.base or b,
+                args.seed if args.seed is not None else s,
+                args.states or n,
+            )
+            for (u, o, b, s, n) in DEFAULTS
         ]
 
     missing = 0
-    for u, o, base, seed in jobs:
+    for u, o, base, seed, n_states in jobs:
         if not os.path.exists(u):
             print(f"missing URDF {u}: skipped", file=sys.stderr)
             missing += 1
             continue
-        model, data, cm, states = generate(u, o, base, args.states, seed)
+        model, data, cm, states = generate(u, o, base, n_states, seed)
         if args.mujoco:
             try:
-                mujoco_crosscheck(u, cm, states)
+                root = ET.parse(u).getroot().find("link").get("name")
+                mujoco_crosscheck(u, cm, states, root=root)
             except Exception as e:  # print-only check: never block fixture generation
                 print(f"  mujoco cross-check skipped: {type(e).__name__}: {e}")
     return 1 if missing else 0

@@ -1,6 +1,6 @@
 //! Kinetic and potential energy (RBDA §2.13 / eq. 6.x: `T = ½ Σ vᵢᵀ Iᵢ vᵢ = ½ q̇ᵀ M q̇`).
 
-use lunar_model::{Model, Scalar};
+use lunar_model::{JointType, Model, Scalar};
 
 use crate::data::Data;
 use crate::error::DynamicsError;
@@ -25,8 +25,9 @@ pub fn kinetic_energy<T: Scalar>(
 }
 
 /// Potential energy `−Σᵢ mᵢ g · cᵢ` (J) relative to the world origin (z = 0 for
-/// `g = (0, 0, −g₀)`), with `cᵢ` the world COM of body i. Runs placement FK (and returns
-/// its errors).
+/// `g = (0, 0, −g₀)`), with `cᵢ` the world COM of body i, over the bodies that can move: a fixed
+/// base's root, welded to the world, only adds a constant and is left out (as in Pinocchio's
+/// `computePotentialEnergy`). Runs placement FK (and returns its errors).
 pub fn potential_energy<T: Scalar>(
     model: &Model<T>,
     data: &mut Data<T>,
@@ -35,6 +36,9 @@ pub fn potential_energy<T: Scalar>(
     forward_kinematics_placements(model, data, q)?;
     let mut e = T::zero();
     for (i, b) in model.bodies.iter().enumerate() {
+        if matches!(b.joint, JointType::Fixed) {
+            continue;
+        }
         let c = data.world_from_body[i].act_point(&b.inertia.com);
         e -= b.inertia.mass * model.gravity.dot(&c);
     }

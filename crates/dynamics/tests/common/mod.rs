@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod models;
+pub mod pinocchio;
 
 use lunar_dynamics::{Force, Motion, random_configuration};
 use lunar_model::{BaseKind, Model, RandomTreeOptions, random_tree_urdf};
