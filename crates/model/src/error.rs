@@ -66,18 +66,20 @@ pub enum ModelError {
         second: String,
     },
     /// More than one link has no parent joint.
-    #[error("URDF has {} root links (links without a parent joint): {}", roots.len(), roots.join(", "))]
+    #[error("URDF has {} root links (links without a parent joint): `{}`", roots.len(), roots.join("`, `"))]
     MultipleRoots {
         /// The parentless links, in URDF order.
         roots: Vec<String>,
     },
     /// The joints form a closed loop.
-    #[error("kinematic cycle through link `{link}` and joint `{joint}`")]
+    #[error("kinematic cycle through link `{link}` and joint `{joint}` (joints on the loop: `{}`)", loop_joints.join("`, `"))]
     Cycle {
         /// A link on the cycle.
         link: String,
         /// The joint whose child is `link`.
         joint: String,
+        /// Every joint on the loop, walking up from `link`.
+        loop_joints: Vec<String>,
     },
     /// An `<inertial>` with a mass that is negative or not finite.
     #[error("link `{link}` has invalid mass {mass} (must be finite and >= 0)")]
@@ -162,6 +164,16 @@ pub enum ModelError {
         element: String,
         /// Which quantity, e.g. `"origin xyz"`.
         what: &'static str,
+    },
+    /// A finite number beyond [`MAX_MAGNITUDE`](crate::urdf::MAX_MAGNITUDE) (SI units).
+    #[error("{element} has an absurd {what} {value:e} (|value| must be <= 1e4 in SI units)")]
+    Absurd {
+        /// The element, e.g. ``joint `j1` ``.
+        element: String,
+        /// Which quantity.
+        what: &'static str,
+        /// The value read.
+        value: f64,
     },
     /// A collision primitive with a non-positive or non-finite dimension.
     #[error("link `{link}` has an invalid collision geometry: {reason}")]

@@ -9,6 +9,7 @@
 
 pub mod error;
 pub mod model;
+pub mod mutate;
 pub mod pivot;
 pub mod random;
 pub mod scalar;
@@ -19,6 +20,7 @@ pub use model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
     Placement, Shape, rpy_to_rotation,
 };
+pub use mutate::{MutationKind, UrdfMutation, mutate_urdf, mutate_urdf_with};
 pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
-pub use urdf::{INERTIA_TOLERANCE, Loaded};
+pub use urdf::{INERTIA_TOLERANCE, Loaded, MAX_MAGNITUDE};

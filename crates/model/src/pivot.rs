@@ -128,16 +128,24 @@ fn spatial_matrix(inertia: &Inertia<f64>) -> Matrix6<f64> {
     out
 }
 
-/// Whether the root's articulated inertia is positive definite, after scaling its angular and
-/// linear blocks to unit mean diagonal (so kg and kg·m² compare).
+/// Whether the root's articulated inertia `[[A, B], [Bᵀ, L]]` (angular, linear blocks) is
+/// positive definite and well conditioned: `L` (mass-like) and the Schur complement
+/// `A − B L⁻¹ Bᵀ` (rotational inertia about the effective centre of mass, free of the choice of
+/// origin) each have their smallest eigenvalue above [`PIVOT_TOLERANCE`] times their largest.
 fn positive_definite(ia: &Matrix6<f64>) -> bool {
-    let block_scale = |k: usize| (ia[(k, k)] + ia[(k + 1, k + 1)] + ia[(k + 2, k + 2)]) / 3.0;
-    let (a, l) = (block_scale(0), block_scale(3));
-    if !(a > 0.0 && l > 0.0) {
+    let a = ia.fixed_view::<3, 3>(0, 0).into_owned();
+    let b = ia.fixed_view::<3, 3>(0, 3).into_owned();
+    let l = ia.fixed_view::<3, 3>(3, 3).into_owned();
+    let well_conditioned = |m: &Matrix3<f64>| {
+        let e = m.symmetric_eigenvalues();
+        e.min() > PIVOT_TOLERANCE * e.max() && e.max() > 0.0
+    };
+    if !well_conditioned(&l) {
         return false;
     }
-    let scale = Vector6::new(a, a, a, l, l, l).map(|x| 1.0 / x.sqrt());
-    let n = Matrix6::from_diagonal(&scale) * ia * Matrix6::from_diagonal(&scale);
-    let min = n.symmetric_eigenvalues().min();
-    min > PIVOT_TOLERANCE
+    let Some(l_inv) = l.try_inverse() else {
+        return false;
+    };
+    let schur = a - b * l_inv * b.transpose();
+    well_conditioned(&((schur + schur.transpose()) * 0.5))
 }

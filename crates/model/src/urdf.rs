@@ -68,18 +68,28 @@ fn v3(a: &[f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
+/// Largest magnitude of a length (m), angle (rad), mass (kg), inertia (kg·m²) or size (m) the
+/// loader accepts: no legged robot or arm comes near it, and the dynamics stay well conditioned
+/// in `f64` (a 10⁶ m lever on a 1 kg link next to 0.01 kg·m² links makes ABA return NaN).
+pub const MAX_MAGNITUDE: f64 = 1e4;
+
+/// Every value is finite and at most [`MAX_MAGNITUDE`] in magnitude.
 fn check_finite(
     values: &[f64],
     element: impl FnOnce() -> String,
     what: &'static str,
 ) -> Result<(), ModelError> {
-    if values.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(ModelError::NonFinite {
+    match values.iter().find(|x| !(x.abs() <= MAX_MAGNITUDE)) {
+        None => Ok(()),
+        Some(&value) if value.is_finite() => Err(ModelError::Absurd {
             element: element(),
             what,
-        })
+            value,
+        }),
+        Some(_) => Err(ModelError::NonFinite {
+            element: element(),
+            what,
+        }),
     }
 }
 
@@ -112,6 +122,7 @@ fn link_inertia(link: &urdf_rs::Link, physical: bool) -> Result<Option<Inertia<f
             mass: m,
         });
     }
+    check_finite(&[m], element, "mass")?;
     check_finite(&tensor, element, "inertia")?;
     let origin = pose(&inl.origin, &element)?;
     if m == 0.0 && tensor.iter().all(|&x| x == 0.0) {
@@ -155,12 +166,12 @@ fn check_physical(link: &str, local: &Matrix3<f64>) -> Result<(), ModelError> {
 }
 
 fn positive(link: &str, what: &str, x: f64) -> Result<f64, ModelError> {
-    if x.is_finite() && x > 0.0 {
+    if x.is_finite() && x > 0.0 && x <= MAX_MAGNITUDE {
         Ok(x)
     } else {
         Err(ModelError::InvalidGeometry {
             link: link.to_string(),
-            reason: format!("{what} {x} (must be finite and > 0)"),
+            reason: format!("{what} {x} (must be finite, > 0 and <= {MAX_MAGNITUDE:e} m)"),
         })
     }
 }
@@ -253,6 +264,14 @@ fn movable_joint(
     for (what, v) in [("lower limit", l.lower), ("upper limit", l.upper)] {
         if v.is_nan() {
             return Err(invalid(what, v));
+        }
+        // ±∞ means unbounded; a finite position beyond MAX_MAGNITUDE is absurd
+        if v.is_finite() && v.abs() > MAX_MAGNITUDE {
+            return Err(ModelError::Absurd {
+                element: format!("joint `{name}`"),
+                what,
+                value: v,
+            });
         }
     }
     for (what, v) in [("velocity limit", l.velocity), ("effort limit", l.effort)] {
@@ -385,6 +404,7 @@ fn load(
             return Err(ModelError::Cycle {
                 link: links[c].name.clone(),
                 joint: j.name.clone(),
+                loop_joints: vec![j.name.clone()],
             });
         }
         if let Some(first) = parent_joint[c] {
@@ -416,9 +436,20 @@ fn load(
                 None => break,
             }
         }
+        // `l` is on the loop: walk it once more to name all of its joints
+        let mut loop_joints = Vec::new();
+        let mut k = l;
+        while let Some(j) = parent_joint[k] {
+            loop_joints.push(joints[j].name.clone());
+            k = link_index[joints[j].parent.link.as_str()];
+            if k == l || loop_joints.len() > links.len() {
+                break;
+            }
+        }
         ModelError::Cycle {
             link: links[l].name.clone(),
             joint: parent_joint[l].map_or_else(String::new, |j| joints[j].name.clone()),
+            loop_joints,
         }
     };
     let Some(&root) = roots.first() else {

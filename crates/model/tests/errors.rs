@@ -124,6 +124,23 @@ fn cycle_without_root() {
     );
 }
 
+/// Regression (fuzzing): the cycle error names every joint on the loop, so the joint that
+/// closed it is named wherever the walk enters the loop.
+#[test]
+fn cycle_names_every_joint_on_the_loop() {
+    let e = err(&format!(
+        r#"<robot name="r"><link name="root">{GOOD_INERTIAL}</link>
+           <link name="a">{GOOD_INERTIAL}</link><link name="b">{GOOD_INERTIAL}</link><link name="c">{GOOD_INERTIAL}</link>
+           <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+           <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+           <joint name="ca" type="fixed"><parent link="c"/><child link="a"/></joint></robot>"#
+    ));
+    let msg = e.to_string();
+    for j in ["`ab`", "`bc`", "`ca`"] {
+        assert!(msg.contains(j), "{msg}");
+    }
+}
+
 #[test]
 fn cycle_beside_a_root() {
     let e = err(&format!(

@@ -50,7 +50,8 @@ fn zero_pivot_is_its_own_error_kind() {
     for (name, zero_pivot) in kinds {
         let expect = !(name.starts_with("triangle")
             || name.starts_with("eigenvalue")
-            || name.starts_with("negative"));
+            || name.starts_with("negative")
+            || name.starts_with("absurd"));
         assert_eq!(zero_pivot, expect, "{name}");
     }
 }

@@ -1,6 +1,7 @@
 //! Shared helpers for the dynamics tests (deterministic seeds everywhere).
 #![allow(dead_code)]
 
+pub mod fuzz;
 pub mod models;
 pub mod pinocchio;
 

@@ -346,6 +346,38 @@ pub fn rejected() -> Vec<Rejected> {
             culprit: "`bad`",
         },
         Rejected {
+            name: "absurd_mass",
+            base: BaseKind::Fixed,
+            xml: robot(
+                &[
+                    ("base", none()),
+                    ("heavy", inertial(1e5, "0 0 0", [1.0; 3])),
+                ],
+                &[joint("j", "revolute", "base", "heavy", "0 0 0", "0 1 0")],
+            ),
+            culprit: "`heavy`",
+        },
+        Rejected {
+            name: "absurd_joint_offset",
+            base: BaseKind::Floating,
+            xml: robot(
+                &[("base", solid()), ("far", solid())],
+                &[joint("j", "revolute", "base", "far", "0 1e6 0", "0 1 0")],
+            ),
+            culprit: "`j`",
+        },
+        Rejected {
+            name: "absurd_prismatic_limit",
+            base: BaseKind::Fixed,
+            xml: robot(
+                &[("base", none()), ("slider", solid())],
+                &[String::from(
+                    r#"<joint name="rail" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="1 0 0"/><limit lower="-1e8" upper="1" effort="1" velocity="1"/></joint>"#,
+                )],
+            ),
+            culprit: "`rail`",
+        },
+        Rejected {
             name: "negative_mass_with_zero_tensor",
             base: BaseKind::Fixed,
             xml: robot(
