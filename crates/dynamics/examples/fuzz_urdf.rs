@@ -20,11 +20,7 @@ fn main() {
     let start = Instant::now();
     let t = fuzz::run(12, 0, n);
     println!("URDF fuzz corpus, master seed 12, cases 0..{n}");
-    println!(
-        "cases run: {} (drawn mutation found nothing to mutate: {})",
-        t.cases,
-        n - t.cases
-    );
+    println!("cases run: {}", t.cases);
     println!("accepted (dynamics identities hold): {}", t.accepted);
     println!("rejected: {}", t.errors.values().sum::<usize>());
     for (k, c) in &t.errors {

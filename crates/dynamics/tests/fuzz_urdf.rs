@@ -17,7 +17,7 @@ fn ten_thousand_mutated_urdfs() {
         t.failures.len(),
         &t.failures[..t.failures.len().min(5)]
     );
-    assert!(t.cases >= 9_000, "{} cases", t.cases);
+    assert_eq!(t.cases, 10_000);
     assert!(all_kinds_seen(&t), "{:?}", t.kinds);
     // the corpus exercises both outcomes
     assert!(

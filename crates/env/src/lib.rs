@@ -6,6 +6,7 @@ pub mod env;
 pub mod error;
 pub mod jump;
 pub mod metrics;
+pub mod mutate;
 pub mod pendulum;
 pub mod reward;
 pub mod settings;
@@ -16,6 +17,7 @@ pub use env::{Env, InfoEntry, Transition, check_action};
 pub use error::EnvError;
 pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};
 pub use metrics::{JumpMetrics, JumpRecord, JumpTracker, PlatformCheckpoints, Stats, TrackSample};
+pub use mutate::{TomlMutation, TomlMutationKind, mutate_toml, mutate_toml_with};
 pub use pendulum::Pendulum;
 pub use reward::{
     GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,

@@ -125,11 +125,15 @@ fn identities(model: &Model<f64>, rng: &mut ChaCha8Rng) -> Result<(), String> {
     Ok(())
 }
 
-/// Runs cases `first..first + n` of the corpus with master seed `seed`.
+/// Runs `n` cases (mutants; draws that find nothing to mutate are skipped) from draw `first`
+/// on, with master seed `seed`.
 pub fn run(seed: u64, first: usize, n: usize) -> Tally {
     let docs = seeds();
     let mut tally = Tally::default();
-    for case in first..first + n {
+    let mut next = first;
+    while tally.cases < n {
+        let case = next;
+        next += 1;
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (case as u64).wrapping_mul(0x9E37_79B9));
         let (xml, base) = &docs[case % docs.len()];
         let mut m = match mutate_urdf(xml, &mut rng) {
