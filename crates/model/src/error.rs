@@ -203,6 +203,16 @@ pub enum ModelWarning {
         /// The resolved path (or the unresolved URI, e.g. `package://...`).
         path: String,
     },
+    /// A collision mesh file that exists but gives no convex hull (unsupported format,
+    /// unreadable, non-finite vertices, fewer than 4 vertices); the `Shape::Mesh` is kept.
+    UnreadableMesh {
+        /// The link declaring the mesh.
+        link: String,
+        /// The resolved path.
+        path: String,
+        /// Why.
+        reason: String,
+    },
     /// A revolute or prismatic joint without `<limit>`: treated as unbounded.
     MissingLimit {
         /// The joint.
@@ -216,6 +226,10 @@ impl fmt::Display for ModelWarning {
             ModelWarning::MissingMesh { link, path } => {
                 write!(f, "link `{link}`: collision mesh file `{path}` not found")
             }
+            ModelWarning::UnreadableMesh { link, path, reason } => write!(
+                f,
+                "link `{link}`: collision mesh `{path}` not used: {reason}"
+            ),
             ModelWarning::MissingLimit { joint } => {
                 write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
             }

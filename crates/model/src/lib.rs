@@ -8,6 +8,7 @@
 //! [`random_tree_urdf`].
 
 pub mod error;
+pub mod mesh;
 pub mod model;
 pub mod mutate;
 pub mod pivot;
@@ -23,4 +24,4 @@ pub use model::{
 pub use mutate::{MutationKind, UrdfMutation, mutate_urdf, mutate_urdf_with};
 pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
-pub use urdf::{INERTIA_TOLERANCE, Loaded, MAX_MAGNITUDE};
+pub use urdf::{INERTIA_TOLERANCE, LoadOptions, Loaded, MAX_MAGNITUDE};

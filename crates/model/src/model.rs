@@ -130,7 +130,16 @@ pub enum Shape<T: Scalar> {
         /// Length of the core segment along z (m), caps excluded.
         length: T,
     },
-    /// A mesh file, resolved relative to the URDF (not used by contact; kept for reference).
+    /// The convex hull of a collision mesh file (STL or OBJ), scaled, in the shape frame: the
+    /// contact probes it with its vertices.
+    ConvexHull {
+        /// The resolved mesh file.
+        path: String,
+        /// Hull vertices (m), shape frame, `<mesh scale>` applied.
+        points: Vec<Vector3<T>>,
+    },
+    /// A mesh file that was not loaded (missing, or unreadable: see the loader's warnings);
+    /// no contact.
     Mesh {
         /// Resolved file path (or the unresolved URI).
         path: String,
@@ -453,6 +462,10 @@ impl<T: Scalar> Shape<T> {
             Shape::Capsule { radius, length } => Shape::Capsule {
                 radius: c(*radius),
                 length: c(*length),
+            },
+            Shape::ConvexHull { path, points } => Shape::ConvexHull {
+                path: path.clone(),
+                points: points.iter().map(cast_v3).collect(),
             },
             Shape::Mesh { path, scale } => Shape::Mesh {
                 path: path.clone(),

@@ -31,6 +31,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{ModelError, ModelWarning};
+use crate::mesh::{self, MeshPaths};
 use crate::model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
     Placement, Shape,
@@ -46,21 +47,54 @@ pub struct Loaded {
     pub warnings: Vec<ModelWarning>,
 }
 
+/// Loader options beyond the base kind.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// The directory `package://` mesh URIs resolve against (see [`crate::mesh::resolve`]);
+    /// `None` leaves them unresolved (a [`ModelWarning::MissingMesh`] each).
+    pub package_root: Option<PathBuf>,
+}
+
 impl Model<f64> {
     /// Parses a URDF document. Relative mesh paths are resolved against the current directory.
     pub fn from_urdf_str(xml: &str, base: BaseKind) -> Result<Loaded, ModelError> {
-        load(xml, base, None, None)
+        Self::from_urdf_str_with(xml, base, &LoadOptions::default())
+    }
+
+    /// [`Model::from_urdf_str`] with options (a package root for meshes).
+    pub fn from_urdf_str_with(
+        xml: &str,
+        base: BaseKind,
+        options: &LoadOptions,
+    ) -> Result<Loaded, ModelError> {
+        let paths = MeshPaths {
+            dir: None,
+            package_root: options.package_root.as_deref(),
+        };
+        load(xml, base, &paths, None)
     }
 
     /// Reads and parses a URDF file; relative mesh paths are resolved against its directory.
     pub fn from_urdf_file(path: impl AsRef<Path>, base: BaseKind) -> Result<Loaded, ModelError> {
+        Self::from_urdf_file_with(path, base, &LoadOptions::default())
+    }
+
+    /// [`Model::from_urdf_file`] with options (a package root for meshes).
+    pub fn from_urdf_file_with(
+        path: impl AsRef<Path>,
+        base: BaseKind,
+        options: &LoadOptions,
+    ) -> Result<Loaded, ModelError> {
         let path = path.as_ref();
         let xml = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
             path: path.to_path_buf(),
             source,
         })?;
-        let dir = path.parent().unwrap_or(Path::new(""));
-        load(&xml, base, Some(dir), Some(path))
+        let paths = MeshPaths {
+            dir: Some(path.parent().unwrap_or(Path::new(""))),
+            package_root: options.package_root.as_deref(),
+        };
+        load(&xml, base, &paths, Some(path))
     }
 }
 
@@ -176,25 +210,10 @@ fn positive(link: &str, what: &str, x: f64) -> Result<f64, ModelError> {
     }
 }
 
-fn resolve_mesh(filename: &str, dir: Option<&Path>) -> (PathBuf, bool) {
-    if let Some(rest) = filename.strip_prefix("file://") {
-        return (PathBuf::from(rest), true);
-    }
-    if filename.contains("://") {
-        // package:// and other URIs: no ROS package path to resolve against.
-        return (PathBuf::from(filename), false);
-    }
-    let p = Path::new(filename);
-    match dir {
-        Some(d) if p.is_relative() => (d.join(p), true),
-        _ => (p.to_path_buf(), true),
-    }
-}
-
 fn collision_shape(
     link: &str,
     g: &urdf_rs::Geometry,
-    dir: Option<&Path>,
+    paths: &MeshPaths,
     warnings: &mut Vec<ModelWarning>,
 ) -> Result<Shape<f64>, ModelError> {
     Ok(match g {
@@ -224,17 +243,34 @@ fn collision_shape(
                 || format!("link `{link}` collision mesh"),
                 "scale",
             )?;
-            let (path, resolvable) = resolve_mesh(filename, dir);
+            let (path, found) = mesh::resolve(filename, paths);
             let path_str = path.to_string_lossy().into_owned();
-            if !(resolvable && path.is_file()) {
+            if !found {
                 warnings.push(ModelWarning::MissingMesh {
                     link: link.to_string(),
                     path: path_str.clone(),
                 });
+                return Ok(Shape::Mesh {
+                    path: path_str,
+                    scale,
+                });
             }
-            Shape::Mesh {
-                path: path_str,
-                scale,
+            match mesh::convex_hull(&path, &scale) {
+                Ok(points) => Shape::ConvexHull {
+                    path: path_str,
+                    points,
+                },
+                Err(reason) => {
+                    warnings.push(ModelWarning::UnreadableMesh {
+                        link: link.to_string(),
+                        path: path_str.clone(),
+                        reason,
+                    });
+                    Shape::Mesh {
+                        path: path_str,
+                        scale,
+                    }
+                }
             }
         }
     })
@@ -350,7 +386,7 @@ fn parse(xml: &str, origin: Option<&Path>) -> Result<urdf_rs::Robot, ModelError>
 fn load(
     xml: &str,
     base: BaseKind,
-    dir: Option<&Path>,
+    paths: &MeshPaths,
     origin: Option<&Path>,
 ) -> Result<Loaded, ModelError> {
     let robot = parse(xml, origin)?;
@@ -534,7 +570,7 @@ fn load(
             bodies[b].inertia = merged;
         }
         for c in &link.collision {
-            let shape = collision_shape(&link.name, &c.geometry, dir, &mut warnings)?;
+            let shape = collision_shape(&link.name, &c.geometry, paths, &mut warnings)?;
             let placement = pose(&c.origin, &|| format!("link `{}` <collision>", link.name))?;
             bodies[b].collisions.push(Collision {
                 link: link.name.clone(),
@@ -599,15 +635,5 @@ mod tests {
         let rz = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), rpy.z);
         let expected = (rz * ry * rx).into_inner();
         assert!((rpy_to_rotation(&rpy) - expected).abs().max() < 1e-15);
-    }
-
-    #[test]
-    fn package_uri_is_not_resolved() {
-        let (p, ok) = resolve_mesh("package://a/b.stl", Some(Path::new("/x")));
-        assert!(!ok);
-        assert_eq!(p, PathBuf::from("package://a/b.stl"));
-        let (p, ok) = resolve_mesh("m/b.stl", Some(Path::new("/x")));
-        assert!(ok);
-        assert_eq!(p, PathBuf::from("/x/m/b.stl"));
     }
 }

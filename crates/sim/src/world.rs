@@ -148,6 +148,11 @@ impl<T: Scalar> World<T> {
                             (radius.val().powi(2) + h.val().powi(2)).sqrt(),
                         )
                     }
+                    Shape::ConvexHull { points, .. } => (
+                        points.iter().map(|p| at(*p)).collect(),
+                        T::zero(),
+                        points.iter().map(|p| p.norm().val()).fold(0.0, f64::max),
+                    ),
                     Shape::Mesh { .. } => continue,
                 };
                 let is_foot = matches!(col.shape, Shape::Sphere { .. })

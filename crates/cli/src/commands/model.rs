@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
-use lunar_model::{BaseKind, JointType, LUNAR_GRAVITY, Model, Shape};
+use lunar_model::{BaseKind, JointType, LUNAR_GRAVITY, LoadOptions, Model, Shape};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -21,6 +21,10 @@ pub enum ModelCommand {
         /// Floating or fixed base.
         #[arg(long, value_enum, default_value_t = Base::Floating)]
         base: Base,
+        /// Directory `package://` collision-mesh URIs resolve against (`root/rest`, or
+        /// `root/rest-without-the-package-name`).
+        #[arg(long)]
+        package_root: Option<PathBuf>,
     },
     /// Mass matrix, nonlinear effects, ABA accelerations and energy at a state {q, v, tau}.
     Dynamics {
@@ -59,7 +63,12 @@ impl From<Base> for BaseKind {
 /// Run one `model` subcommand.
 pub fn run(cmd: ModelCommand) -> Result<()> {
     match cmd {
-        ModelCommand::Inspect { urdf, json, base } => inspect(&urdf, json, base.into()),
+        ModelCommand::Inspect {
+            urdf,
+            json,
+            base,
+            package_root,
+        } => inspect(&urdf, json, base.into(), package_root),
         ModelCommand::Dynamics {
             urdf,
             state,
@@ -70,8 +79,9 @@ pub fn run(cmd: ModelCommand) -> Result<()> {
 }
 
 /// Load a URDF, printing its warnings to stderr.
-pub fn load(urdf: &Path, base: BaseKind) -> Result<Model<f64>> {
-    let loaded = Model::from_urdf_file(urdf, base)
+pub fn load(urdf: &Path, base: BaseKind, package_root: Option<PathBuf>) -> Result<Model<f64>> {
+    let options = LoadOptions { package_root };
+    let loaded = Model::from_urdf_file_with(urdf, base, &options)
         .with_context(|| format!("cannot load URDF {}", urdf.display()))?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
@@ -135,7 +145,10 @@ fn describe_shape(s: &Shape<f64>) -> String {
         }
         Shape::Cylinder { radius, length } => format!("cylinder r={radius} l={length}"),
         Shape::Capsule { radius, length } => format!("capsule r={radius} l={length}"),
-        Shape::Mesh { path, .. } => format!("mesh {path}"),
+        Shape::ConvexHull { path, points } => {
+            format!("convex hull of {path} ({} vertices)", points.len())
+        }
+        Shape::Mesh { path, .. } => format!("mesh {path} (not loaded)"),
     }
 }
 
@@ -192,8 +205,8 @@ fn inspect_json(model: &Model<f64>) -> InspectJson {
     }
 }
 
-fn inspect(urdf: &Path, json: bool, base: BaseKind) -> Result<()> {
-    let model = load(urdf, base)?;
+fn inspect(urdf: &Path, json: bool, base: BaseKind, package_root: Option<PathBuf>) -> Result<()> {
+    let model = load(urdf, base, package_root)?;
     let info = inspect_json(&model);
     if json {
         println!("{}", serde_json::to_string_pretty(&info)?);
@@ -273,7 +286,7 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
     if !gravity.is_finite() {
         bail!("--gravity must be finite, got {gravity}");
     }
-    let model = load(urdf, base)?.with_gravity(Vector3::new(0.0, 0.0, -gravity));
+    let model = load(urdf, base, None)?.with_gravity(Vector3::new(0.0, 0.0, -gravity));
     let text = std::fs::read_to_string(state)
         .with_context(|| format!("cannot read state file {}", state.display()))?;
     let text = text
