@@ -98,8 +98,8 @@ pub fn convex_hull(path: &Path, scale: &Vector3<f64>) -> Result<Vec<Vector3<f64>
     let mut points = Vec::with_capacity(raw.len());
     for v in &raw {
         let p = parry3d_f64::math::Vector3::new(v[0] * scale.x, v[1] * scale.y, v[2] * scale.z);
-        if !(p.x.abs() <= MAX_MAGNITUDE && p.y.abs() <= MAX_MAGNITUDE && p.z.abs() <= MAX_MAGNITUDE)
-        {
+        let sane = |x: f64| x.is_finite() && x.abs() <= MAX_MAGNITUDE;
+        if !(sane(p.x) && sane(p.y) && sane(p.z)) {
             return Err(format!(
                 "vertex {v:?} is not finite or beyond {MAX_MAGNITUDE:e} m"
             ));

@@ -203,7 +203,7 @@ fn element<R: Rng + ?Sized>(xml: &str, rng: &mut R, duplicate: bool) -> Option<U
     }
     let (xml, kind) = if duplicate {
         (
-            splice(xml, (e, e), &xml[s..e].to_string()),
+            splice(xml, (e, e), &xml[s..e]),
             MutationKind::DuplicateElement,
         )
     } else {

@@ -113,7 +113,10 @@ fn check_finite(
     element: impl FnOnce() -> String,
     what: &'static str,
 ) -> Result<(), ModelError> {
-    match values.iter().find(|x| !(x.abs() <= MAX_MAGNITUDE)) {
+    match values
+        .iter()
+        .find(|x| x.is_nan() || x.abs() > MAX_MAGNITUDE)
+    {
         None => Ok(()),
         Some(&value) if value.is_finite() => Err(ModelError::Absurd {
             element: element(),
