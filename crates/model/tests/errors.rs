@@ -390,18 +390,34 @@ fn missing_mesh_is_a_warning() {
 fn mesh_resolved_against_urdf_directory() {
     let dir = tmp("lunar_model_mesh_case");
     std::fs::create_dir_all(dir.join("meshes")).unwrap();
-    std::fs::write(dir.join("meshes/part.stl"), "solid part\nendsolid part\n").unwrap();
+    let tetrahedron = [
+        [0.0, 0.0, 0.0],
+        [0.1, 0.0, 0.0],
+        [0.0, 0.1, 0.0],
+        [0.0, 0.0, 0.1],
+    ];
+    let mut stl = String::from("solid part\n");
+    for t in [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]] {
+        stl += "facet normal 0 0 0\nouter loop\n";
+        for i in t {
+            let [x, y, z] = tetrahedron[i];
+            stl += &format!("vertex {x} {y} {z}\n");
+        }
+        stl += "endloop\nendfacet\n";
+    }
+    stl += "endsolid part\n";
+    std::fs::write(dir.join("meshes/part.stl"), stl).unwrap();
     let link = format!(
         r#"{GOOD_INERTIAL}<collision><geometry><mesh filename="meshes/part.stl"/></geometry></collision>"#
     );
     std::fs::write(dir.join("robot.urdf"), two_links("fixed", "", &link)).unwrap();
     let loaded = Model::from_urdf_file(dir.join("robot.urdf"), BaseKind::Floating).unwrap();
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
-    let Shape::Mesh { path, scale } = &loaded.model.bodies[0].collisions[0].shape else {
-        panic!("expected a mesh");
+    let Shape::ConvexHull { path, points } = &loaded.model.bodies[0].collisions[0].shape else {
+        panic!("expected the mesh's convex hull");
     };
     assert_eq!(PathBuf::from(path), dir.join("meshes/part.stl"));
-    assert_eq!(scale.x, 1.0);
+    assert_eq!(points.len(), 4);
 }
 
 #[test]
