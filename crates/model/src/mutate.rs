@@ -219,7 +219,9 @@ fn element<R: Rng + ?Sized>(xml: &str, rng: &mut R, duplicate: bool) -> Option<U
 /// Attribute mutations: drop or duplicate a random attribute.
 fn attribute<R: Rng + ?Sized>(xml: &str, rng: &mut R, duplicate: bool) -> Option<UrdfMutation> {
     let (s, e) = pick(rng, &attributes(xml))?;
-    let culprits = culprits_at(xml, s, None);
+    // the attribute's value may be a name (`link="FL_toe"`): it is touched too
+    let value = xml[s..e].split('"').nth(1);
+    let culprits = culprits_at(xml, s, value);
     let (xml, kind) = if duplicate {
         let copy = format!(" {}", &xml[s..e]);
         (splice(xml, (e, e), &copy), MutationKind::DuplicateAttribute)

@@ -19,6 +19,11 @@ use crate::model::{Inertia, JointType, Model, Placement};
 /// its smallest eigenvalue below it, counts as zero.
 pub const PIVOT_TOLERANCE: f64 = 1e-10;
 
+/// A pivot at most `ROBOT_PIVOT_TOLERANCE` times the largest rigid pivot `Sᵀ Iᶜ S` of the
+/// robot also counts as zero: an absurdly small inertia (1e-300 kg·m² on a wheel spinning
+/// about its centre of mass) passes the relative test but makes ABA overflow to NaN.
+pub const ROBOT_PIVOT_TOLERANCE: f64 = 1e-14;
+
 /// A joint whose pivot is zero: `(body index, joint name)`.
 pub(crate) type ZeroPivot = (usize, String);
 
@@ -70,6 +75,7 @@ fn zero_pivots(model: &Model<f64>, coordinate: &dyn Fn(usize, (f64, f64)) -> f64
     }
     let mut composite = articulated.clone();
     let mut zero = Vec::new();
+    let mut pivots = Vec::new();
     for i in (1..n).rev() {
         let s = motion[i];
         let u = articulated[i] * s;
@@ -78,6 +84,7 @@ fn zero_pivots(model: &Model<f64>, coordinate: &dyn Fn(usize, (f64, f64)) -> f64
         let mut projected = articulated[i];
         if d > PIVOT_TOLERANCE * rigid && d > 0.0 {
             projected -= u * u.transpose() / d;
+            pivots.push((i, d, rigid));
         } else {
             zero.push(i);
         }
@@ -87,6 +94,13 @@ fn zero_pivots(model: &Model<f64>, coordinate: &dyn Fn(usize, (f64, f64)) -> f64
             composite[p] += c;
         }
     }
+    let largest = pivots.iter().map(|p| p.2).fold(0.0, f64::max);
+    zero.extend(
+        pivots
+            .iter()
+            .filter(|p| p.1 <= ROBOT_PIVOT_TOLERANCE * largest)
+            .map(|p| p.0),
+    );
     if matches!(model.bodies[0].joint, JointType::FreeFlyer) && !positive_definite(&articulated[0])
     {
         zero.push(0);

@@ -346,6 +346,22 @@ pub fn rejected() -> Vec<Rejected> {
             culprit: "`bad`",
         },
         Rejected {
+            name: "wheel_with_absurdly_small_spin_inertia",
+            base: BaseKind::Floating,
+            xml: robot(
+                &[
+                    ("chassis", solid()),
+                    ("wheel", inertial(1.0, "0 0 0", [1.0, 1.0, 1e-300])),
+                    ("arm", inertial(1.0, "0.3 0 0", [0.01; 3])),
+                ],
+                &[
+                    joint("axle", "continuous", "chassis", "wheel", "0 0 0", "0 0 1"),
+                    joint("shoulder", "revolute", "chassis", "arm", "0 0 0.1", "0 1 0"),
+                ],
+            ),
+            culprit: "`axle`",
+        },
+        Rejected {
             name: "absurd_mass",
             base: BaseKind::Fixed,
             xml: robot(
