@@ -46,7 +46,7 @@ fn main() {
     let mut best = [f64::INFINITY; 3];
     for _ in 0..STATES {
         let mut q = vec![0.0; model.nq];
-        random_configuration(&model, &mut r, &mut q);
+        random_configuration(&model, &mut r, &mut q).expect("q fits the model");
         let v: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
         let tau: Vec<f64> = (0..model.nv).map(|_| r.random_range(-1.0..1.0)).collect();
         let t = [
@@ -58,7 +58,8 @@ fn main() {
                     black_box(&q),
                     black_box(&v),
                     black_box(&tau),
-                );
+                )
+                .expect("the A1 state fits the model");
                 black_box(dd.daba_dq[(0, 0)]);
             }),
             time_us(|| {
@@ -80,7 +81,8 @@ fn main() {
                         black_box(&v),
                         black_box(&tau),
                         &[],
-                    )[0],
+                    )
+                    .expect("the A1 state fits the model")[0],
                 );
             }),
         ];

@@ -6,6 +6,7 @@
 use lunar_model::{Model, Scalar};
 use nalgebra::DMatrix;
 
+use crate::DynamicsError;
 use crate::aba::aba;
 use crate::data::Data;
 use crate::derivatives_data::DerivativesData;
@@ -14,7 +15,8 @@ use crate::rnea_derivatives::rnea_derivatives;
 /// `∂q̈/∂q`, `∂q̈/∂v`, `∂q̈/∂τ = M⁻¹` of [`crate::aba`] without external forces at
 /// `(q, v, τ)` into `dd.daba_dq`, `dd.daba_dv`, `dd.minv`; `q̈` into `dd.qdd` (and
 /// `data.qdd`). Rows are `q̈` in our coordinate order; `∂/∂q` columns are tangent.
-/// Also leaves `dd.dtau_dq`, `dd.dtau_dv` (at `a = q̈`) and `dd.mass_matrix`.
+/// Also leaves `dd.dtau_dq`, `dd.dtau_dv` (at `a = q̈`) and `dd.mass_matrix`. Slice lengths
+/// are checked as [`crate::aba`] checks them; on error nothing is written.
 pub fn aba_derivatives<T: Scalar>(
     model: &Model<T>,
     data: &mut Data<T>,
@@ -22,8 +24,8 @@ pub fn aba_derivatives<T: Scalar>(
     q: &[T],
     v: &[T],
     tau: &[T],
-) {
-    aba(model, data, q, v, tau, &[]);
+) -> Result<(), DynamicsError> {
+    aba(model, data, q, v, tau, &[])?;
     rnea_derivatives(model, dd, q, v, data.qdd.as_slice());
     dd.qdd.copy_from(&data.qdd);
     cholesky(&dd.mass_matrix, &mut dd.chol);
@@ -34,6 +36,7 @@ pub fn aba_derivatives<T: Scalar>(
     // dense: a blocked f64 gemm beats skipping the structural zeros at this size
     dd.daba_dq.gemm(-T::one(), &dd.minv, &dd.dtau_dq, T::zero());
     dd.daba_dv.gemm(-T::one(), &dd.minv, &dd.dtau_dv, T::zero());
+    Ok(())
 }
 
 /// Lower Cholesky factor `L` of a symmetric positive-definite `m = LLᵀ` (left-looking,

@@ -29,7 +29,7 @@ fn q_tangent(md: &Model<Dual64>, q: &[f64], k: usize) -> Vec<Dual64> {
     let mut e = vec![Dual64::from_re(0.0); md.nv];
     e[k].eps = 1.0;
     let mut out = lift(q);
-    integrate(md, &lift(q), &e, Dual64::from_re(1.0), &mut out);
+    integrate(md, &lift(q), &e, Dual64::from_re(1.0), &mut out).unwrap();
     out
 }
 
@@ -61,9 +61,9 @@ fn dual_jacobian(
             Wrt::Last => (lift(q), lift(v), seeded(last, k)),
         };
         let out = if use_aba {
-            aba(&md, &mut data, &qd, &vd, &ld, &[]).clone()
+            aba(&md, &mut data, &qd, &vd, &ld, &[]).unwrap().clone()
         } else {
-            rnea(&md, &mut data, &qd, &vd, &ld, &[]).clone()
+            rnea(&md, &mut data, &qd, &vd, &ld, &[]).unwrap().clone()
         };
         for r in 0..nv {
             jac[(r, k)] = out[r].eps;
@@ -89,10 +89,10 @@ fn rnea_derivatives_match_dual_numbers() {
         let mut data = Data::new(&model);
         for (k, (q, v, a)) in states(&model, 31, 2).into_iter().enumerate() {
             rnea_derivatives(&model, &mut dd, &q, &v, &a);
-            let tau = rnea(&model, &mut data, &q, &v, &a, &[]).clone();
+            let tau = rnea(&model, &mut data, &q, &v, &a, &[]).unwrap().clone();
             let e = (&dd.tau - &tau).norm() / tau.norm();
             assert!(e <= TOL, "{name} state {k}: τ rel {e:.2e}");
-            let m = crba(&model, &mut data, &q).clone();
+            let m = crba(&model, &mut data, &q).unwrap().clone();
             let e = rel_f(&dd.mass_matrix, &m);
             assert!(e <= TOL, "{name} state {k}: M vs CRBA rel {e:.2e}");
             for (wrt, got, what) in [
@@ -120,7 +120,7 @@ fn aba_derivatives_match_dual_numbers() {
         let mut dd = DerivativesData::new(&model);
         let mut data = Data::new(&model);
         for (k, (q, v, tau)) in states(&model, 32, 2).into_iter().enumerate() {
-            aba_derivatives(&model, &mut data, &mut dd, &q, &v, &tau);
+            aba_derivatives(&model, &mut data, &mut dd, &q, &v, &tau).unwrap();
             for (wrt, got, what) in [
                 (Wrt::Q, &dd.daba_dq, "∂q̈/∂q"),
                 (Wrt::V, &dd.daba_dv, "∂q̈/∂v"),
@@ -142,11 +142,11 @@ fn aba_derivatives_match_dual_numbers() {
 /// Identity across algorithms: `M · M⁻¹ = 1` and `M ∂q̈/∂q = −∂τ/∂q` at `a = q̈`.
 #[test]
 fn aba_derivatives_invert_rnea_derivatives() {
-    let model = lunar_dynamics::testing::a1();
+    let model = common::models::a1();
     let mut dd = DerivativesData::new(&model);
     let mut data = Data::new(&model);
     for (q, v, tau) in states(&model, 33, 4) {
-        aba_derivatives(&model, &mut data, &mut dd, &q, &v, &tau);
+        aba_derivatives(&model, &mut data, &mut dd, &q, &v, &tau).unwrap();
         let id = &dd.mass_matrix * &dd.minv;
         let e = (id - DMatrix::identity(model.nv, model.nv)).norm();
         assert!(e <= 1e-11, "‖M M⁻¹ − 1‖ = {e:.2e}");

@@ -60,7 +60,7 @@ fn derivatives_match_pinocchio() {
         let mut dd = DerivativesData::new(&model);
         for (k, s) in r["states"].as_array().expect("states").iter().enumerate() {
             let (q, v, tau, a) = (nums(&s["q"]), nums(&s["v"]), nums(&s["tau"]), nums(&s["a"]));
-            aba_derivatives(&model, &mut data, &mut dd, &q, &v, &tau);
+            aba_derivatives(&model, &mut data, &mut dd, &q, &v, &tau).unwrap();
             let mut check = |got: &DMatrix<f64>, key: &str| {
                 let want = matrix(&s[key]);
                 let e = (got - &want).norm() / want.norm().max(1e-300);

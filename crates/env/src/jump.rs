@@ -421,7 +421,7 @@ impl JumpEnv {
         }
         let v = vec![0.0; self.world.model().nv];
         self.world.set_state(&q, &v, 0.0)?;
-        self.world.update_kinematics();
+        self.world.update_kinematics()?;
         let mut lowest = f64::INFINITY;
         for f in self.world.feet() {
             let p = &self.world.primitives()[f.primitive];
@@ -569,7 +569,7 @@ impl Env for JumpEnv {
         if kick.iter().any(|&c| c != 0.0) {
             self.add_base_velocity(&kick).map_err(sim_err)?;
         }
-        self.world.update_kinematics();
+        self.world.update_kinematics().map_err(sim_err)?;
         self.targets = pose;
         self.read_state(&info);
         self.xy0 = [self.state.pos[0], self.state.pos[1]];

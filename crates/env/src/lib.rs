@@ -6,6 +6,7 @@ pub mod env;
 pub mod error;
 pub mod jump;
 pub mod metrics;
+pub mod mutate;
 pub mod pendulum;
 pub mod reward;
 pub mod settings;
@@ -19,6 +20,7 @@ pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};
 pub use metrics::{
     JumpMetrics, JumpRecord, JumpSummary, JumpTracker, PlatformCheckpoints, Stats, TrackSample,
 };
+pub use mutate::{TomlMutation, TomlMutationKind, mutate_toml, mutate_toml_with};
 pub use pendulum::Pendulum;
 pub use reward::{
     GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,

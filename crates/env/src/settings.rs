@@ -254,6 +254,19 @@ fn bad(key: &str, value: impl std::fmt::Display, reason: &str) -> EnvError {
     }
 }
 
+/// The 1-based line of `text` that assigns the key an "unknown field `key`" message names
+/// (the merged table has lost the positions of the user's text).
+fn key_line(text: &str, message: &str) -> Option<usize> {
+    let key = message.split("unknown field `").nth(1)?.split('`').next()?;
+    text.lines()
+        .position(|l| {
+            l.trim_start()
+                .strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        })
+        .map(|i| i + 1)
+}
+
 /// Merges `top` onto `base` key by key: tables recursively, every other value (arrays too)
 /// replaced.
 pub fn merge_tables(base: &mut toml::Table, top: &toml::Table) {
@@ -289,7 +302,18 @@ impl JumpSettings {
             origin: origin.to_string(),
             message: e.to_string(),
         })?;
-        Self::from_toml_table(&table, origin)
+        Self::from_toml_table(&table, origin).map_err(|e| match e {
+            EnvError::Parse { origin, message } => {
+                let at = key_line(text, &message)
+                    .map(|n| format!(" (at line {n})"))
+                    .unwrap_or_default();
+                EnvError::Parse {
+                    origin,
+                    message: format!("{message}{at}"),
+                }
+            }
+            other => other,
+        })
     }
 
     /// The settings a parsed TOML table describes, merged key by key onto the defaults

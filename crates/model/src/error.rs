@@ -66,36 +66,60 @@ pub enum ModelError {
         second: String,
     },
     /// More than one link has no parent joint.
-    #[error("URDF has {} root links (links without a parent joint): {}", roots.len(), roots.join(", "))]
+    #[error("URDF has {} root links (links without a parent joint): `{}`", roots.len(), roots.join("`, `"))]
     MultipleRoots {
         /// The parentless links, in URDF order.
         roots: Vec<String>,
     },
     /// The joints form a closed loop.
-    #[error("kinematic cycle through link `{link}` and joint `{joint}`")]
+    #[error("kinematic cycle through link `{link}` and joint `{joint}` (joints on the loop: `{}`)", loop_joints.join("`, `"))]
     Cycle {
         /// A link on the cycle.
         link: String,
         /// The joint whose child is `link`.
         joint: String,
+        /// Every joint on the loop, walking up from `link`.
+        loop_joints: Vec<String>,
     },
-    /// An `<inertial>` with a mass that is zero, negative or not finite.
-    #[error("link `{link}` has invalid mass {mass} (must be finite and > 0)")]
+    /// An `<inertial>` with a mass that is negative or not finite.
+    #[error("link `{link}` has invalid mass {mass} (must be finite and >= 0)")]
     InvalidMass {
         /// The link.
         link: String,
         /// The mass read.
         mass: f64,
     },
-    /// An `<inertia>` tensor that is not symmetric positive definite.
+    /// An `<inertia>` tensor with a negative eigenvalue (beyond the relative tolerance).
     #[error(
-        "link `{link}` has an inertia tensor that is not positive definite (smallest eigenvalue {min_eigenvalue:e})"
+        "link `{link}` has an inertia tensor that is not positive semi-definite (smallest eigenvalue {min_eigenvalue:e})"
     )]
-    InertiaNotPositiveDefinite {
+    InertiaNotPositiveSemidefinite {
         /// The link.
         link: String,
         /// The smallest eigenvalue of the 3×3 tensor.
         min_eigenvalue: f64,
+    },
+    /// Principal moments `a ≤ b ≤ c` with `a + b < c` beyond the relative tolerance: no
+    /// physical body has this inertia.
+    #[error(
+        "link `{link}` has principal moments of inertia {moments:?} that violate the triangle inequality a + b >= c"
+    )]
+    InertiaTriangleInequality {
+        /// The link.
+        link: String,
+        /// The principal moments, ascending (kg·m²).
+        moments: [f64; 3],
+    },
+    /// A movable joint (or the floating base, joint `root`) that moves no inertia along its
+    /// motion once fixed links are merged: its ABA pivot is zero and forward dynamics singular.
+    #[error(
+        "joint `{joint}` (link `{link}`) moves no inertia along its motion: its subtree is massless or carries only mass on the joint axis, so forward dynamics would divide by zero"
+    )]
+    ZeroJointInertia {
+        /// The joint (`root` for the floating base).
+        joint: String,
+        /// The link carried by the joint.
+        link: String,
     },
     /// A joint type the model cannot represent (`planar`, `floating`, `spherical`).
     #[error(
@@ -141,6 +165,16 @@ pub enum ModelError {
         /// Which quantity, e.g. `"origin xyz"`.
         what: &'static str,
     },
+    /// A finite number beyond [`MAX_MAGNITUDE`](crate::urdf::MAX_MAGNITUDE) (SI units).
+    #[error("{element} has an absurd {what} {value:e} (|value| must be <= 1e4 in SI units)")]
+    Absurd {
+        /// The element, e.g. ``joint `j1` ``.
+        element: String,
+        /// Which quantity.
+        what: &'static str,
+        /// The value read.
+        value: f64,
+    },
     /// A collision primitive with a non-positive or non-finite dimension.
     #[error("link `{link}` has an invalid collision geometry: {reason}")]
     InvalidGeometry {
@@ -169,23 +203,20 @@ pub enum ModelWarning {
         /// The resolved path (or the unresolved URI, e.g. `package://...`).
         path: String,
     },
+    /// A collision mesh file that exists but gives no convex hull (unsupported format,
+    /// unreadable, non-finite vertices, fewer than 4 vertices); the `Shape::Mesh` is kept.
+    UnreadableMesh {
+        /// The link declaring the mesh.
+        link: String,
+        /// The resolved path.
+        path: String,
+        /// Why.
+        reason: String,
+    },
     /// A revolute or prismatic joint without `<limit>`: treated as unbounded.
     MissingLimit {
         /// The joint.
         joint: String,
-    },
-    /// A movable body whose whole subtree is massless: its joint has zero inertia, so forward
-    /// dynamics (ABA) is singular.
-    MasslessSubtree {
-        /// The body (its URDF link).
-        body: String,
-        /// The joint carrying it.
-        joint: String,
-    },
-    /// Principal moments violating the triangle inequality `a + b ≥ c` (not a physical body).
-    InertiaTriangleInequality {
-        /// The link.
-        link: String,
     },
 }
 
@@ -195,17 +226,13 @@ impl fmt::Display for ModelWarning {
             ModelWarning::MissingMesh { link, path } => {
                 write!(f, "link `{link}`: collision mesh file `{path}` not found")
             }
+            ModelWarning::UnreadableMesh { link, path, reason } => write!(
+                f,
+                "link `{link}`: collision mesh `{path}` not used: {reason}"
+            ),
             ModelWarning::MissingLimit { joint } => {
                 write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
             }
-            ModelWarning::MasslessSubtree { body, joint } => write!(
-                f,
-                "body `{body}` (joint `{joint}`) and its subtree are massless: forward dynamics is singular"
-            ),
-            ModelWarning::InertiaTriangleInequality { link } => write!(
-                f,
-                "link `{link}`: principal moments of inertia violate the triangle inequality"
-            ),
         }
     }
 }

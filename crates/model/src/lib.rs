@@ -8,7 +8,10 @@
 //! [`random_tree_urdf`].
 
 pub mod error;
+pub mod mesh;
 pub mod model;
+pub mod mutate;
+pub mod pivot;
 pub mod random;
 pub mod scalar;
 pub mod urdf;
@@ -18,6 +21,7 @@ pub use model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
     Placement, Shape, rpy_to_rotation,
 };
+pub use mutate::{MutationKind, UrdfMutation, mutate_urdf, mutate_urdf_with};
 pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
-pub use urdf::Loaded;
+pub use urdf::{INERTIA_TOLERANCE, LoadOptions, Loaded, MAX_MAGNITUDE};

@@ -25,7 +25,7 @@ pub struct Placement<T: Scalar> {
 /// Rigid-body inertia expressed in its body frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inertia<T: Scalar> {
-    /// Mass (kg), > 0.
+    /// Mass (kg), ≥ 0 (a massless frame or a rotor-only inertia has mass 0).
     pub mass: T,
     /// Centre of mass in the body frame (m).
     pub com: Vector3<T>,
@@ -130,7 +130,16 @@ pub enum Shape<T: Scalar> {
         /// Length of the core segment along z (m), caps excluded.
         length: T,
     },
-    /// A mesh file, resolved relative to the URDF (not used by contact; kept for reference).
+    /// The convex hull of a collision mesh file (STL or OBJ), scaled, in the shape frame: the
+    /// contact probes it with its vertices.
+    ConvexHull {
+        /// The resolved mesh file.
+        path: String,
+        /// Hull vertices (m), shape frame, `<mesh scale>` applied.
+        points: Vec<Vector3<T>>,
+    },
+    /// A mesh file that was not loaded (missing, or unreadable: see the loader's warnings);
+    /// no contact.
     Mesh {
         /// Resolved file path (or the unresolved URI).
         path: String,
@@ -348,7 +357,12 @@ impl<T: Scalar> Inertia<T> {
     pub fn merged(&self, other: &Self) -> Self {
         let mass = self.mass + other.mass;
         if mass.val() <= 0.0 {
-            return Self::zero();
+            // massless: rotational inertia is the same about every point
+            return Self {
+                mass,
+                com: Vector3::zeros(),
+                inertia_com: self.inertia_com + other.inertia_com,
+            };
         }
         let com = (self.com * self.mass + other.com * other.mass) / mass;
         let shift =
@@ -448,6 +462,10 @@ impl<T: Scalar> Shape<T> {
             Shape::Capsule { radius, length } => Shape::Capsule {
                 radius: c(*radius),
                 length: c(*length),
+            },
+            Shape::ConvexHull { path, points } => Shape::ConvexHull {
+                path: path.clone(),
+                points: points.iter().map(cast_v3).collect(),
             },
             Shape::Mesh { path, scale } => Shape::Mesh {
                 path: path.clone(),

@@ -8,9 +8,11 @@
 //!   defaults to (1, 0, 0). We normalise it (a zero axis is an error).
 //! - `<inertial><origin>` places the centre of mass and the axes of `<inertia>` in the link frame;
 //!   the tensor is about the centre of mass. A link without `<inertial>` is massless (spec
-//!   default). urdf-rs reports a missing `<inertial>` as mass 0 with a zero tensor at the
-//!   origin, so exactly that all-zero pattern is read as "absent"; any other zero/negative mass
-//!   is an error.
+//!   default; urdf-rs reports it as mass 0 with a zero tensor). Mass ≥ 0 and a positive
+//!   semi-definite tensor satisfying the triangle inequality (both within
+//!   [`INERTIA_TOLERANCE`]) are accepted: massless frames and point masses are real robot
+//!   content. After fixed links are merged, a joint whose ABA pivot is zero (it moves no
+//!   inertia along its motion) is an error naming it ([`crate::pivot`]).
 //! - Cylinders and capsules are along the shape's z axis; `<box size>` is full extents.
 //!
 //! Limits: `continuous` joints get ±∞ positions. A `velocity` or `effort` of 0 (what urdf-rs
@@ -29,10 +31,12 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{ModelError, ModelWarning};
+use crate::mesh::{self, MeshPaths};
 use crate::model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
     Placement, Shape,
 };
+use crate::pivot::first_zero_pivot;
 
 /// A loaded model together with the non-fatal findings of the loader.
 #[derive(Clone, Debug)]
@@ -43,21 +47,54 @@ pub struct Loaded {
     pub warnings: Vec<ModelWarning>,
 }
 
+/// Loader options beyond the base kind.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// The directory `package://` mesh URIs resolve against (see [`crate::mesh::resolve`]);
+    /// `None` leaves them unresolved (a [`ModelWarning::MissingMesh`] each).
+    pub package_root: Option<PathBuf>,
+}
+
 impl Model<f64> {
     /// Parses a URDF document. Relative mesh paths are resolved against the current directory.
     pub fn from_urdf_str(xml: &str, base: BaseKind) -> Result<Loaded, ModelError> {
-        load(xml, base, None, None)
+        Self::from_urdf_str_with(xml, base, &LoadOptions::default())
+    }
+
+    /// [`Model::from_urdf_str`] with options (a package root for meshes).
+    pub fn from_urdf_str_with(
+        xml: &str,
+        base: BaseKind,
+        options: &LoadOptions,
+    ) -> Result<Loaded, ModelError> {
+        let paths = MeshPaths {
+            dir: None,
+            package_root: options.package_root.as_deref(),
+        };
+        load(xml, base, &paths, None)
     }
 
     /// Reads and parses a URDF file; relative mesh paths are resolved against its directory.
     pub fn from_urdf_file(path: impl AsRef<Path>, base: BaseKind) -> Result<Loaded, ModelError> {
+        Self::from_urdf_file_with(path, base, &LoadOptions::default())
+    }
+
+    /// [`Model::from_urdf_file`] with options (a package root for meshes).
+    pub fn from_urdf_file_with(
+        path: impl AsRef<Path>,
+        base: BaseKind,
+        options: &LoadOptions,
+    ) -> Result<Loaded, ModelError> {
         let path = path.as_ref();
         let xml = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
             path: path.to_path_buf(),
             source,
         })?;
-        let dir = path.parent().unwrap_or(Path::new(""));
-        load(&xml, base, Some(dir), Some(path))
+        let paths = MeshPaths {
+            dir: Some(path.parent().unwrap_or(Path::new(""))),
+            package_root: options.package_root.as_deref(),
+        };
+        load(&xml, base, &paths, Some(path))
     }
 }
 
@@ -65,18 +102,31 @@ fn v3(a: &[f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
+/// Largest magnitude of a length (m), angle (rad), mass (kg), inertia (kg·m²) or size (m) the
+/// loader accepts: no legged robot or arm comes near it, and the dynamics stay well conditioned
+/// in `f64` (a 10⁶ m lever on a 1 kg link next to 0.01 kg·m² links makes ABA return NaN).
+pub const MAX_MAGNITUDE: f64 = 1e4;
+
+/// Every value is finite and at most [`MAX_MAGNITUDE`] in magnitude.
 fn check_finite(
     values: &[f64],
     element: impl FnOnce() -> String,
     what: &'static str,
 ) -> Result<(), ModelError> {
-    if values.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(ModelError::NonFinite {
+    match values
+        .iter()
+        .find(|x| x.is_nan() || x.abs() > MAX_MAGNITUDE)
+    {
+        None => Ok(()),
+        Some(&value) if value.is_finite() => Err(ModelError::Absurd {
             element: element(),
             what,
-        })
+            value,
+        }),
+        Some(_) => Err(ModelError::NonFinite {
+            element: element(),
+            what,
+        }),
     }
 }
 
@@ -86,51 +136,40 @@ fn pose(p: &urdf_rs::Pose, element: &dyn Fn() -> String) -> Result<Placement<f64
     Ok(Placement::from_xyz_rpy(&v3(&p.xyz), &v3(&p.rpy)))
 }
 
-/// The link's inertia in its own frame (`None` when the link has no `<inertial>`).
-fn link_inertia(
-    link: &urdf_rs::Link,
-    warnings: &mut Vec<ModelWarning>,
-) -> Result<Option<Inertia<f64>>, ModelError> {
+/// Relative tolerance of the inertia checks, as a fraction of the largest principal moment:
+/// a smallest eigenvalue down to `−INERTIA_TOLERANCE · max` still counts as positive
+/// semi-definite, and `a + b ≥ c − INERTIA_TOLERANCE · c` as the triangle inequality (URDF files
+/// print inertias with 6–7 significant digits; a thin rod sits exactly on the boundary).
+pub const INERTIA_TOLERANCE: f64 = 1e-6;
+
+/// The link's inertia in its own frame (`None` when the link has no `<inertial>`, or a zero
+/// one). Mass ≥ 0 and a positive semi-definite tensor (a point mass, a massless frame) are
+/// accepted; whether every joint still moves some inertia is checked on the whole tree.
+/// `physical`: check the tensor (PSD, triangle inequality); false for links welded to a fixed
+/// base, whose inertia never enters the dynamics.
+fn link_inertia(link: &urdf_rs::Link, physical: bool) -> Result<Option<Inertia<f64>>, ModelError> {
     let inl = &link.inertial;
     let i = &inl.inertia;
     let tensor = [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz];
     let m = inl.mass.value;
-    let absent = m == 0.0
-        && tensor.iter().all(|&x| x == 0.0)
-        && inl.origin.xyz.0 == [0.0; 3]
-        && inl.origin.rpy.0 == [0.0; 3];
-    if absent {
-        return Ok(None);
-    }
     let element = || format!("link `{}` <inertial>", link.name);
-    if !(m.is_finite() && m > 0.0) {
+    if !(m.is_finite() && m >= 0.0) {
         return Err(ModelError::InvalidMass {
             link: link.name.clone(),
             mass: m,
         });
     }
+    check_finite(&[m], element, "mass")?;
     check_finite(&tensor, element, "inertia")?;
     let origin = pose(&inl.origin, &element)?;
+    if m == 0.0 && tensor.iter().all(|&x| x == 0.0) {
+        return Ok(None);
+    }
     let local = Matrix3::new(
         i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
     );
-    let eig = local.symmetric_eigenvalues();
-    let min = eig.min();
-    if min.is_nan() || min <= 0.0 {
-        return Err(ModelError::InertiaNotPositiveDefinite {
-            link: link.name.clone(),
-            min_eigenvalue: min,
-        });
-    }
-    let (a, b, c) = {
-        let mut e = [eig[0], eig[1], eig[2]];
-        e.sort_by(f64::total_cmp);
-        (e[0], e[1], e[2])
-    };
-    if a + b < c * (1.0 - 1e-9) {
-        warnings.push(ModelWarning::InertiaTriangleInequality {
-            link: link.name.clone(),
-        });
+    if physical {
+        check_physical(&link.name, &local)?;
     }
     let r = origin.rotation;
     Ok(Some(Inertia {
@@ -140,36 +179,44 @@ fn link_inertia(
     }))
 }
 
+/// A tensor is positive semi-definite and satisfies the triangle inequality (both within
+/// [`INERTIA_TOLERANCE`] of its largest principal moment).
+fn check_physical(link: &str, local: &Matrix3<f64>) -> Result<(), ModelError> {
+    let eig = local.symmetric_eigenvalues();
+    let mut e = [eig[0], eig[1], eig[2]];
+    e.sort_by(f64::total_cmp);
+    let (a, b, c) = (e[0], e[1], e[2]);
+    let tol = INERTIA_TOLERANCE * c.abs().max(a.abs());
+    if a.is_nan() || a < -tol {
+        return Err(ModelError::InertiaNotPositiveSemidefinite {
+            link: link.to_string(),
+            min_eigenvalue: a,
+        });
+    }
+    if a + b < c - tol {
+        return Err(ModelError::InertiaTriangleInequality {
+            link: link.to_string(),
+            moments: [a, b, c],
+        });
+    }
+    Ok(())
+}
+
 fn positive(link: &str, what: &str, x: f64) -> Result<f64, ModelError> {
-    if x.is_finite() && x > 0.0 {
+    if x.is_finite() && x > 0.0 && x <= MAX_MAGNITUDE {
         Ok(x)
     } else {
         Err(ModelError::InvalidGeometry {
             link: link.to_string(),
-            reason: format!("{what} {x} (must be finite and > 0)"),
+            reason: format!("{what} {x} (must be finite, > 0 and <= {MAX_MAGNITUDE:e} m)"),
         })
-    }
-}
-
-fn resolve_mesh(filename: &str, dir: Option<&Path>) -> (PathBuf, bool) {
-    if let Some(rest) = filename.strip_prefix("file://") {
-        return (PathBuf::from(rest), true);
-    }
-    if filename.contains("://") {
-        // package:// and other URIs: no ROS package path to resolve against.
-        return (PathBuf::from(filename), false);
-    }
-    let p = Path::new(filename);
-    match dir {
-        Some(d) if p.is_relative() => (d.join(p), true),
-        _ => (p.to_path_buf(), true),
     }
 }
 
 fn collision_shape(
     link: &str,
     g: &urdf_rs::Geometry,
-    dir: Option<&Path>,
+    paths: &MeshPaths,
     warnings: &mut Vec<ModelWarning>,
 ) -> Result<Shape<f64>, ModelError> {
     Ok(match g {
@@ -199,17 +246,34 @@ fn collision_shape(
                 || format!("link `{link}` collision mesh"),
                 "scale",
             )?;
-            let (path, resolvable) = resolve_mesh(filename, dir);
+            let (path, found) = mesh::resolve(filename, paths);
             let path_str = path.to_string_lossy().into_owned();
-            if !(resolvable && path.is_file()) {
+            if !found {
                 warnings.push(ModelWarning::MissingMesh {
                     link: link.to_string(),
                     path: path_str.clone(),
                 });
+                return Ok(Shape::Mesh {
+                    path: path_str,
+                    scale,
+                });
             }
-            Shape::Mesh {
-                path: path_str,
-                scale,
+            match mesh::convex_hull(&path, &scale) {
+                Ok(points) => Shape::ConvexHull {
+                    path: path_str,
+                    points,
+                },
+                Err(reason) => {
+                    warnings.push(ModelWarning::UnreadableMesh {
+                        link: link.to_string(),
+                        path: path_str.clone(),
+                        reason,
+                    });
+                    Shape::Mesh {
+                        path: path_str,
+                        scale,
+                    }
+                }
             }
         }
     })
@@ -239,6 +303,14 @@ fn movable_joint(
     for (what, v) in [("lower limit", l.lower), ("upper limit", l.upper)] {
         if v.is_nan() {
             return Err(invalid(what, v));
+        }
+        // ±∞ means unbounded; a finite position beyond MAX_MAGNITUDE is absurd
+        if v.is_finite() && v.abs() > MAX_MAGNITUDE {
+            return Err(ModelError::Absurd {
+                element: format!("joint `{name}`"),
+                what,
+                value: v,
+            });
         }
     }
     for (what, v) in [("velocity limit", l.velocity), ("effort limit", l.effort)] {
@@ -317,7 +389,7 @@ fn parse(xml: &str, origin: Option<&Path>) -> Result<urdf_rs::Robot, ModelError>
 fn load(
     xml: &str,
     base: BaseKind,
-    dir: Option<&Path>,
+    paths: &MeshPaths,
     origin: Option<&Path>,
 ) -> Result<Loaded, ModelError> {
     let robot = parse(xml, origin)?;
@@ -371,6 +443,7 @@ fn load(
             return Err(ModelError::Cycle {
                 link: links[c].name.clone(),
                 joint: j.name.clone(),
+                loop_joints: vec![j.name.clone()],
             });
         }
         if let Some(first) = parent_joint[c] {
@@ -402,9 +475,20 @@ fn load(
                 None => break,
             }
         }
+        // `l` is on the loop: walk it once more to name all of its joints
+        let mut loop_joints = Vec::new();
+        let mut k = l;
+        while let Some(j) = parent_joint[k] {
+            loop_joints.push(joints[j].name.clone());
+            k = link_index[joints[j].parent.link.as_str()];
+            if k == l || loop_joints.len() > links.len() {
+                break;
+            }
+        }
         ModelError::Cycle {
             link: links[l].name.clone(),
             joint: parent_joint[l].map_or_else(String::new, |j| joints[j].name.clone()),
+            loop_joints,
         }
     };
     let Some(&root) = roots.first() else {
@@ -481,14 +565,15 @@ fn load(
             }
         }
         let b = owner[l];
-        if let Some(inertia) = link_inertia(link, &mut warnings)? {
+        let welded = b == 0 && base == BaseKind::Fixed;
+        if let Some(inertia) = link_inertia(link, !welded)? {
             let merged = bodies[b]
                 .inertia
                 .merged(&inertia.transformed(&body_from_link[l]));
             bodies[b].inertia = merged;
         }
         for c in &link.collision {
-            let shape = collision_shape(&link.name, &c.geometry, dir, &mut warnings)?;
+            let shape = collision_shape(&link.name, &c.geometry, paths, &mut warnings)?;
             let placement = pose(&c.origin, &|| format!("link `{}` <collision>", link.name))?;
             bodies[b].collisions.push(Collision {
                 link: link.name.clone(),
@@ -511,22 +596,6 @@ fn load(
         }
     }
 
-    // Massless subtrees make the joint inertia singular.
-    let mut subtree_mass: Vec<f64> = bodies.iter().map(|b| b.inertia.mass).collect();
-    for i in (1..bodies.len()).rev() {
-        if let Some(p) = bodies[i].parent {
-            subtree_mass[p] += subtree_mass[i];
-        }
-    }
-    for (i, b) in bodies.iter().enumerate().skip(1) {
-        if subtree_mass[i] <= 0.0 {
-            warnings.push(ModelWarning::MasslessSubtree {
-                body: b.name.clone(),
-                joint: b.joint_name.clone(),
-            });
-        }
-    }
-
     let frames = links
         .iter()
         .enumerate()
@@ -537,19 +606,23 @@ fn load(
         })
         .collect();
 
-    Ok(Loaded {
-        model: Model {
-            name: robot.name.clone(),
-            base,
-            bodies,
-            frames,
-            joint_names,
-            nq,
-            nv,
-            gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
-        },
-        warnings,
-    })
+    let model = Model {
+        name: robot.name.clone(),
+        base,
+        bodies,
+        frames,
+        joint_names,
+        nq,
+        nv,
+        gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
+    };
+    if let Some((b, joint)) = first_zero_pivot(&model) {
+        return Err(ModelError::ZeroJointInertia {
+            joint,
+            link: model.bodies[b].name.clone(),
+        });
+    }
+    Ok(Loaded { model, warnings })
 }
 
 #[cfg(test)]
@@ -565,15 +638,5 @@ mod tests {
         let rz = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), rpy.z);
         let expected = (rz * ry * rx).into_inner();
         assert!((rpy_to_rotation(&rpy) - expected).abs().max() < 1e-15);
-    }
-
-    #[test]
-    fn package_uri_is_not_resolved() {
-        let (p, ok) = resolve_mesh("package://a/b.stl", Some(Path::new("/x")));
-        assert!(!ok);
-        assert_eq!(p, PathBuf::from("package://a/b.stl"));
-        let (p, ok) = resolve_mesh("m/b.stl", Some(Path::new("/x")));
-        assert!(ok);
-        assert_eq!(p, PathBuf::from("/x/m/b.stl"));
     }
 }

@@ -92,8 +92,11 @@ pub enum MptgError {
         /// Number of knot values.
         values: usize,
     },
-    /// The period is not a finite positive number.
-    #[error("period T = {period} s must be finite and > 0")]
+    /// The period is not a finite positive number no longer than [`MAX_PERIOD`](crate::MAX_PERIOD).
+    #[error(
+        "period T = {period} s must be finite, > 0 and <= {} s",
+        crate::MAX_PERIOD
+    )]
     BadPeriod {
         /// The rejected period (s).
         period: f64,

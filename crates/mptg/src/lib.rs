@@ -29,5 +29,7 @@ pub use clock::{ClockMode, PRE_LANDING_POINT, PriorClock};
 pub use error::{Culprit, LegJoint, MptgError};
 pub use ik::{LegGeometry, REACH_MARGIN};
 pub use mptg::{LEGS, Mptg, N_JOINTS, Sample};
-pub use points::{MIN_VALIDATION_SAMPLES, MainPoint, MainPoints, N_MAIN_POINTS, VALIDATION_DT};
+pub use points::{
+    MAX_PERIOD, MIN_VALIDATION_SAMPLES, MainPoint, MainPoints, N_MAIN_POINTS, VALIDATION_DT,
+};
 pub use spline::{FootSpline, Interpolant, PeriodicSpline, SplinePoint};

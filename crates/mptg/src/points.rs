@@ -14,6 +14,10 @@ pub const N_MAIN_POINTS: usize = 6;
 /// Largest spacing (s) of the spline samples checked by [`MainPoints::validate`].
 pub const VALIDATION_DT: f64 = 1e-3;
 
+/// Longest accepted period (s): a jump cycle is seconds long, and validation checks the path
+/// every [`VALIDATION_DT`], so an absurd period would mean billions of samples.
+pub const MAX_PERIOD: f64 = 60.0;
+
 /// Fewest spline samples checked by [`MainPoints::validate`] (per period).
 pub const MIN_VALIDATION_SAMPLES: usize = 1000;
 
@@ -110,11 +114,11 @@ impl MainPoints {
         toml::to_string(self).expect("MainPoints always serialises")
     }
 
-    /// Structural checks, in this order: the period is finite and > 0; exactly
+    /// Structural checks, in this order: the period is finite, > 0 and ≤ [`MAX_PERIOD`]; exactly
     /// [`N_MAIN_POINTS`] points; every field finite; every time in `[0, T)`; times strictly
     /// increasing. Errors name the 1-based point.
     pub fn validate_structure(&self) -> Result<(), MptgError> {
-        if !(self.period.is_finite() && self.period > 0.0) {
+        if !(self.period.is_finite() && self.period > 0.0 && self.period <= MAX_PERIOD) {
             return Err(MptgError::BadPeriod {
                 period: self.period,
             });

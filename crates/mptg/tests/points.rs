@@ -112,7 +112,7 @@ fn times_outside_period() {
 
 #[test]
 fn bad_period() {
-    for period in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+    for period in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e9] {
         let mut mp = base();
         mp.period = period;
         assert!(

@@ -180,7 +180,7 @@ impl World<f64> {
             self.contact_jacobians(sd, &contact, implicit);
         }
         solve_for_x(sd);
-        self.assemble(sd);
+        self.assemble(sd)?;
         Ok(info)
     }
 
@@ -370,14 +370,14 @@ impl World<f64> {
     /// `A` and `B` from `∂x/∂(q, v, u)` (in `sd.rhs`) and the integration Jacobians:
     /// `∂v⁺ = 1·δv + dt ∂x`, `∂q⁺ = I_q δq + I_w dt ∂v⁺` (`I_q`, `I_w` identity on 1-dof
     /// joints).
-    fn assemble(&self, sd: &mut StepDerivatives) {
+    fn assemble(&self, sd: &mut StepDerivatives) -> Result<(), SimError> {
         let nv = self.model.nv;
         let nj = self.actuation.len();
         let dt = self.settings.dt;
         let root = self.model.bodies[0].idx_v;
         let floating = matches!(self.model.bodies[0].joint, JointType::FreeFlyer);
         if floating {
-            integration_jacobians(sd, dt);
+            integration_jacobians(sd, dt)?;
         }
         let n2 = 2 * nv;
         for c in 0..n2 + nj {
@@ -413,6 +413,7 @@ impl World<f64> {
                 qrows[root..root + 6].copy_from_slice(&base);
             }
         }
+        Ok(())
     }
 }
 
@@ -502,7 +503,7 @@ fn solve_for_x(sd: &mut StepDerivatives) {
 /// `w = dt·v⁺`): `∂/∂q = Ad(exp(w))⁻¹ = [Rᵀ, −Rᵀ[p]×; 0, Rᵀ]` with `exp(w) = (R, p)`, and
 /// `∂/∂w` (the right Jacobian of the SE(3) exponential) by one 6-direction dual pass of
 /// `integrate` and `difference` on the root body alone.
-fn integration_jacobians(sd: &mut StepDerivatives, dt: f64) {
+fn integration_jacobians(sd: &mut StepDerivatives, dt: f64) -> Result<(), SimError> {
     let md = &sd.dual_model;
     let (iq, iv) = (sd.root_q, sd.root_v);
     // exp(w) from the identity pose
@@ -515,7 +516,7 @@ fn integration_jacobians(sd: &mut StepDerivatives, dt: f64) {
         e[i] = 1.0;
         sd.dv_dual[i] = D6::new(w, Derivative::some(e));
     }
-    integrate(md, &sd.dq_0, &sd.dv_dual, D6::from_re(1.0), &mut sd.dq_a);
+    integrate(md, &sd.dq_0, &sd.dv_dual, D6::from_re(1.0), &mut sd.dq_a)?;
     let re = |k: usize| sd.dq_a[k].re;
     let r = lunar_dynamics::joint::quat_to_matrix(re(3), re(4), re(5), re(6));
     let p = Vector3::new(re(0), re(1), re(2));
@@ -533,17 +534,18 @@ fn integration_jacobians(sd: &mut StepDerivatives, dt: f64) {
     for i in 0..7 {
         sd.dq_0[i] = D6::from_re(sd.q0[iq + i]);
     }
-    integrate(md, &sd.dq_0, &sd.dv_dual, D6::from_re(1.0), &mut sd.dq_b);
+    integrate(md, &sd.dq_0, &sd.dv_dual, D6::from_re(1.0), &mut sd.dq_b)?;
     for (a, b) in sd.dq_1.iter_mut().zip(&sd.dq_b) {
         *a = D6::from_re(b.re);
     }
-    difference(md, &sd.dq_1, &sd.dq_b, &mut sd.d_out);
+    difference(md, &sd.dq_1, &sd.dq_b, &mut sd.d_out)?;
     for r in 0..6 {
         let g = sd.d_out[r].eps.unwrap_generic(Const::<6>, U1);
         for k in 0..6 {
             sd.int_w[(r, k)] = g[k];
         }
     }
+    Ok(())
 }
 
 /// The root body of `model` alone (a free flyer, nq 7, nv 6), in the dual scalar.

@@ -13,7 +13,7 @@ fn a_box_clears_the_ground_by_its_lowest_corner() {
     for z in [0.3, 0.05, 0.049, 0.02] {
         q[2] = z;
         w.set_state(&q, &[0.0; 6], 0.0).unwrap();
-        w.update_kinematics();
+        w.update_kinematics().unwrap();
         assert!((w.nonfoot_clearance() - (z - 0.05)).abs() < 1e-12, "z {z}");
     }
     // Tilted 30° about x: the lowest corner drops by (0.1·sin + 0.1·cos − 0.1)/2… exactly:
@@ -22,7 +22,7 @@ fn a_box_clears_the_ground_by_its_lowest_corner() {
     q[6] = (0.5 * a).cos();
     q[2] = 0.3;
     w.set_state(&q, &[0.0; 6], 0.0).unwrap();
-    w.update_kinematics();
+    w.update_kinematics().unwrap();
     let half_drop = 0.1 * a.sin() + 0.05 * a.cos();
     assert!((w.nonfoot_clearance() - (0.3 - half_drop)).abs() < 1e-12);
 }
@@ -42,7 +42,7 @@ fn a1_clearance_follows_the_trunk_and_ignores_probes_inside_a_foot() {
         let mut q = q.clone();
         q[2] = z;
         w.set_state(&q, &vec![0.0; nq - 1], 0.0).unwrap();
-        w.update_kinematics();
+        w.update_kinematics().unwrap();
         w.nonfoot_clearance()
     };
     let c1 = at(&mut w, 0.5);

@@ -60,7 +60,7 @@ fn fd_jacobian(w: &mut World<f64>, q: &[f64], v: &[f64], u: &[f64], h: f64) -> D
         if k < nv {
             let mut e = vec![0.0; nv];
             e[k] = sign * h;
-            integrate(&model, q, &e, 1.0, &mut qp);
+            integrate(&model, q, &e, 1.0, &mut qp).unwrap();
         } else if k < 2 * nv {
             vp[k - nv] += sign * h;
         } else {
@@ -68,7 +68,7 @@ fn fd_jacobian(w: &mut World<f64>, q: &[f64], v: &[f64], u: &[f64], h: f64) -> D
         }
         let (q1, v1) = step(w, &qp, &vp, &up);
         let mut dq = vec![0.0; nv];
-        difference(&model, &q0, &q1, &mut dq);
+        difference(&model, &q0, &q1, &mut dq).unwrap();
         DVector::from_iterator(2 * nv, dq.into_iter().chain(v1))
     };
     for k in 0..2 * nv + nj {
@@ -152,7 +152,7 @@ fn foot_force_gradient_matches_fd() {
         if k < nv {
             let mut e = vec![0.0; nv];
             e[k] = sign * h;
-            integrate(&model, &q, &e, 1.0, &mut qp);
+            integrate(&model, &q, &e, 1.0, &mut qp).unwrap();
         } else {
             vp[k - nv] += sign * h;
         }
