@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
         buf.sample(&mut rng, &mut batch);
         let name = format!("sac_update/{algo:?}_jump_sizes_b256").to_lowercase();
         c.bench_function(&name, |b| {
-            b.iter(|| black_box(agent.update(&batch, &mut rng)))
+            b.iter(|| black_box(agent.update(&batch, &mut rng, true)))
         });
         let obs = vec![0.1f32; OBS];
         let mut action = vec![0.0f32; ACT];

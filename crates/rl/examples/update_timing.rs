@@ -44,12 +44,12 @@ fn main() {
         let mut batch = Batch::new(o, a, cfg.batch_size);
         for _ in 0..10 {
             buf.sample(&mut rng, &mut batch);
-            agent.update(&batch, &mut rng);
+            agent.update(&batch, &mut rng, true);
         }
         let t = std::time::Instant::now();
         for _ in 0..reps {
             buf.sample(&mut rng, &mut batch);
-            agent.update(&batch, &mut rng);
+            agent.update(&batch, &mut rng, true);
         }
         let sec = t.elapsed().as_secs_f64() / reps as f64;
         let gflop = 2.0 * agent.macs_per_sample() as f64 * cfg.batch_size as f64 / 1e9;

@@ -54,12 +54,36 @@ impl Agent {
             Agent::V2(a) => a.act(obs, rng, deterministic, action),
         }
     }
-    /// One gradient step.
-    pub fn update(&mut self, batch: &Batch, rng: &mut Rng) -> Losses {
+    /// One gradient step (the actor's too when `update_actor`).
+    pub fn update(&mut self, batch: &Batch, rng: &mut Rng, update_actor: bool) -> Losses {
         match self {
-            Agent::V1(a) => a.update(batch, rng),
-            Agent::V2(a) => a.update(batch, rng),
+            Agent::V1(a) => a.update(batch, rng, update_actor),
+            Agent::V2(a) => a.update(batch, rng, update_actor),
         }
+    }
+    /// The two soft Q-functions (Q_θ0, Q_θ1): [obs; act] → value.
+    pub fn critics(&self) -> (&Mlp, &Mlp) {
+        match self {
+            Agent::V1(a) => (&a.q0, &a.q1),
+            Agent::V2(a) => (&a.q0, &a.q1),
+        }
+    }
+    /// min_k Q_θk(s_i, a_i) for `n` column-major observations and actions (allocates: for
+    /// diagnostics, not for a training step).
+    pub fn q_min(&self, obs: &[f32], act: &[f32], n: usize) -> Vec<f32> {
+        let (o, a) = (self.obs_dim(), self.act_dim());
+        let (q0, q1) = self.critics();
+        let mut c0 = q0.cache(n);
+        crate::common::fill_sa(c0.input_mut(), obs, act, o, a);
+        let mut c1 = q1.cache(n);
+        c1.input_mut().copy_from_slice(c0.input());
+        q0.forward(&mut c0);
+        q1.forward(&mut c1);
+        c0.output()
+            .iter()
+            .zip(c1.output())
+            .map(|(x, y)| x.min(*y))
+            .collect()
     }
     /// Multiply–adds per sample of one update (matrix products).
     pub fn macs_per_sample(&self) -> usize {

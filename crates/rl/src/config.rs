@@ -6,6 +6,7 @@
 //! seed = 0
 //! total_steps = 20000
 //! learning_starts = 1000
+//! actor_starts = 0       # the actor's first gradient step (critics only before: warm-up)
 //! updates_per_step = 1
 //! batch_size = 256
 //! buffer_size = 1000000  # per buffer (the paper's shared buffer is 1.5e6)
@@ -20,6 +21,7 @@
 //! log_std_min = -20.0
 //! log_std_max = 2.0
 //! reward_scale = 1.0
+//! action_penalty = 0.0   # learning reward r − this · mean(a²), a in the actor's [−1, 1] units
 //! warmup_action_scale = 1.0  # uniform warm-up actions in [−s, s]; 0 = zero actions
 //! actor_output_scale = 1.0   # actor output layer init ×this
 //! # actor_init_log_std = -2.0 # initial log σ bias (default: PyTorch init)
@@ -96,6 +98,11 @@ pub struct TrainConfig {
     pub total_steps: u64,
     /// Uniform random actions and no updates before this many steps.
     pub learning_starts: u64,
+    /// The actor (and v2's α) takes no gradient step before this environment step; the
+    /// critics learn from `learning_starts` on. A critic warmed up on the initial policy's
+    /// rollouts (for a residual: the prior with small exploration) before the actor moves.
+    /// 0 (default): the actor learns with the critics, as the paper.
+    pub actor_starts: u64,
     /// Gradient steps per environment step once learning started.
     pub updates_per_step: u32,
     /// Minibatch size.
@@ -124,6 +131,10 @@ pub struct TrainConfig {
     pub log_std_max: f64,
     /// Rewards are multiplied by this in the updates (logged returns are unscaled).
     pub reward_scale: f64,
+    /// The reward the learner sees (stored in the buffer) is r − this · mean_j(a_j²), with a
+    /// the action in the actor's [−1, 1] units: a penalty on the residual's size. Logged
+    /// returns stay the environment's. 0 (default): none.
+    pub action_penalty: f64,
     /// Before `learning_starts`, actions are uniform in [−s, s] with s = this (1: the whole
     /// action box; 0: zero actions, i.e. the MPTG prior alone on the jump tasks).
     pub warmup_action_scale: f64,
@@ -154,6 +165,7 @@ impl Default for TrainConfig {
             seed: 0,
             total_steps: 20_000,
             learning_starts: 1000,
+            actor_starts: 0,
             updates_per_step: 1,
             batch_size: 256,
             buffer_size: 1_000_000,
@@ -168,6 +180,7 @@ impl Default for TrainConfig {
             log_std_min: -20.0,
             log_std_max: 2.0,
             reward_scale: 1.0,
+            action_penalty: 0.0,
             warmup_action_scale: 1.0,
             actor_output_scale: 1.0,
             actor_init_log_std: None,
@@ -296,6 +309,12 @@ impl TrainConfig {
             ));
         }
         positive("reward_scale", self.reward_scale)?;
+        if !(self.action_penalty.is_finite() && self.action_penalty >= 0.0) {
+            return Err(RlError::config(
+                "action_penalty",
+                format!("must be finite and ≥ 0, got {}", self.action_penalty),
+            ));
+        }
         if !(self.warmup_action_scale.is_finite()
             && (0.0..=1.0).contains(&self.warmup_action_scale))
         {

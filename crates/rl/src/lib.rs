@@ -11,22 +11,29 @@ pub mod agent;
 pub mod checkpoint;
 pub mod common;
 pub mod config;
+pub mod env_factory;
 pub mod error;
+pub mod evaluate;
 pub mod nn;
 pub mod replay;
 pub mod rng;
 pub mod sac_v1;
 pub mod sac_v2;
 pub mod train;
+pub mod trainer;
+pub mod trainer_checkpoint;
 
 pub use agent::Agent;
 pub use config::{Algo, MultitaskConfig, TrainConfig};
+pub use env_factory::{EnvFactory, FnFactory, PendulumTasks};
 pub use error::RlError;
+pub use evaluate::{
+    EpisodeEnd, EvalSummary, Policy, QCheck, StepView, TaskEval, evaluate, load_policy, q_check,
+    run_episode,
+};
 pub use replay::{Batch, ReplayBuffer};
 pub use rng::Rng;
 pub use sac_v1::SacV1;
 pub use sac_v2::SacV2;
-pub use train::{
-    EnvFactory, EvalSummary, FnFactory, PendulumTasks, Policy, Progress, TaskEval, TrainSummary,
-    Trainer, evaluate, load_policy, train,
-};
+pub use train::{Progress, TrainSummary, train};
+pub use trainer::Trainer;

@@ -132,8 +132,10 @@ impl SacV1 {
             .act(&self.actor, obs, rng, deterministic, action);
     }
 
-    /// One gradient step on `batch` (allocation-free). Returns the losses.
-    pub fn update(&mut self, batch: &Batch, rng: &mut Rng) -> Losses {
+    /// One gradient step on `batch` (allocation-free). Returns the losses. With
+    /// `update_actor` false the critics learn and the actor (and v2's α) stay as they are: the
+    /// critic warm-up before the actor moves (`TrainConfig::actor_starts`).
+    pub fn update(&mut self, batch: &Batch, rng: &mut Rng, update_actor: bool) -> Losses {
         let (o, a, n) = (self.obs_dim, self.act_dim, batch.size);
         assert_eq!(n, self.batch, "batch size differs from the agent's buffers");
         let inv_n = 1.0 / n as f32;
@@ -231,16 +233,16 @@ impl SacV1 {
                 self.d_act[i * a + j] = self.dq_in0[k] + self.dq_in1[k];
             }
         }
-        {
+        if update_actor {
             let (out, dout) = self.c_actor.output_and_dout();
             self.head.backward(out, &self.d_act, &self.d_logp, dout);
+            self.g_actor.fill(0.0);
+            self.actor
+                .backward(&mut self.c_actor, Some(&mut self.g_actor), None);
+            self.actor_opt.step(&mut self.actor.params, &self.g_actor);
         }
-        self.g_actor.fill(0.0);
-        self.actor
-            .backward(&mut self.c_actor, Some(&mut self.g_actor), None);
 
-        // Adam steps, then ψ̄ ← τ ψ + (1 − τ) ψ̄.
-        self.actor_opt.step(&mut self.actor.params, &self.g_actor);
+        // Critics' Adam steps, then ψ̄ ← τ ψ + (1 − τ) ψ̄.
         self.v_opt.step(&mut self.v.params, &self.g_v);
         self.q0_opt.step(&mut self.q0.params, &self.g_q0);
         self.q1_opt.step(&mut self.q1.params, &self.g_q1);

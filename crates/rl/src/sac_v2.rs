@@ -147,8 +147,10 @@ impl SacV2 {
             .act(&self.actor, obs, rng, deterministic, action);
     }
 
-    /// One gradient step on `batch` (allocation-free). Returns the losses.
-    pub fn update(&mut self, batch: &Batch, rng: &mut Rng) -> Losses {
+    /// One gradient step on `batch` (allocation-free). Returns the losses. With
+    /// `update_actor` false the critics learn and the actor (and v2's α) stay as they are: the
+    /// critic warm-up before the actor moves (`TrainConfig::actor_starts`).
+    pub fn update(&mut self, batch: &Batch, rng: &mut Rng, update_actor: bool) -> Losses {
         let (o, a, n) = (self.obs_dim, self.act_dim, batch.size);
         assert_eq!(n, self.batch, "batch size differs from the agent's buffers");
         let inv_n = 1.0 / n as f32;
@@ -161,7 +163,7 @@ impl SacV2 {
         self.head.forward(self.c_actor.output());
         let alpha = self.alpha();
         let mut loss_alpha = 0.0f64;
-        if self.autotune {
+        if self.autotune && update_actor {
             let mut g = 0.0f64;
             for &lp in &self.head.logp {
                 let e = (lp + self.target_entropy) as f64;
@@ -268,14 +270,14 @@ impl SacV2 {
                 self.d_act[i * a + j] = self.dq_in0[k] + self.dq_in1[k];
             }
         }
-        {
+        if update_actor {
             let (out, dout) = self.c_actor.output_and_dout();
             self.head.backward(out, &self.d_act, &self.d_logp, dout);
+            self.g_actor.fill(0.0);
+            self.actor
+                .backward(&mut self.c_actor, Some(&mut self.g_actor), None);
+            self.actor_opt.step(&mut self.actor.params, &self.g_actor);
         }
-        self.g_actor.fill(0.0);
-        self.actor
-            .backward(&mut self.c_actor, Some(&mut self.g_actor), None);
-        self.actor_opt.step(&mut self.actor.params, &self.g_actor);
 
         // 5. Target critics.
         self.q0_target.soft_update_from(&self.q0, self.tau);

@@ -37,12 +37,12 @@ fn gradient_step_allocates_nothing() {
         let mut action = vec![0.0f32; a];
         // warm-up: faer's per-thread scratch space is set up on the first products
         buf.sample(&mut rng, &mut batch);
-        agent.update(&batch, &mut rng);
+        agent.update(&batch, &mut rng, true);
         agent.act(&s, &mut rng, false, &mut action);
         let region = Region::new(GLOBAL);
         for _ in 0..3 {
             buf.sample(&mut rng, &mut batch);
-            agent.update(&batch, &mut rng);
+            agent.update(&batch, &mut rng, true);
             agent.act(&s, &mut rng, false, &mut action);
             agent.act(&s, &mut rng, true, &mut action);
         }

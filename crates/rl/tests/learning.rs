@@ -3,8 +3,8 @@
 //! the test short) beat a uniform random policy on the same 10 evaluation episodes by far.
 
 use lunar_env::{Env, Pendulum};
+use lunar_rl::evaluate::{EVAL_SEED_BASE, eval_episodes};
 use lunar_rl::rng::Rng;
-use lunar_rl::train::{EVAL_SEED_BASE, eval_episodes};
 use lunar_rl::{Algo, PendulumTasks, TrainConfig, Trainer};
 
 /// Mean return of uniform random actions on the evaluation episodes.

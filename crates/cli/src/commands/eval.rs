@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use lunar_env::{Env, JumpEnv, JumpMetrics, JumpSummary, Pendulum, Task, time_for_jumps};
-use lunar_rl::train::EVAL_SEED_BASE;
-use lunar_rl::{Policy, load_policy};
+use lunar_rl::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE};
+use lunar_rl::{Policy, load_policy, run_episode};
 use serde::Serialize;
 
 use crate::plot::{Series, line_plot};
@@ -106,7 +106,9 @@ impl Actor<'_> {
     }
 }
 
-/// One episode; `stop` ends it early (after a step); `record` sees the env after each step.
+/// One episode through the learner's episode loop (`lunar_rl::run_episode`, the one
+/// training's evaluations use); `stop` ends it early (after a step); `record` sees the env
+/// after the reset and after each step.
 fn episode<E: Env>(
     env: &mut E,
     actor: &mut Actor,
@@ -114,23 +116,17 @@ fn episode<E: Env>(
     mut stop: impl FnMut(&E) -> bool,
     mut record: impl FnMut(&E),
 ) -> Result<f64> {
-    let mut obs = vec![0.0f32; env.obs_dim()];
-    let mut next = vec![0.0f32; env.obs_dim()];
-    let mut action = vec![0.0f32; env.act_dim()];
-    env.reset(seed, &mut obs)?;
-    record(env);
-    let mut ret = 0.0;
-    for _ in 0..10_000_000u64 {
-        actor.act(&obs, &mut action);
-        let t = env.step(&action, &mut next)?;
-        ret += t.reward;
-        std::mem::swap(&mut obs, &mut next);
-        record(env);
-        if t.terminated || t.truncated || stop(env) {
-            break;
-        }
-    }
-    Ok(ret)
+    let end = run_episode(
+        env,
+        seed,
+        EVAL_MAX_STEPS,
+        &mut |obs, action| actor.act(obs, action),
+        &mut |e: &E, view| {
+            record(e);
+            view.is_some() && stop(e)
+        },
+    )?;
+    Ok(end.ret)
 }
 
 fn check_sizes(env: &dyn Env, policy: &Policy) -> Result<()> {

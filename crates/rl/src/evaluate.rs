@@ -1,0 +1,330 @@
+//! Evaluation: one deterministic episode loop ([`run_episode`]) for training's periodic
+//! evaluations and for `lunar-leap eval`, the trained [`Policy`] loaded from a run directory,
+//! and [`evaluate`] over every task of a run.
+
+use crate::agent::Agent;
+use crate::checkpoint::{self, Reader};
+use crate::config::TrainConfig;
+use crate::env_factory::EnvFactory;
+use crate::error::RlError;
+use crate::rng::Rng;
+use crate::train::CHECKPOINT_FILE;
+use crate::trainer_checkpoint::{read_config, read_dims};
+use lunar_env::{Env, Transition};
+use serde::Serialize;
+use std::path::Path;
+
+/// Seed of evaluation episode `i` is `EVAL_SEED_BASE + i` (the same episodes at every
+/// evaluation, disjoint from training's derived seeds in practice).
+pub const EVAL_SEED_BASE: u64 = 1 << 40;
+
+/// Evaluation of one task.
+#[derive(Debug, Clone, Serialize)]
+pub struct TaskEval {
+    /// Task index.
+    pub task: usize,
+    /// Task name.
+    pub name: String,
+    /// Return of each episode.
+    pub returns: Vec<f64>,
+    /// Their mean.
+    pub mean_return: f64,
+}
+
+/// Result of [`evaluate`].
+#[derive(Debug, Clone, Serialize)]
+pub struct EvalSummary {
+    /// Mean return over all tasks' episodes.
+    pub mean_return: f64,
+    /// Per task.
+    pub tasks: Vec<TaskEval>,
+    /// Environment steps the policy was trained for.
+    pub trained_steps: u64,
+}
+
+/// What an episode's observer sees after each step.
+#[derive(Debug, Clone, Copy)]
+pub struct StepView<'a> {
+    /// Observation the action was chosen from (obs_dim).
+    pub obs: &'a [f32],
+    /// Action taken (act_dim, in [−1, 1]).
+    pub action: &'a [f32],
+    /// What the step returned.
+    pub transition: Transition,
+}
+
+/// How an episode ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpisodeEnd {
+    /// Sum of the environment's rewards.
+    pub ret: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Ended by the task's own rule (a fall), not by a time limit, a cap or the observer.
+    pub terminated: bool,
+}
+
+/// The one episode loop of training's evaluations and of `lunar-leap eval`: reset with
+/// `seed`, then `act(obs, action)` and step until the task terminates or truncates, after
+/// `max_steps`, or when `observe` returns true. `observe` sees the environment right after
+/// the reset (`None`) and after every step (`Some`).
+pub fn run_episode<E: Env + ?Sized>(
+    env: &mut E,
+    seed: u64,
+    max_steps: u64,
+    act: &mut dyn FnMut(&[f32], &mut [f32]),
+    observe: &mut dyn FnMut(&E, Option<&StepView>) -> bool,
+) -> Result<EpisodeEnd, RlError> {
+    let mut obs = vec![0.0f32; env.obs_dim()];
+    let mut next = vec![0.0f32; env.obs_dim()];
+    let mut action = vec![0.0f32; env.act_dim()];
+    env.reset(seed, &mut obs)?;
+    let mut end = EpisodeEnd {
+        ret: 0.0,
+        steps: 0,
+        terminated: false,
+    };
+    if observe(env, None) {
+        return Ok(end);
+    }
+    while end.steps < max_steps {
+        act(&obs, &mut action);
+        let transition = env.step(&action, &mut next)?;
+        end.ret += transition.reward;
+        end.steps += 1;
+        end.terminated = transition.terminated;
+        let view = StepView {
+            obs: &obs,
+            action: &action,
+            transition,
+        };
+        let stop = observe(env, Some(&view));
+        std::mem::swap(&mut obs, &mut next);
+        if transition.terminated || transition.truncated || stop {
+            break;
+        }
+    }
+    Ok(end)
+}
+
+/// Deterministic (mean-action) evaluation of `agent` on `env`: episodes with seeds
+/// `EVAL_SEED_BASE + i`. Returns each episode's return.
+pub fn eval_episodes(
+    agent: &mut Agent,
+    env: &mut dyn Env,
+    episodes: u64,
+    max_steps: u64,
+) -> Result<Vec<f64>, RlError> {
+    let mut dummy = Rng::new(0); // not drawn from by deterministic acting
+    let mut returns = Vec::with_capacity(episodes as usize);
+    for i in 0..episodes {
+        let end = run_episode(
+            env,
+            EVAL_SEED_BASE + i,
+            max_steps,
+            &mut |o, a| agent.act(o, &mut dummy, true, a),
+            &mut |_, _| false,
+        )?;
+        returns.push(end.ret);
+    }
+    Ok(returns)
+}
+
+/// The critic against the truth on one deterministic episode: min_k Q_θk(s_t, a_t) next to
+/// the Monte Carlo return G_t = Σ_k γ^k r'_{t+k} of the same states, r' the learning reward
+/// (action penalty, reward scale). States whose discounted tail is cut by a time limit
+/// (fewer than `ln 0.01 / ln γ` steps before a truncation) are left out; after a fall every
+/// state counts. G_t leaves out SAC's entropy bonus (α log π per step; with α = 0.005 it is
+/// ≈ 0.1 per step for a narrow policy).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct QCheck {
+    /// Mean min-Q over the states used.
+    pub q_mean: f64,
+    /// Mean Monte Carlo return over them.
+    pub mc_mean: f64,
+    /// Mean of Q − G (`losses/q_minus_mc`): > 0 overestimates.
+    pub q_minus_mc: f64,
+    /// States used.
+    pub states: usize,
+}
+
+/// Runs one deterministic episode of `agent` from `seed` and compares its critic with the
+/// Monte Carlo returns (see [`QCheck`]); None when no state has a full discounted tail.
+pub fn q_check(
+    agent: &mut Agent,
+    env: &mut dyn Env,
+    seed: u64,
+    config: &TrainConfig,
+) -> Result<Option<QCheck>, RlError> {
+    let (mut obs, mut act, mut rew) = (Vec::new(), Vec::new(), Vec::new());
+    let mut dummy = Rng::new(0);
+    let lam = config.action_penalty;
+    let scale = config.reward_scale;
+    let mut acting = agent.clone();
+    let end = run_episode(
+        env,
+        seed,
+        EVAL_MAX_STEPS,
+        &mut |o, a| acting.act(o, &mut dummy, true, a),
+        &mut |_, view| {
+            if let Some(v) = view {
+                obs.extend_from_slice(v.obs);
+                act.extend_from_slice(v.action);
+                let ms = v.action.iter().map(|&x| (x as f64).powi(2)).sum::<f64>()
+                    / v.action.len() as f64;
+                rew.push(scale * (v.transition.reward - lam * ms));
+            }
+            false
+        },
+    )?;
+    let n = rew.len();
+    let gamma = config.gamma;
+    let tail = ((0.01f64).ln() / gamma.ln()).ceil() as usize;
+    let usable = if end.terminated {
+        n
+    } else {
+        n.saturating_sub(tail)
+    };
+    if usable == 0 {
+        return Ok(None);
+    }
+    let mut g = vec![0.0f64; n];
+    let mut acc = 0.0;
+    for t in (0..n).rev() {
+        acc = rew[t] + gamma * acc;
+        g[t] = acc;
+    }
+    let q = agent.q_min(
+        &obs[..usable * agent.obs_dim()],
+        &act[..usable * agent.act_dim()],
+        usable,
+    );
+    let q_mean = q.iter().map(|&x| x as f64).sum::<f64>() / usable as f64;
+    let mc_mean = g[..usable].iter().sum::<f64>() / usable as f64;
+    Ok(Some(QCheck {
+        q_mean,
+        mc_mean,
+        q_minus_mc: q_mean - mc_mean,
+        states: usable,
+    }))
+}
+
+/// Longest evaluation episode (a guard for tasks that never end).
+pub const EVAL_MAX_STEPS: u64 = 100_000;
+
+/// A trained policy loaded from a run directory (deterministic mean actions).
+#[derive(Debug, Clone)]
+pub struct Policy {
+    /// The run's configuration.
+    pub config: TrainConfig,
+    /// One agent per task.
+    pub agents: Vec<Agent>,
+    /// Environment steps trained.
+    pub trained_steps: u64,
+    rng: Rng,
+}
+
+impl Policy {
+    /// Observation size.
+    pub fn obs_dim(&self) -> usize {
+        self.agents[0].obs_dim()
+    }
+    /// Action size.
+    pub fn act_dim(&self) -> usize {
+        self.agents[0].act_dim()
+    }
+    /// Mean action tanh(μ(obs)) of task `task`'s policy.
+    pub fn act(&mut self, task: usize, obs: &[f32], action: &mut [f32]) {
+        self.agents[task].act(obs, &mut self.rng, true, action);
+    }
+}
+
+/// Load the policies of the run in `run_dir` (reads `checkpoint.bin`).
+pub fn load_policy(run_dir: &Path) -> Result<Policy, RlError> {
+    let path = run_dir.join(CHECKPOINT_FILE);
+    let payload = checkpoint::load_file(&path)?;
+    let corrupt = |reason: String| RlError::CorruptCheckpoint {
+        path: path.display().to_string(),
+        reason,
+    };
+    let mut r = Reader::new(&payload);
+    let config = read_config(&mut r).map_err(corrupt)?;
+    config.validate()?;
+    let (n, o, a) = read_dims(&mut r).map_err(corrupt)?;
+    if n == 0 || o == 0 || a == 0 {
+        return Err(corrupt("empty task or size record".into()));
+    }
+    let trained_steps = r.u64().map_err(corrupt)?;
+    let mut agents = Vec::with_capacity(n);
+    for _ in 0..n {
+        let mut ag = Agent::new(&config, o, a, &mut Rng::new(0));
+        ag.load(&mut r).map_err(corrupt)?;
+        agents.push(ag);
+    }
+    Ok(Policy {
+        config,
+        agents,
+        trained_steps,
+        rng: Rng::new(0),
+    })
+}
+
+/// Evaluate the run in `run_dir`: `episodes` deterministic episodes per task (seeds
+/// `EVAL_SEED_BASE + i`), on environments from `factory` (sizes are checked).
+pub fn evaluate(
+    run_dir: &Path,
+    episodes: u64,
+    factory: &dyn EnvFactory,
+) -> Result<EvalSummary, RlError> {
+    if episodes == 0 {
+        return Err(RlError::config("episodes", "must be > 0"));
+    }
+    let mut policy = load_policy(run_dir)?;
+    if factory.num_tasks() != policy.agents.len() {
+        return Err(RlError::config(
+            "tasks",
+            format!(
+                "the run has {} tasks, the factory gives {}",
+                policy.agents.len(),
+                factory.num_tasks()
+            ),
+        ));
+    }
+    let mut tasks = Vec::new();
+    for (k, agent) in policy.agents.iter_mut().enumerate() {
+        let mut env = factory.make(k)?;
+        if env.obs_dim() != agent.obs_dim() {
+            return Err(RlError::DimMismatch {
+                what: "observation",
+                task: k,
+                expected: agent.obs_dim(),
+                got: env.obs_dim(),
+            });
+        }
+        if env.act_dim() != agent.act_dim() {
+            return Err(RlError::DimMismatch {
+                what: "action",
+                task: k,
+                expected: agent.act_dim(),
+                got: env.act_dim(),
+            });
+        }
+        let returns = eval_episodes(agent, env.as_mut(), episodes, EVAL_MAX_STEPS)?;
+        let mean_return = returns.iter().sum::<f64>() / returns.len() as f64;
+        tasks.push(TaskEval {
+            task: k,
+            name: env.name().to_string(),
+            returns,
+            mean_return,
+        });
+    }
+    let all: Vec<f64> = tasks
+        .iter()
+        .flat_map(|t| t.returns.iter().copied())
+        .collect();
+    Ok(EvalSummary {
+        mean_return: all.iter().sum::<f64>() / all.len() as f64,
+        tasks,
+        trained_steps: policy.trained_steps,
+    })
+}

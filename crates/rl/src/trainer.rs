@@ -1,0 +1,333 @@
+//! [`Trainer`]: the learner's whole state and one environment step of Algorithm 2 (act,
+//! store in the shared or per-task buffer, the current task's gradient steps, episode ends,
+//! task switches every R episodes, loss logs, periodic evaluation).
+
+use crate::agent::Agent;
+use crate::config::TrainConfig;
+use crate::env_factory::EnvFactory;
+use crate::error::RlError;
+use crate::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE, TaskEval, eval_episodes, q_check};
+use crate::replay::{Batch, ReplayBuffer};
+use crate::rng::{Rng, mix_seed};
+use crate::train::LOG_HEADER;
+use lunar_env::{Env, InfoEntry};
+use std::fmt::Write as _;
+
+/// The learner's whole state; [`train`] wraps it with files. Public so that tests and tools
+/// can drive it step by step.
+pub struct Trainer {
+    /// Configuration.
+    pub config: TrainConfig,
+    /// One agent per task.
+    pub agents: Vec<Agent>,
+    /// One shared buffer, or one per task.
+    pub buffers: Vec<ReplayBuffer>,
+    pub(crate) envs: Vec<Box<dyn Env>>,
+    pub(crate) eval_envs: Vec<Box<dyn Env>>,
+    pub(crate) obs_dim: usize,
+    pub(crate) act_dim: usize,
+    pub(crate) batch: Batch,
+    pub(crate) act_rng: Rng,
+    pub(crate) update_rng: Rng,
+    /// Environment steps done.
+    pub step: u64,
+    /// Gradient steps done.
+    pub updates: u64,
+    /// Episodes finished.
+    pub episodes: u64,
+    /// Current task.
+    pub task: usize,
+    pub(crate) episodes_in_task: u64,
+    pub(crate) needs_reset: bool,
+    pub(crate) episode_seed: u64,
+    pub(crate) episode_return: f64,
+    pub(crate) episode_len: u64,
+    pub(crate) episode_actions: Vec<f32>,
+    pub(crate) obs: Vec<f32>,
+    pub(crate) next_obs: Vec<f32>,
+    pub(crate) action: Vec<f32>,
+    pub(crate) loss_sums: [f64; 5],
+    pub(crate) loss_keys: [&'static str; 5],
+    pub(crate) loss_count: u64,
+    /// Last finished episode's return.
+    pub last_episode_return: Option<f64>,
+    /// Last evaluation's mean return per task.
+    pub last_eval: Vec<Option<f64>>,
+    pub(crate) log: String,
+    pub(crate) log_bytes: u64,
+}
+
+impl std::fmt::Debug for Trainer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Trainer")
+            .field("step", &self.step)
+            .field("episodes", &self.episodes)
+            .field("task", &self.task)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Trainer {
+    /// A fresh learner for `factory`'s tasks (validates the config and the task sizes).
+    pub fn new(config: &TrainConfig, factory: &dyn EnvFactory) -> Result<Self, RlError> {
+        config.validate()?;
+        let n = factory.num_tasks();
+        if n == 0 {
+            return Err(RlError::config("tasks", "at least one task is needed"));
+        }
+        let mut envs = Vec::with_capacity(n);
+        let mut eval_envs = Vec::with_capacity(n);
+        for k in 0..n {
+            envs.push(factory.make(k)?);
+            eval_envs.push(factory.make(k)?);
+        }
+        let (o, a) = (envs[0].obs_dim(), envs[0].act_dim());
+        for (k, e) in envs.iter().enumerate() {
+            if e.obs_dim() != o {
+                return Err(RlError::DimMismatch {
+                    what: "observation",
+                    task: k,
+                    expected: o,
+                    got: e.obs_dim(),
+                });
+            }
+            if e.act_dim() != a {
+                return Err(RlError::DimMismatch {
+                    what: "action",
+                    task: k,
+                    expected: a,
+                    got: e.act_dim(),
+                });
+            }
+        }
+        let seed = config.seed;
+        let agents = (0..n)
+            .map(|k| Agent::new(config, o, a, &mut Rng::new(mix_seed(seed, 100 + k as u64))))
+            .collect();
+        let nbuf = if config.multitask.shared_buffer { 1 } else { n };
+        let buffers = (0..nbuf)
+            .map(|_| ReplayBuffer::new(o, a, config.buffer_size))
+            .collect();
+        let loss_keys = match config.algo {
+            crate::config::Algo::V1 => [
+                "losses/q0",
+                "losses/q1",
+                "losses/v",
+                "losses/actor",
+                "charts/alpha",
+            ],
+            crate::config::Algo::V2 => [
+                "losses/q0",
+                "losses/q1",
+                "losses/actor",
+                "losses/alpha",
+                "charts/alpha",
+            ],
+        };
+        Ok(Self {
+            config: config.clone(),
+            agents,
+            buffers,
+            envs,
+            eval_envs,
+            obs_dim: o,
+            act_dim: a,
+            batch: Batch::new(o, a, config.batch_size),
+            act_rng: Rng::new(mix_seed(seed, 2)),
+            update_rng: Rng::new(mix_seed(seed, 3)),
+            step: 0,
+            updates: 0,
+            episodes: 0,
+            task: 0,
+            episodes_in_task: 0,
+            needs_reset: true,
+            episode_seed: 0,
+            episode_return: 0.0,
+            episode_len: 0,
+            episode_actions: Vec::with_capacity(1024 * a),
+            obs: vec![0.0; o],
+            next_obs: vec![0.0; o],
+            action: vec![0.0; a],
+            loss_sums: [0.0; 5],
+            loss_keys,
+            loss_count: 0,
+            last_episode_return: None,
+            last_eval: vec![None; n],
+            log: String::from(LOG_HEADER),
+            log_bytes: 0,
+        })
+    }
+
+    /// Number of tasks.
+    pub fn num_tasks(&self) -> usize {
+        self.agents.len()
+    }
+
+    /// Name of the current task.
+    pub fn task_name(&self) -> &'static str {
+        self.envs[self.task].name()
+    }
+
+    /// Diagnostics of the current environment's last step.
+    pub fn info(&self) -> &[InfoEntry] {
+        self.envs[self.task].info()
+    }
+
+    pub(crate) fn buffer_index(&self, task: usize) -> usize {
+        if self.config.multitask.shared_buffer {
+            0
+        } else {
+            task
+        }
+    }
+
+    fn log_row(&mut self, task: usize, key: &str, value: f64) {
+        let _ = writeln!(self.log, "{},{},{},{}", self.step, task, key, value);
+    }
+
+    /// The reward the learner stores: the environment's minus the action penalty
+    /// (`action_penalty` · mean_j a_j², actions in [−1, 1]).
+    pub fn learning_reward(&self, reward: f64, action: &[f32]) -> f64 {
+        let lam = self.config.action_penalty;
+        if lam == 0.0 {
+            return reward;
+        }
+        let ms = action.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>() / action.len() as f64;
+        reward - lam * ms
+    }
+
+    /// Log rows produced since the last call (the caller appends them to `log.csv`).
+    pub fn take_log(&mut self) -> String {
+        let s = std::mem::take(&mut self.log);
+        self.log_bytes += s.len() as u64;
+        s
+    }
+
+    /// One environment step of the current task, its gradient steps, and any episode end,
+    /// loss log or evaluation that falls on it. Returns true when an episode ended.
+    pub fn step_once(&mut self) -> Result<bool, RlError> {
+        let t = self.task;
+        let a = self.act_dim;
+        if self.needs_reset {
+            self.episode_seed = mix_seed(self.config.seed, 1_000_000 + self.episodes);
+            self.envs[t].reset(self.episode_seed, &mut self.obs)?;
+            self.needs_reset = false;
+            self.episode_return = 0.0;
+            self.episode_len = 0;
+            self.episode_actions.clear();
+        }
+        if self.step < self.config.learning_starts {
+            let k = self.config.warmup_action_scale as f32;
+            for x in &mut self.action {
+                *x = k * self.act_rng.uniform_f32(-1.0, 1.0);
+            }
+        } else {
+            self.agents[t].act(&self.obs, &mut self.act_rng, false, &mut self.action);
+        }
+        let tr = self.envs[t].step(&self.action, &mut self.next_obs)?;
+        self.episode_actions.extend_from_slice(&self.action);
+        let b = self.buffer_index(t);
+        let learn_reward = self.learning_reward(tr.reward, &self.action);
+        self.buffers[b].push(
+            &self.obs,
+            &self.action,
+            learn_reward as f32,
+            &self.next_obs,
+            tr.terminated,
+            t as u32,
+        );
+        std::mem::swap(&mut self.obs, &mut self.next_obs);
+        self.episode_return += tr.reward;
+        self.episode_len += 1;
+        self.step += 1;
+        debug_assert_eq!(
+            self.episode_actions.len() as u64,
+            self.episode_len * a as u64
+        );
+
+        if self.step > self.config.learning_starts
+            && self.buffers[b].len() >= self.config.batch_size
+        {
+            let update_actor = self.step > self.config.actor_starts;
+            for _ in 0..self.config.updates_per_step {
+                self.buffers[b].sample(&mut self.update_rng, &mut self.batch);
+                let losses = self.agents[t].update(&self.batch, &mut self.update_rng, update_actor);
+                for (s, (_, v)) in self.loss_sums.iter_mut().zip(losses) {
+                    *s += v;
+                }
+                self.loss_count += 1;
+                self.updates += 1;
+            }
+        }
+
+        let ended = tr.terminated || tr.truncated;
+        if ended {
+            let (ret, len) = (self.episode_return, self.episode_len);
+            self.log_row(t, "charts/episode_return", ret);
+            self.log_row(t, "charts/episode_length", len as f64);
+            self.last_episode_return = Some(ret);
+            self.episodes += 1;
+            self.episodes_in_task += 1;
+            self.needs_reset = true;
+            if self.episodes_in_task >= self.config.multitask.switch_every_episodes {
+                self.episodes_in_task = 0;
+                self.task = (self.task + 1) % self.num_tasks();
+            }
+        }
+        if self.step.is_multiple_of(self.config.log_every) && self.loss_count > 0 {
+            let c = self.loss_count as f64;
+            for i in 0..5 {
+                let (k, v) = (self.loss_keys[i], self.loss_sums[i] / c);
+                self.log_row(t, k, v);
+            }
+            self.loss_sums = [0.0; 5];
+            self.loss_count = 0;
+        }
+        if self.config.eval_every > 0 && self.step.is_multiple_of(self.config.eval_every) {
+            for k in 0..self.num_tasks() {
+                let r = eval_episodes(
+                    &mut self.agents[k],
+                    self.eval_envs[k].as_mut(),
+                    self.config.eval_episodes,
+                    EVAL_MAX_STEPS,
+                )?;
+                let mean = r.iter().sum::<f64>() / r.len() as f64;
+                self.last_eval[k] = Some(mean);
+                self.log_row(k, "charts/eval_return", mean);
+                let check = q_check(
+                    &mut self.agents[k],
+                    self.eval_envs[k].as_mut(),
+                    EVAL_SEED_BASE,
+                    &self.config,
+                )?;
+                if let Some(c) = check {
+                    self.log_row(k, "losses/q_minus_mc", c.q_minus_mc);
+                    self.log_row(k, "losses/q_mean", c.q_mean);
+                    self.log_row(k, "losses/mc_return", c.mc_mean);
+                }
+            }
+        }
+        Ok(ended)
+    }
+
+    /// Evaluate every task's agent now (deterministic, `episodes` episodes each).
+    pub fn evaluate_now(&mut self, episodes: u64) -> Result<Vec<TaskEval>, RlError> {
+        let mut out = Vec::new();
+        for k in 0..self.num_tasks() {
+            let returns = eval_episodes(
+                &mut self.agents[k],
+                self.eval_envs[k].as_mut(),
+                episodes,
+                EVAL_MAX_STEPS,
+            )?;
+            let mean_return = returns.iter().sum::<f64>() / returns.len().max(1) as f64;
+            out.push(TaskEval {
+                task: k,
+                name: self.eval_envs[k].name().to_string(),
+                returns,
+                mean_return,
+            });
+        }
+        Ok(out)
+    }
+}
