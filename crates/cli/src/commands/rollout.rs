@@ -95,7 +95,7 @@ pub struct RolloutArgs {
 }
 
 /// One logged control step.
-struct Row {
+pub(crate) struct Row {
     t: f64,
     stage: Stage,
     pos: [f64; 3],
@@ -105,6 +105,24 @@ struct Row {
     q: [f64; 12],
     tau: [f64; 12],
     reward: f64,
+}
+
+impl Row {
+    /// The control step `env` has just taken, with its reward.
+    pub(crate) fn of(env: &JumpEnv, reward: f64) -> Self {
+        let s = env.state();
+        Row {
+            t: s.t,
+            stage: env.stage(),
+            pos: s.pos,
+            rpy: s.rpy,
+            vel: s.lin_vel,
+            forces: s.foot_forces,
+            q: s.q,
+            tau: s.tau,
+            reward,
+        }
+    }
 }
 
 /// Run `rollout`.
@@ -151,19 +169,8 @@ pub fn run(args: RolloutArgs) -> Result<()> {
         args.residual_noise,
         args.jumps,
         |env, tr| {
-            let s = env.state();
             terms.add(env.stage(), env.info());
-            rows.push(Row {
-                t: s.t,
-                stage: env.stage(),
-                pos: s.pos,
-                rpy: s.rpy,
-                vel: s.lin_vel,
-                forces: s.foot_forces,
-                q: s.q,
-                tau: s.tau,
-                reward: tr.reward,
-            });
+            rows.push(Row::of(env, tr.reward));
         },
     )?;
     let trials = run_trials(&settings, &perturbation, args.trials, args.jumps, args.seed)?;
@@ -325,18 +332,45 @@ fn bands(rows: &[Row]) -> Vec<Band> {
 }
 
 fn plots(out: &Path, rows: &[Row], task: Task, window: f64) -> Result<()> {
+    stage_plots(out, "", "MPTG alone", rows, None, task, window)
+}
+
+/// The trunk's x–z path (`{prefix}path_xz.png`, with `baseline`'s path beside when given)
+/// and each leg's joint torques over the first `window` seconds with the stages as bands
+/// (`{prefix}torques_<leg>.png`): the paper's Figs. 7/8 (plane) and 10/11 (platform).
+pub(crate) fn stage_plots(
+    out: &Path,
+    prefix: &str,
+    label: &str,
+    rows: &[Row],
+    baseline: Option<(&str, &[Row])>,
+    task: Task,
+    window: f64,
+) -> Result<()> {
+    let path = |rows: &[Row]| rows.iter().map(|r| (r.pos[0], r.pos[2])).collect();
+    let mut series = vec![Series {
+        label: format!("trunk origin, {label}"),
+        points: path(rows),
+    }];
+    if let Some((l, b)) = baseline {
+        series.push(Series {
+            label: format!("trunk origin, {l}"),
+            points: path(b),
+        });
+    }
+    let (fig_path, fig_tau) = match task {
+        Task::Plane => ("Fig. 7", "Fig. 8"),
+        Task::Platform => ("Fig. 10", "Fig. 11"),
+    };
     line_plot(
-        &out.join("path_xz.png"),
+        &out.join(format!("{prefix}path_xz.png")),
         &format!(
-            "Trunk path, {} task, MPTG alone (cf. 3M-DRL Fig. 7)",
+            "Trunk path, {} task, {label} (cf. 3M-DRL {fig_path})",
             task.name()
         ),
         "x (m)",
         "z (m)",
-        &[Series {
-            label: "trunk origin".into(),
-            points: rows.iter().map(|r| (r.pos[0], r.pos[2])).collect(),
-        }],
+        &series,
         &[],
     )?;
     let shown: &[Row] = if window > 0.0 {
@@ -356,9 +390,9 @@ fn plots(out: &Path, rows: &[Row], task: Task, window: f64) -> Result<()> {
             })
             .collect();
         line_plot(
-            &out.join(format!("torques_{name}.png")),
+            &out.join(format!("{prefix}torques_{name}.png")),
             &format!(
-                "{name} joint torques; bands: takeoff, flight, landing, recovery (cf. Fig. 8)"
+                "{name} joint torques, {label}; bands: takeoff, flight, landing, recovery (cf. {fig_tau})"
             ),
             "t (s)",
             "torque (N·m)",
