@@ -13,8 +13,26 @@
 //! valid by `MainPoints::validate`. It prints every improvement and the best set as TOML.
 //! `score` prints one set's per-scenario outcome. The acceptance figures are measured on other
 //! seeds and 20 jumps by `examples/robustness_table.rs`.
+//!
+//! The platform task's main points (`MainPoints::platform_a1`):
+//!
+//! ```sh
+//! cargo run --release -p lunar-env --example tune_mptg -- platform-search [iterations] [seed] [start.toml] [settings.toml] [best-out.toml]
+//! cargo run --release -p lunar-env --example tune_mptg -- platform-score [main-points.toml] [settings.toml]
+//! cargo run --release -p lunar-env --example tune_mptg -- platform-check [main-points.toml] [settings.toml] [trials]
+//! ```
+//!
+//! The same search scored by [`platform_score`] over [`PLATFORM_SCENARIOS`] (MPTG alone on the
+//! platform task with [`platform_reset`]'s noise, [`PLATFORM_JUMPS`] jumps, seeds from 1000);
+//! `platform-check` prints the checkpoint counts, apex, distance, landing x and clearance on
+//! seeds 0… (never searched), without and with a ±0.003 rad residual noise. Without a
+//! settings file the platform modes use `JumpSettings::for_task(Task::Platform)` with that
+//! reset noise.
 
-use lunar_env::{JumpSettings, Perturbation, TrialsReport, run_trials};
+use lunar_env::{
+    JumpEnv, JumpSettings, Perturbation, ResetSettings, Task, TrialsReport, noisy_episode,
+    run_trials, time_for_jumps,
+};
 use lunar_mptg::{LegGeometry, MainPoints};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -161,6 +179,188 @@ fn summary(reports: &[TrialsReport]) -> String {
     )
 }
 
+/// Jumps of a platform episode: onto the platform, off it, then the ground jumps (one more
+/// than the checkpoint's 2, for margin).
+const PLATFORM_JUMPS: usize = 5;
+/// Landing-position margin (m) beyond which the platform score gives no more credit.
+const LANDING_GOAL: f64 = 0.25;
+/// Half the fore-aft foot span (m): the trunk's touchdown x must keep this from either edge
+/// of the platform top for every foot to land on it.
+const HALF_FOOT_SPAN: f64 = 0.2;
+
+/// The platform task's reset noise (that of `assets/train/plane_short.toml`).
+fn platform_reset() -> ResetSettings {
+    ResetSettings {
+        joint_noise: 0.01,
+        attitude_noise: 0.01,
+        angular_velocity_noise: 0.05,
+        phase_window: 0.1,
+        ..ResetSettings::default()
+    }
+}
+
+/// One platform episode's outcome: checkpoints, the trunk's touchdown x on the platform, the
+/// smallest non-foot clearance, apex and distance of the first jump.
+struct PlatformTrial {
+    landed: bool,
+    jumped_off: bool,
+    kept: bool,
+    ground_jumps: usize,
+    fell: bool,
+    fall_t: Option<f64>,
+    touchdowns: Vec<(f64, f64)>,
+    landing_x: f64,
+    clearance: f64,
+    apex: f64,
+    distance: f64,
+}
+
+fn platform_trial(env: &mut JumpEnv, seed: u64, noise: f64) -> Option<PlatformTrial> {
+    let (m, _) = noisy_episode(env, seed, noise, PLATFORM_JUMPS, |_, _| {}).ok()?;
+    let c = m.checkpoints.unwrap_or_default();
+    let first = m.jumps.first();
+    Some(PlatformTrial {
+        landed: c.landed_on_platform,
+        jumped_off: c.jumped_off,
+        kept: c.kept_jumping,
+        ground_jumps: c.ground_jumps_after,
+        fell: m.fell,
+        fall_t: m.fall_t,
+        touchdowns: m
+            .jumps
+            .iter()
+            .map(|j| (j.touchdown_t, j.ground_landed))
+            .collect(),
+        landing_x: first.map_or(f64::NAN, |j| j.touchdown_xy[0]),
+        clearance: env.min_clearance(),
+        apex: first.map_or(0.0, |j| j.apex_height),
+        distance: first.map_or(0.0, |j| j.distance),
+    })
+}
+
+/// Platform trials: `n` reset-noise episodes from seed `seed` under residual noise `noise`.
+fn platform_trials(
+    settings: &JumpSettings,
+    points: &MainPoints,
+    n: usize,
+    seed: u64,
+    noise: f64,
+) -> Option<Vec<PlatformTrial>> {
+    let mut s = settings.clone();
+    s.task = Task::Platform;
+    s.main_points = points.clone();
+    s.time_limit = s
+        .time_limit
+        .max(time_for_jumps(PLATFORM_JUMPS, points.period));
+    let mut env = JumpEnv::new(s).ok()?;
+    (0..n as u64)
+        .map(|i| platform_trial(&mut env, seed + i, noise))
+        .collect()
+}
+
+/// The landing margin (m): how far the trunk's touchdown x is inside the part of the platform
+/// top where every foot lands on it.
+fn landing_margin(settings: &JumpSettings, x: f64) -> f64 {
+    let p = &settings.platform;
+    let (lo, hi) = (
+        p.distance + HALF_FOOT_SPAN,
+        p.distance + p.length - HALF_FOOT_SPAN,
+    );
+    if x.is_finite() {
+        (x - lo).min(hi - x)
+    } else {
+        -1.0
+    }
+}
+
+/// Per trial: one per checkpoint passed (the ground jumps count by fraction of the episode's
+/// [`PLATFORM_JUMPS`] − 2), one without a
+/// fall, plus the landing margin (credit up to [`LANDING_GOAL`]) and the clearance (up to
+/// [`CLEARANCE_GOAL`]), each in [−1, 1]; averaged.
+fn platform_score(settings: &JumpSettings, trials: &[PlatformTrial]) -> f64 {
+    let req = (PLATFORM_JUMPS - 2) as f64;
+    let total: f64 = trials
+        .iter()
+        .map(|t| {
+            let margin = if t.landed {
+                (landing_margin(settings, t.landing_x) / LANDING_GOAL).clamp(-1.0, 1.0)
+            } else {
+                -1.0
+            };
+            t.landed as u8 as f64
+                + t.jumped_off as u8 as f64
+                + (t.ground_jumps as f64 / req).min(1.0)
+                + if t.fell { 0.0 } else { 1.0 }
+                + margin
+                + (t.clearance / CLEARANCE_GOAL).clamp(-1.0, 1.0)
+        })
+        .sum();
+    total / trials.len().max(1) as f64
+}
+
+/// Platform scenarios: (trials, residual noise); search seeds start at 1000 (the acceptance
+/// figures use seeds 0…19).
+const PLATFORM_SCENARIOS: [(usize, f64); 2] = [(6, 0.0), (4, 0.003)];
+
+fn platform_evaluate(
+    settings: &JumpSettings,
+    points: &MainPoints,
+) -> Option<(f64, Vec<Vec<PlatformTrial>>)> {
+    let all: Option<Vec<Vec<PlatformTrial>>> = PLATFORM_SCENARIOS
+        .par_iter()
+        .enumerate()
+        .map(|(k, &(n, noise))| platform_trials(settings, points, n, 1000 + 100 * k as u64, noise))
+        .collect();
+    let all = all?;
+    let flat: Vec<&PlatformTrial> = all.iter().flatten().collect();
+    let score = flat
+        .iter()
+        .map(|t| platform_score(settings, std::slice::from_ref(*t)))
+        .sum::<f64>()
+        / flat.len().max(1) as f64;
+    Some((score, all))
+}
+
+fn platform_summary(settings: &JumpSettings, trials: &[PlatformTrial]) -> String {
+    let n = trials.len();
+    let count = |f: &dyn Fn(&PlatformTrial) -> bool| trials.iter().filter(|t| f(t)).count();
+    let mean =
+        |f: &dyn Fn(&PlatformTrial) -> f64| trials.iter().map(f).sum::<f64>() / n.max(1) as f64;
+    let xs: Vec<f64> = trials
+        .iter()
+        .filter(|t| t.landed)
+        .map(|t| t.landing_x)
+        .collect();
+    let (xmin, xmax) = xs
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    format!(
+        "landed {}/{n} jumped off {}/{n} kept jumping {}/{n} fell {}/{n} | apex {:.3} m | distance {:.3} m | landing x {:.3}..{:.3} m (margin {:.3}) | clearance {:.1} mm",
+        count(&|t| t.landed),
+        count(&|t| t.jumped_off),
+        count(&|t| t.kept),
+        count(&|t| t.fell),
+        mean(&|t| t.apex),
+        mean(&|t| t.distance),
+        xmin,
+        xmax,
+        landing_margin(settings, xmin).min(landing_margin(settings, xmax)),
+        1e3 * trials
+            .iter()
+            .map(|t| t.clearance)
+            .fold(f64::INFINITY, f64::min),
+    )
+}
+
+fn platform_summaries(settings: &JumpSettings, all: &[Vec<PlatformTrial>]) -> String {
+    all.iter()
+        .map(|t| platform_summary(settings, t))
+        .collect::<Vec<_>>()
+        .join(" || ")
+}
+
 fn mutate(best: &MainPoints, rng: &mut ChaCha8Rng) -> MainPoints {
     let mut c = best.clone();
     let scale = if rng.random::<f64>() < 0.5 { 1.0 } else { 0.3 };
@@ -194,11 +394,49 @@ fn load(path: Option<&String>, default: MainPoints) -> MainPoints {
     }
 }
 
+/// The (1+1) search loop: `eval` scores a candidate (None: invalid), `show` summarises it.
+fn search<R>(
+    mut best: MainPoints,
+    iters: usize,
+    seed: u64,
+    out: Option<&String>,
+    eval: impl Fn(&MainPoints) -> Option<(f64, R)>,
+    show: impl Fn(&R) -> String,
+) {
+    let g = LegGeometry::a1();
+    let (mut best_score, reports) = eval(&best).expect("the start must be valid");
+    println!("start {best_score:.3} | {}", show(&reports));
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for it in 0..iters {
+        let cand = mutate(&best, &mut rng);
+        let last = cand.points[5].t;
+        if cand.period - last < MIN_KNOT_GAP || cand.validate(&g).is_err() {
+            continue;
+        }
+        if let Some((sc, reports)) = eval(&cand)
+            && sc > best_score
+        {
+            best_score = sc;
+            best = cand;
+            println!("it {it}: score {sc:.3} | {}", show(&reports));
+            if let Some(out) = out {
+                std::fs::write(out, best.to_toml_string()).expect("write the best set");
+            }
+        }
+    }
+    println!("# best score {best_score:.3}\n{}", best.to_toml_string());
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let mode = args.get(1).map(String::as_str).unwrap_or("score");
+    let platform = mode.starts_with("platform");
     let settings_at = |i: usize| match args.get(i) {
         Some(p) if p != "-" => JumpSettings::from_toml_file(p).expect("settings"),
+        _ if platform => JumpSettings {
+            reset: platform_reset(),
+            ..JumpSettings::for_task(Task::Platform)
+        },
         _ => JumpSettings::default(),
     };
     match mode {
@@ -214,31 +452,64 @@ fn main() {
             let iters: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(300);
             let seed: u64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
             let settings = settings_at(5);
-            let mut best = load(args.get(4), settings.main_points.clone());
-            let g = LegGeometry::a1();
-            let (mut best_score, reports) =
-                evaluate(&settings, &best).expect("the start must be valid");
-            println!("start {best_score:.3} | {}", summary(&reports));
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            for it in 0..iters {
-                let cand = mutate(&best, &mut rng);
-                let last = cand.points[5].t;
-                if cand.period - last < MIN_KNOT_GAP || cand.validate(&g).is_err() {
-                    continue;
+            let start = load(args.get(4), settings.main_points.clone());
+            search(
+                start,
+                iters,
+                seed,
+                args.get(6),
+                |c| evaluate(&settings, c),
+                |r| summary(r),
+            );
+        }
+        "platform-score" => {
+            let settings = settings_at(3);
+            let points = load(args.get(2), settings.main_points.clone());
+            match platform_evaluate(&settings, &points) {
+                Some((sc, all)) => {
+                    println!("score {sc:.3} | {}", platform_summaries(&settings, &all))
                 }
-                if let Some((sc, reports)) = evaluate(&settings, &cand)
-                    && sc > best_score
-                {
-                    best_score = sc;
-                    best = cand;
-                    println!("it {it}: score {sc:.3} | {}", summary(&reports));
-                    if let Some(out) = args.get(6) {
-                        std::fs::write(out, best.to_toml_string()).expect("write the best set");
+                None => println!("invalid main points or simulation failure"),
+            }
+        }
+        "platform-check" => {
+            let settings = settings_at(3);
+            let points = load(args.get(2), settings.main_points.clone());
+            let n: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(20);
+            for noise in [0.0, 0.003] {
+                match platform_trials(&settings, &points, n, 0, noise) {
+                    Some(t) => {
+                        println!(
+                            "seeds 0..{n}, residual ±{noise} rad: {}",
+                            platform_summary(&settings, &t)
+                        );
+                        for x in t.iter().filter(|x| x.fell).take(3) {
+                            println!(
+                                "  fall at {:?} s after touchdowns (t, ground) {:?}",
+                                x.fall_t, x.touchdowns
+                            );
+                        }
                     }
+                    None => println!("invalid main points or simulation failure"),
                 }
             }
-            println!("# best score {best_score:.3}\n{}", best.to_toml_string());
         }
-        other => eprintln!("unknown mode {other}: score | search"),
+        "platform-search" => {
+            let iters: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(300);
+            let seed: u64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
+            let settings = settings_at(5);
+            let start = load(args.get(4), settings.main_points.clone());
+            search(
+                start,
+                iters,
+                seed,
+                args.get(6),
+                |c| platform_evaluate(&settings, c),
+                |r| platform_summaries(&settings, r),
+            );
+        }
+        other => eprintln!(
+            "unknown mode {other}: score | search | platform-score | platform-check | platform-search"
+        ),
     }
 }

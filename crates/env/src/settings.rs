@@ -1,7 +1,8 @@
 //! Settings of the jump tasks ([`JumpSettings`], TOML, `validate()`).
 //!
 //! Every field has a default; a TOML file only lists what it changes, at any depth: it is
-//! merged key by key onto [`JumpSettings::default`] (a `[sim.contact]` table with one key
+//! merged key by key onto the defaults of the task it names ([`JumpSettings::for_task`]: the
+//! platform task has its own main points) (a `[sim.contact]` table with one key
 //! keeps every other simulator field at the jump task's value, not at
 //! `SimSettings::default()`); arrays are replaced whole. Unknown keys are rejected. Example
 //! (the platform task, 0.8 m ahead, generic reward):
@@ -183,7 +184,8 @@ pub struct JumpSettings {
     /// Reset noise and start phase.
     pub reset: ResetSettings,
     /// The MPTG main points (TOML table `[main_points]`, the format of `assets/mptg/`).
-    /// Default [`MainPoints::default_a1`].
+    /// Default [`MainPoints::default_a1`]; the platform task's default (see
+    /// [`JumpSettings::for_task`]) [`MainPoints::platform_a1`].
     pub main_points: MainPoints,
     /// Stage machine thresholds.
     pub stages: StageSettings,
@@ -267,6 +269,30 @@ fn key_line(text: &str, message: &str) -> Option<usize> {
         .map(|i| i + 1)
 }
 
+/// `text` as a TOML table; errors name `origin`.
+fn parse_table(text: &str, origin: &str) -> Result<toml::Table, EnvError> {
+    toml::from_str(text).map_err(|e| EnvError::Parse {
+        origin: origin.to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// A parse error of the merged table with the line of `text` that caused it.
+fn with_line(text: &str, e: EnvError) -> EnvError {
+    match e {
+        EnvError::Parse { origin, message } => {
+            let at = key_line(text, &message)
+                .map(|n| format!(" (at line {n})"))
+                .unwrap_or_default();
+            EnvError::Parse {
+                origin,
+                message: format!("{message}{at}"),
+            }
+        }
+        other => other,
+    }
+}
+
 /// Merges `top` onto `base` key by key: tables recursively, every other value (arrays too)
 /// replaced.
 pub fn merge_tables(base: &mut toml::Table, top: &toml::Table) {
@@ -287,44 +313,69 @@ pub(crate) fn substeps(control_dt: f64, dt: f64) -> Option<usize> {
 }
 
 impl JumpSettings {
-    /// The defaults for `task`.
+    /// The defaults for `task`: [`JumpSettings::default`] with the task's own main points
+    /// ([`MainPoints::default_a1`] for `plane`, [`MainPoints::platform_a1`] for `platform`,
+    /// a shorter, more vertical jump that lands in the platform's middle).
     pub fn for_task(task: Task) -> Self {
+        let main_points = match task {
+            Task::Plane => MainPoints::default_a1(),
+            Task::Platform => MainPoints::platform_a1(),
+        };
         Self {
             task,
+            main_points,
             ..Self::default()
         }
     }
 
-    /// Parses TOML, merged key by key onto the defaults (module doc), and validates;
-    /// `origin` names the source.
+    /// Parses TOML, merged key by key onto the defaults of the task it names
+    /// ([`JumpSettings::for_task`]; module doc), and validates; `origin` names the source.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, EnvError> {
-        let table: toml::Table = toml::from_str(text).map_err(|e| EnvError::Parse {
-            origin: origin.to_string(),
-            message: e.to_string(),
-        })?;
-        Self::from_toml_table(&table, origin).map_err(|e| match e {
-            EnvError::Parse { origin, message } => {
-                let at = key_line(text, &message)
-                    .map(|n| format!(" (at line {n})"))
-                    .unwrap_or_default();
-                EnvError::Parse {
-                    origin,
-                    message: format!("{message}{at}"),
-                }
-            }
-            other => other,
-        })
+        let table = parse_table(text, origin)?;
+        Self::from_toml_table(&table, origin).map_err(|e| with_line(text, e))
     }
 
-    /// The settings a parsed TOML table describes, merged key by key onto the defaults
-    /// (module doc), validated; `origin` names the source (e.g. a training config's `[env]`).
+    /// [`JumpSettings::from_toml_str`] onto the defaults of `task` whatever the text names
+    /// (its `task` key, if any, is replaced by `task`).
+    pub fn from_toml_str_for(text: &str, task: Task, origin: &str) -> Result<Self, EnvError> {
+        let table = parse_table(text, origin)?;
+        Self::from_toml_table_for(&table, task, origin).map_err(|e| with_line(text, e))
+    }
+
+    /// The settings a parsed TOML table describes, merged key by key onto the defaults of the
+    /// task its `task` key names (`plane` without one; [`JumpSettings::for_task`], module doc),
+    /// validated; `origin` names the source (e.g. a training config's `[env]`).
     pub fn from_toml_table(table: &toml::Table, origin: &str) -> Result<Self, EnvError> {
+        let task = match table.get("task") {
+            Some(v) => v.clone().try_into::<Task>().map_err(|e| EnvError::Parse {
+                origin: origin.to_string(),
+                message: format!("invalid `task`: {e}"),
+            })?,
+            None => Task::default(),
+        };
+        Self::merged(Self::for_task(task), table, origin)
+    }
+
+    /// The table merged onto the defaults of `task` ([`JumpSettings::for_task`]), its `task`
+    /// key (if any) replaced by `task`, validated: one task's settings from a table shared by
+    /// several tasks (a training config's `[env]`).
+    pub fn from_toml_table_for(
+        table: &toml::Table,
+        task: Task,
+        origin: &str,
+    ) -> Result<Self, EnvError> {
+        let mut table = table.clone();
+        table.insert("task".into(), toml::Value::String(task.name().into()));
+        Self::merged(Self::for_task(task), &table, origin)
+    }
+
+    /// `table` merged key by key onto `base`, validated.
+    fn merged(base: Self, table: &toml::Table, origin: &str) -> Result<Self, EnvError> {
         let parse = |message: String| EnvError::Parse {
             origin: origin.to_string(),
             message,
         };
-        let mut merged =
-            toml::Table::try_from(Self::default()).map_err(|e| parse(e.to_string()))?;
+        let mut merged = toml::Table::try_from(base).map_err(|e| parse(e.to_string()))?;
         merge_tables(&mut merged, table);
         let s: Self = merged.try_into().map_err(|e| parse(e.to_string()))?;
         s.validate()?;

@@ -82,6 +82,26 @@ impl MainPoints {
         }
     }
 
+    /// The platform task's main points for the A1; identical to `assets/mptg/platform.toml`
+    /// (see the comments there). [`MainPoints::default_a1`] with the push more vertical (feet
+    /// less far behind the hips at point 3): MPTG alone jumps ≈ 1.55 m high and ≈ 1.34 m per
+    /// jump, onto the middle of `lunar-env`'s 1 m platform 0.8 m ahead.
+    pub fn platform_a1() -> Self {
+        let p = |t, x, z| MainPoint { t, x, z };
+        Self {
+            period: 3.0044,
+            interpolant: Interpolant::Pchip,
+            points: vec![
+                p(0.0000, 0.0000, -0.2500),  // 1 initial posture (the default's)
+                p(0.5041, 0.0239, -0.1878),  // 2 squat
+                p(0.6039, -0.0883, -0.2945), // 3 bounce: feet less far behind → steeper push
+                p(0.7504, -0.0028, -0.2190), // 4 flight
+                p(1.6591, 0.0537, -0.3164),  // 5 pre-landing (the touchdown clock holds here)
+                p(1.9760, -0.0016, -0.2290), // 6 landing crouch
+            ],
+        }
+    }
+
     /// Parses the TOML form; `origin` is a file name for messages.
     fn parse(text: &str, origin: &str) -> Result<Self, MptgError> {
         let points: Self = toml::from_str(text).map_err(|e| MptgError::Toml {

@@ -14,6 +14,16 @@ fn default_toml_equals_default_a1() {
 }
 
 #[test]
+fn platform_toml_equals_platform_a1() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/mptg/platform.toml");
+    let from_file = MainPoints::from_toml_file(path).unwrap();
+    assert_eq!(from_file, MainPoints::platform_a1());
+    from_file.validate(&LegGeometry::a1()).unwrap();
+    assert_ne!(from_file, MainPoints::default_a1());
+}
+
+#[test]
 fn toml_round_trip() {
     let mp = MainPoints::default_a1();
     let text = mp.to_toml_string();
