@@ -30,5 +30,6 @@ pub use settings::{ActionMode, JumpSettings, PlatformSettings, ResetSettings, Ta
 pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
 pub use state::{N_FEET, N_JOINTS, RobotState};
 pub use trials::{
-    Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials, time_for_jumps,
+    CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials,
+    time_for_jumps,
 };

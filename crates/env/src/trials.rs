@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::env::{Env, Transition};
 use crate::error::EnvError;
 use crate::jump::{ACT_DIM, JumpEnv, OBS_DIM};
-use crate::metrics::{JumpMetrics, Stats};
+use crate::metrics::{JumpMetrics, PlatformCheckpoints, Stats};
 use crate::settings::JumpSettings;
 
 /// What a trial changes from the task's settings.
@@ -120,6 +120,35 @@ pub struct TrialOutcome {
     pub min_clearance: f64,
     /// Episode duration (s).
     pub duration: f64,
+    /// The platform task's checkpoints (`None` on the plane).
+    #[serde(default)]
+    pub checkpoints: Option<PlatformCheckpoints>,
+}
+
+/// How many trials of the platform task passed each checkpoint (3M-DRL Table 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub struct CheckpointCounts {
+    /// Trials that landed on the platform.
+    pub landed_on_platform: usize,
+    /// Trials that jumped off it.
+    pub jumped_off: usize,
+    /// Trials that kept jumping on the ground after.
+    pub kept_jumping: usize,
+}
+
+impl CheckpointCounts {
+    /// The counts over `trials` (`None` if no trial has checkpoints, i.e. the plane).
+    pub fn of(trials: &[TrialOutcome]) -> Option<Self> {
+        let cs: Vec<&PlatformCheckpoints> = trials
+            .iter()
+            .filter_map(|t| t.checkpoints.as_ref())
+            .collect();
+        (!cs.is_empty()).then(|| Self {
+            landed_on_platform: cs.iter().filter(|c| c.landed_on_platform).count(),
+            jumped_off: cs.iter().filter(|c| c.jumped_off).count(),
+            kept_jumping: cs.iter().filter(|c| c.kept_jumping).count(),
+        })
+    }
 }
 
 /// The pooled report of [`run_trials`].
@@ -137,6 +166,9 @@ pub struct TrialsReport {
     pub distance: Stats,
     /// Smallest non-foot clearance over all trials (m).
     pub min_clearance_m: f64,
+    /// Platform task: trials that passed each checkpoint (`None` on the plane).
+    #[serde(default)]
+    pub checkpoints: Option<CheckpointCounts>,
     /// Mean episode return.
     #[serde(rename = "return")]
     pub mean_return: f64,
@@ -220,6 +252,7 @@ pub fn run_trials(
             ret,
             min_clearance: env.min_clearance(),
             duration: m.duration,
+            checkpoints: m.checkpoints,
         });
     }
     Ok(TrialsReport {
@@ -232,6 +265,7 @@ pub fn run_trials(
             .iter()
             .map(|o| o.min_clearance)
             .fold(f64::INFINITY, f64::min),
+        checkpoints: CheckpointCounts::of(&outcomes),
         mean_return: outcomes.iter().map(|o| o.ret).sum::<f64>() / trials as f64,
         perturbation: *perturbation,
         trials: outcomes,

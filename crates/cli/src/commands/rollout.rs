@@ -65,7 +65,8 @@ pub struct RolloutArgs {
     /// Output directory (created).
     #[arg(long)]
     pub out: PathBuf,
-    /// Task settings (TOML, `lunar_env::JumpSettings`); default: the task's defaults.
+    /// Task settings (TOML, `lunar_env::JumpSettings`) merged onto the task's defaults
+    /// (`JumpSettings::for_task`; `--task` decides the task); default: the task's defaults.
     #[arg(long)]
     pub settings: Option<PathBuf>,
     /// Main points (TOML) replacing the settings' ones.
@@ -115,9 +116,9 @@ pub fn run(args: RolloutArgs) -> Result<()> {
     };
     let mut settings = match &args.settings {
         Some(p) => {
-            let mut s = JumpSettings::from_toml_file(p)?;
-            s.task = task;
-            s
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("cannot read {}", p.display()))?;
+            JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
         }
         None => JumpSettings::for_task(task),
     };
@@ -174,6 +175,7 @@ pub fn run(args: RolloutArgs) -> Result<()> {
         "n": trials.n,
         "survived": trials.survived,
         "jumps_required": trials.jumps_required,
+        "checkpoints": trials.checkpoints,
         "apex": trials.apex,
         "distance": trials.distance,
         "perturbation": trials.perturbation,
@@ -231,6 +233,15 @@ pub fn run(args: RolloutArgs) -> Result<()> {
             "trials: {}/{} survived {} jumps; {pooled}; mean return {:.1}",
             trials.survived, trials.n, args.jumps, trials.mean_return
         );
+        if let Some(c) = trials.checkpoints {
+            println!(
+                "trials: landed on the platform {}/{n}, jumped off {}/{n}, kept jumping {}/{n}",
+                c.landed_on_platform,
+                c.jumped_off,
+                c.kept_jumping,
+                n = trials.n
+            );
+        }
     }
     println!(
         "min non-foot clearance {:.1} mm",

@@ -100,14 +100,14 @@ pub fn main_points(cfg: &TrainConfig) -> Result<MainPoints> {
 }
 
 /// The settings of jump task `task` in a run: the config's `[env]` table merged onto the
-/// defaults, then its `main_points` file if it names one. Errors name the config value.
+/// task's defaults (`JumpSettings::for_task`: the platform has its own main points), then its
+/// `main_points` file if it names one. Errors name the config value.
 pub fn jump_settings(cfg: &TrainConfig, task: Task) -> Result<JumpSettings> {
     let mut settings = match &cfg.env {
-        Some(table) => JumpSettings::from_toml_table(table, "the config's [env] table")
+        Some(table) => JumpSettings::from_toml_table_for(table, task, "the config's [env] table")
             .context("invalid config value `env`")?,
-        None => JumpSettings::default(),
+        None => JumpSettings::for_task(task),
     };
-    settings.task = task;
     if cfg.main_points.is_some() {
         settings.main_points = main_points(cfg)?;
     }
