@@ -1,10 +1,10 @@
 //! Settings of the jump tasks ([`JumpSettings`], TOML, `validate()`).
 //!
 //! Every field has a default; a TOML file only lists what it changes, at any depth: it is
-//! merged key by key onto the defaults of the task it names ([`JumpSettings::for_task`]: the
-//! platform task has its own main points) (a `[sim.contact]` table with one key
-//! keeps every other simulator field at the jump task's value, not at
-//! `SimSettings::default()`); arrays are replaced whole. Unknown keys are rejected. Example
+//! merged key by key onto the defaults of the task it names ([`JumpSettings::for_task`]; the
+//! platform task has its own main points). A `[sim.contact]` table with one key keeps every
+//! other simulator field at the jump task's value, not at `SimSettings::default()`; arrays are
+//! replaced whole. Unknown keys are rejected. Example
 //! (the platform task, 0.8 m ahead, generic reward):
 //!
 //! ```toml
