@@ -5,7 +5,8 @@
 //! settings from defaults starts from that task's. Release mode: about 0.5 s of runtime.
 
 use lunar_env::{
-    JumpEnv, JumpSettings, ResetSettings, Task, merge_tables, noisy_episode, time_for_jumps,
+    JumpEnv, JumpSettings, Perturbation, ResetSettings, Task, merge_tables, noisy_episode,
+    run_trials, time_for_jumps,
 };
 use lunar_mptg::MainPoints;
 
@@ -112,4 +113,19 @@ fn a_bad_task_name_is_a_clear_error() {
     let e = JumpSettings::from_toml_str("task = \"moon\"\n", "test").unwrap_err();
     let msg = e.to_string();
     assert!(msg.contains("task") && msg.contains("moon"), "{msg}");
+}
+
+#[test]
+fn trials_count_the_checkpoints_on_the_platform_only() {
+    let settings = noisy_platform();
+    let r = run_trials(&settings, &Perturbation::default(), 1, JUMPS, 7).unwrap();
+    let c = r.checkpoints.expect("platform counts");
+    assert_eq!(r.trials[0].checkpoints.map(|c| c.kept_jumping), Some(true));
+    assert_eq!(
+        (c.landed_on_platform, c.jumped_off, c.kept_jumping),
+        (1, 1, 1)
+    );
+    let plane = run_trials(&JumpSettings::default(), &Perturbation::default(), 1, 1, 7).unwrap();
+    assert_eq!(plane.checkpoints, None);
+    assert_eq!(plane.trials[0].checkpoints, None);
 }
