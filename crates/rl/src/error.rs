@@ -40,6 +40,17 @@ pub enum RlError {
         /// What failed.
         reason: String,
     },
+    /// A policy file (`policy.safetensors`) that cannot be written or trusted; `culprit` is the
+    /// tensor or metadata key at fault (e.g. `task0.2.weight`, `obs_dim`).
+    #[error("policy file {path}: `{culprit}`: {reason}")]
+    PolicyFile {
+        /// File path.
+        path: String,
+        /// Tensor name or metadata key at fault.
+        culprit: String,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// The run directory already holds a run and `resume` was not asked for.
     #[error("{0} already holds a run (checkpoint.bin); pass resume or choose another directory")]
     RunExists(String),

@@ -13,6 +13,7 @@ pub mod common;
 pub mod config;
 pub mod error;
 pub mod nn;
+pub mod policy_file;
 pub mod replay;
 pub mod rng;
 pub mod sac_v1;
@@ -22,6 +23,10 @@ pub mod train;
 pub use agent::Agent;
 pub use config::{Algo, MultitaskConfig, TrainConfig};
 pub use error::RlError;
+pub use policy_file::{
+    POLICY_FILE, PolicyFile, PolicyMeta, load_policy_safetensors, read_policy, write_agents,
+    write_policy,
+};
 pub use replay::{Batch, ReplayBuffer};
 pub use rng::Rng;
 pub use sac_v1::SacV1;

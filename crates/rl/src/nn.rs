@@ -226,6 +226,12 @@ impl Mlp {
     }
 
     /// Weight (column-major `out × in`) and bias of layer `l`.
+    pub fn layer(&self, l: usize) -> (&[f32], &[f32]) {
+        let s = self.spans[l];
+        self.params[s.w..s.b + s.out].split_at(s.inp * s.out)
+    }
+
+    /// Weight (column-major `out × in`) and bias of layer `l`, writable.
     pub fn layer_mut(&mut self, l: usize) -> (&mut [f32], &mut [f32]) {
         let s = self.spans[l];
         self.params[s.w..s.b + s.out].split_at_mut(s.inp * s.out)
