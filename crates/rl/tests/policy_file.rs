@@ -5,8 +5,8 @@
 
 use lunar_rl::nn::Mlp;
 use lunar_rl::{
-    Agent, Algo, POLICY_FILE, PolicyMeta, RlError, Rng, TrainConfig, load_policy_safetensors,
-    read_policy, write_agents, write_policy,
+    Agent, Algo, POLICY_FILE, PendulumTasks, PolicyMeta, RlError, Rng, TrainConfig, load_policy,
+    load_policy_safetensors, read_policy, write_agents, write_policy,
 };
 use safetensors::tensor::TensorView;
 use safetensors::{Dtype, SafeTensors};
@@ -52,7 +52,8 @@ fn meta(cfg: &TrainConfig, tasks: usize) -> PolicyMeta<'_> {
 /// Deterministic actions of every agent on `n` random observations, as bits.
 fn action_bits(agents: &mut [Agent], n: usize) -> Vec<u32> {
     let mut obs_rng = Rng::new(99);
-    let (mut obs, mut act) = (vec![0.0f32; OBS], vec![0.0f32; ACT]);
+    let (o, a) = (agents[0].obs_dim(), agents[0].act_dim());
+    let (mut obs, mut act) = (vec![0.0f32; o], vec![0.0f32; a]);
     let mut bits = Vec::new();
     for _ in 0..n {
         obs_rng.fill_normal(&mut obs);
@@ -157,6 +158,65 @@ fn tensors_follow_pytorch_layout() {
             act[j]
         );
     }
+}
+
+/// The path the trainer and `eval` take: a trained run's agents (from `checkpoint.bin`)
+/// written as `policy.safetensors` act exactly as the checkpoint's, and the config (with an
+/// `[env]` table and main points) comes back equal.
+#[test]
+fn trained_run_written_and_read_back_acts_as_its_checkpoint() {
+    let dir = tmp("trained");
+    let mut env = toml::Table::new();
+    env.insert("action_bound".into(), toml::Value::Float(0.07));
+    let cfg = TrainConfig {
+        total_steps: 400,
+        learning_starts: 200,
+        hidden: vec![32, 32],
+        batch_size: 32,
+        buffer_size: 1000,
+        eval_every: 0,
+        checkpoint_every: 0,
+        main_points: Some("assets/mptg/some points.toml".into()),
+        env: Some(env),
+        ..TrainConfig::default()
+    };
+    lunar_rl::train(&cfg, &PendulumTasks::single(), &dir, false, &mut |_| {}).unwrap();
+    let mut policy = load_policy(&dir).unwrap();
+    let meta = PolicyMeta {
+        config: &policy.config,
+        task_names: vec!["pendulum".into()],
+        trained_steps: policy.trained_steps,
+    };
+    write_agents(&dir.join(POLICY_FILE), &policy.agents, &meta).unwrap();
+    let (config, mut agents, steps) = load_policy_safetensors(&dir).unwrap();
+    assert_eq!((&config, steps), (&cfg, 400));
+    let (obs, mut a, mut b) = ([0.3f32, -0.8, 1.7], [0.0f32], [0.0f32]);
+    policy.act(0, &obs, &mut a);
+    agents[0].act(&obs, &mut Rng::new(0), true, &mut b);
+    assert!(a[0].abs() > 0.0);
+    assert_eq!(a[0].to_bits(), b[0].to_bits());
+    let mut ours = policy.agents.clone();
+    assert_eq!(action_bits(&mut agents, 100), action_bits(&mut ours, 100));
+}
+
+/// The jump tasks' two 2×256 actors take well under a megabyte (the checkpoint with the
+/// replay buffer: tens of MB).
+#[test]
+fn jump_sized_policy_file_is_small() {
+    let dir = tmp("size");
+    let cfg = TrainConfig::default();
+    let mut rng = Rng::new(1);
+    let two: Vec<Agent> = (0..2)
+        .map(|_| Agent::new(&cfg, lunar_env::OBS_DIM, lunar_env::ACT_DIM, &mut rng))
+        .collect();
+    write_agents(&dir.join(POLICY_FILE), &two, &meta(&cfg, 2)).unwrap();
+    let len = std::fs::metadata(dir.join(POLICY_FILE)).unwrap().len();
+    let params = two[0].actor().num_params() as u64;
+    assert_eq!(params, 53 * 256 + 256 + 256 * 256 + 256 + 256 * 24 + 24);
+    assert!(
+        len > 2 * 4 * params && len < 2 * 4 * params + 8192,
+        "{len} bytes"
+    );
 }
 
 // ---------- bad input ----------
