@@ -32,6 +32,9 @@ enum Command {
     Train(commands::train::TrainArgs),
     /// Evaluate a trained run: mean return, jump metrics (Tables 2/3), metrics.json, plots.
     Eval(commands::eval::EvalArgs),
+    /// The headline: 3M-DRL's Tables 2 and 3 from the committed policies, next to MPTG alone
+    /// and the paper's numbers (`--train`: train the seeds from scratch first).
+    Reproduce(commands::reproduce::ReproduceArgs),
     /// MPTG main points: sample the foot path and joint angles (CSV, PNG).
     #[command(subcommand)]
     Mptg(commands::mptg::MptgCommand),
@@ -48,6 +51,7 @@ fn main() -> ExitCode {
         Command::Optimize(args) => commands::optimize::run(args),
         Command::Train(args) => commands::train::run(args),
         Command::Eval(args) => commands::eval::run(args),
+        Command::Reproduce(args) => commands::reproduce::run(args),
         Command::Mptg(cmd) => commands::mptg::run(cmd),
         Command::Rollout(args) => commands::rollout::run(args),
     };

@@ -29,6 +29,7 @@
 //! eval_episodes = 10
 //! log_every = 1000
 //! checkpoint_every = 10000   # 0 = only at the end
+//! keep_best = false          # policy_best.safetensors: the best evaluation's policy
 //!
 //! [multitask]
 //! switch_every_episodes = 1  # R of Algorithm 2
@@ -151,6 +152,10 @@ pub struct TrainConfig {
     pub log_every: u64,
     /// Checkpoint every this many env steps (0: only at the end).
     pub checkpoint_every: u64,
+    /// Keep the policy of the best evaluation so far (mean eval return over the tasks, on
+    /// training's evaluation seeds) in `policy_best.safetensors`: model selection on seeds
+    /// that final evaluations (`eval --seed S`) need not share. Default false.
+    pub keep_best: bool,
     /// Algorithm 2 settings.
     pub multitask: MultitaskConfig,
 }
@@ -188,6 +193,7 @@ impl Default for TrainConfig {
             eval_episodes: 10,
             log_every: 1000,
             checkpoint_every: 10_000,
+            keep_best: false,
             multitask: MultitaskConfig::default(),
         }
     }

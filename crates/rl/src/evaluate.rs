@@ -239,9 +239,24 @@ impl Policy {
     }
 }
 
-/// Load the policies of the run in `run_dir` (reads `checkpoint.bin`).
+/// Load the policies of a policy file (`policy.safetensors`, `policy_best.safetensors`).
+pub fn load_policy_from(path: &Path) -> Result<Policy, RlError> {
+    let (config, agents, trained_steps) = crate::load_policy_file(path)?;
+    Ok(Policy {
+        config,
+        agents,
+        trained_steps,
+        rng: Rng::new(0),
+    })
+}
+
+/// Load the policies of the run in `run_dir`: from `checkpoint.bin`, or, in a committed run
+/// without it, from `policy.safetensors`.
 pub fn load_policy(run_dir: &Path) -> Result<Policy, RlError> {
     let path = run_dir.join(CHECKPOINT_FILE);
+    if !path.exists() && run_dir.join(crate::POLICY_FILE).exists() {
+        return load_policy_from(&run_dir.join(crate::POLICY_FILE));
+    }
     let payload = checkpoint::load_file(&path)?;
     let corrupt = |reason: String| RlError::CorruptCheckpoint {
         path: path.display().to_string(),

@@ -15,6 +15,7 @@ pub mod env_factory;
 pub mod error;
 pub mod evaluate;
 pub mod nn;
+pub mod policy_file;
 pub mod replay;
 pub mod rng;
 pub mod sac_v1;
@@ -28,8 +29,12 @@ pub use config::{Algo, MultitaskConfig, TrainConfig};
 pub use env_factory::{EnvFactory, FnFactory, PendulumTasks};
 pub use error::RlError;
 pub use evaluate::{
-    EpisodeEnd, EvalSummary, Policy, QCheck, StepView, TaskEval, evaluate, load_policy, q_check,
-    run_episode,
+    EpisodeEnd, EvalSummary, Policy, QCheck, StepView, TaskEval, evaluate, load_policy,
+    load_policy_from, q_check, run_episode,
+};
+pub use policy_file::{
+    BEST_POLICY_FILE, POLICY_FILE, PolicyFile, PolicyMeta, load_policy_file,
+    load_policy_safetensors, read_policy, write_agents, write_policy,
 };
 pub use replay::{Batch, ReplayBuffer};
 pub use rng::Rng;

@@ -131,7 +131,7 @@ pub fn train(
         f.set_len(tr.log_bytes)
             .map_err(|e| RlError::io(&log_path, e))?;
     } else {
-        if ckpt.exists() {
+        if ckpt.exists() || out_dir.join(crate::POLICY_FILE).exists() {
             return Err(RlError::RunExists(out_dir.display().to_string()));
         }
         tr = Trainer::new(config, factory)?;
@@ -154,11 +154,32 @@ pub fn train(
             start.elapsed().as_secs_f64()
         );
         append(&timing_path, &line)?;
+        crate::policy_file::write_agents(
+            &out_dir.join(crate::POLICY_FILE),
+            &tr.agents,
+            &tr.policy_meta(),
+        )?;
         checkpoint::save_file(&ckpt, &tr.checkpoint_payload())
+    };
+    let mut best = if resume {
+        best_eval_in_log(&log_path)?
+    } else {
+        None
     };
     let mut saved_at = None;
     while tr.step < config.total_steps {
         let ended = tr.step_once()?;
+        if config.keep_best && config.eval_every > 0 && tr.step.is_multiple_of(config.eval_every) {
+            let mean = tr.last_eval.iter().flatten().sum::<f64>() / tr.num_tasks() as f64;
+            if best.is_none_or(|b| mean > b) {
+                best = Some(mean);
+                crate::policy_file::write_agents(
+                    &out_dir.join(crate::BEST_POLICY_FILE),
+                    &tr.agents,
+                    &tr.policy_meta(),
+                )?;
+            }
+        }
         if ended {
             append(&log_path, &tr.take_log())?;
             progress(&snapshot(&tr, config.total_steps, sps(&tr)));
@@ -180,6 +201,27 @@ pub fn train(
         last_eval_return: tr.last_eval.clone(),
         wall_seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// The best mean (over the tasks) `charts/eval_return` of a run's log: where a resumed run's
+/// `keep_best` starts from.
+fn best_eval_in_log(path: &Path) -> Result<Option<f64>, RlError> {
+    let text = std::fs::read_to_string(path).map_err(|e| RlError::io(path, e))?;
+    let mut per_step: std::collections::BTreeMap<u64, (f64, usize)> = Default::default();
+    for line in text.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() == 4 && f[2] == "charts/eval_return" {
+            if let (Ok(step), Ok(v)) = (f[0].parse::<u64>(), f[3].parse::<f64>()) {
+                let e = per_step.entry(step).or_insert((0.0, 0));
+                e.0 += v;
+                e.1 += 1;
+            }
+        }
+    }
+    Ok(per_step
+        .values()
+        .map(|(s, n)| s / *n as f64)
+        .fold(None, |b: Option<f64>, m| Some(b.map_or(m, |b| b.max(m)))))
 }
 
 /// The progress report of `tr` at its current step.

@@ -158,6 +158,15 @@ impl Trainer {
         })
     }
 
+    /// What `policy.safetensors` records besides the weights.
+    pub fn policy_meta(&self) -> crate::PolicyMeta<'_> {
+        crate::PolicyMeta {
+            config: &self.config,
+            task_names: self.envs.iter().map(|e| e.name().to_string()).collect(),
+            trained_steps: self.step,
+        }
+    }
+
     /// Number of tasks.
     pub fn num_tasks(&self) -> usize {
         self.agents.len()

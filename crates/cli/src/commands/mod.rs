@@ -5,6 +5,7 @@ pub mod eval;
 pub mod model;
 pub mod mptg;
 pub mod optimize;
+pub mod reproduce;
 pub mod rollout;
 pub mod sim;
 pub mod train;

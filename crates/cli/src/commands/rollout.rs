@@ -324,6 +324,23 @@ fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// Half the peak-to-peak angle of each joint over `rows`, averaged over the 12 joints (rad).
+pub(crate) fn joint_amplitude(rows: &[Row]) -> f64 {
+    if rows.is_empty() {
+        return 0.0;
+    }
+    let mut sum = 0.0;
+    for j in 0..12 {
+        let (lo, hi) = rows
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                (lo.min(r.q[j]), hi.max(r.q[j]))
+            });
+        sum += 0.5 * (hi - lo);
+    }
+    sum / 12.0
+}
+
 /// Stage bands: one per maximal run of control steps in the same stage.
 fn bands(rows: &[Row]) -> Vec<Band> {
     let mut out: Vec<Band> = Vec::new();

@@ -1,0 +1,95 @@
+//! `lunar-leap reproduce` and `eval` on a committed run directory that holds only the policy
+//! (`policy.safetensors`, no checkpoint): the tiny two-task actor of `tests/fixtures/actor_check`.
+
+mod common;
+
+use common::{assert_fails_naming, repo, run};
+use std::path::PathBuf;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("lunar-cli-repro-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn reproduce_writes_tables_2_and_3_beside_the_paper_and_mptg_alone() {
+    let dir = tmp("tables");
+    let table = dir.join("table.md");
+    let fixture = repo("tests/fixtures/actor_check");
+    let out = run(&[
+        "reproduce",
+        "--runs",
+        fixture.to_str().unwrap(),
+        "--episodes",
+        "1",
+        "--jumps",
+        "1",
+        "--table",
+        table.to_str().unwrap(),
+        "--out",
+        dir.join("runs").to_str().unwrap(),
+        "--no-plots",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let text = std::fs::read_to_string(&table).unwrap();
+    for want in [
+        "## Table 2 — plane",
+        "## Table 3 — platform",
+        "| 3M-DRL (paper) | one run | – | 20 | 2.0012 ± 0.0575 | 2.7421 ± 0.0705 | – |",
+        "| 3M-DRL (ours) | actor_check (",
+        "| MPTG alone | actor_check |",
+    ] {
+        assert!(text.contains(want), "missing `{want}` in\n{text}");
+    }
+    // The prior alone makes its one jump on the plane.
+    let mptg = text
+        .lines()
+        .find(|l| l.starts_with("| MPTG alone"))
+        .unwrap();
+    assert!(mptg.contains("| 1/1 | 1.0 |"), "{mptg}");
+    // The run's own directory is left as committed; the metrics went under --out.
+    assert!(!fixture.join("metrics.json").exists());
+    let metrics = std::fs::read_to_string(dir.join("runs/actor_check/metrics.json")).unwrap();
+    assert!(metrics.contains("\"residual_rms_rad\""), "{metrics}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn reproduce_names_a_missing_run_and_writes_no_table() {
+    let dir = tmp("missing");
+    let table = dir.join("table.md");
+    let missing = dir.join("no-such-run");
+    let out = run(&[
+        "reproduce",
+        "--runs",
+        missing.to_str().unwrap(),
+        "--table",
+        table.to_str().unwrap(),
+        "--no-plots",
+    ]);
+    assert_fails_naming(&out, "no-such-run");
+    assert!(!table.exists());
+}
+
+#[test]
+fn eval_best_needs_the_kept_best_policy() {
+    let fixture = repo("tests/fixtures/actor_check");
+    let dir = tmp("best");
+    let out = run(&[
+        "eval",
+        "--run",
+        fixture.to_str().unwrap(),
+        "--best",
+        "--episodes",
+        "1",
+        "--jumps",
+        "1",
+        "--no-plots",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&out, "policy_best.safetensors");
+    assert!(!dir.exists());
+}
