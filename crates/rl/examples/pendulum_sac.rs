@@ -5,7 +5,7 @@
 //! this is the learner alone, for quick checks and timing.
 
 use lunar_env::Pendulum;
-use lunar_rl::train::eval_episodes;
+use lunar_rl::evaluate::eval_episodes;
 use lunar_rl::{Algo, PendulumTasks, TrainConfig, Trainer};
 
 fn main() {

@@ -210,12 +210,13 @@ fn best_eval_in_log(path: &Path) -> Result<Option<f64>, RlError> {
     let mut per_step: std::collections::BTreeMap<u64, (f64, usize)> = Default::default();
     for line in text.lines().skip(1) {
         let f: Vec<&str> = line.split(',').collect();
-        if f.len() == 4 && f[2] == "charts/eval_return" {
-            if let (Ok(step), Ok(v)) = (f[0].parse::<u64>(), f[3].parse::<f64>()) {
-                let e = per_step.entry(step).or_insert((0.0, 0));
-                e.0 += v;
-                e.1 += 1;
-            }
+        if f.len() == 4
+            && f[2] == "charts/eval_return"
+            && let (Ok(step), Ok(v)) = (f[0].parse::<u64>(), f[3].parse::<f64>())
+        {
+            let e = per_step.entry(step).or_insert((0.0, 0));
+            e.0 += v;
+            e.1 += 1;
         }
     }
     Ok(per_step
