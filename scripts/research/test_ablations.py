@@ -1,0 +1,324 @@
+"""Tests of the ablation study's runner and report (python3 -m unittest scripts/research/test_ablations.py).
+
+The unit tests need only the standard library. `SmokeTest` needs the release binary
+(target/release/lunar-leap), ray, numpy and matplotlib (scripts/research/requirements.txt): it
+runs `ablations.py --smoke` on the local backend (one run trained halfway first, so the sweep
+resumes it) and on a Ray instance it starts and stops, checks that both backends produce the
+same bytes, then runs report.py.
+"""
+
+import json
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import experiment_spec  # noqa: E402
+import interval  # noqa: E402
+import run_state  # noqa: E402
+import study_data  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+SPEC = os.path.join(ROOT, "assets", "experiments", "paper.toml")
+BIN = os.path.join(ROOT, "target", "release", "lunar-leap")
+RAY_START_SECONDS = 120
+
+
+class IntervalTest(unittest.TestCase):
+    def test_t_quantiles_match_the_tables(self):
+        # two-sided 95 % critical values of Student's t
+        for df, t in [(1, 12.706205), (2, 4.302653), (4, 2.776445), (9, 2.262157), (30, 2.042272)]:
+            self.assertAlmostEqual(interval.t_quantile(0.975, df), t, places=5)
+
+    def test_t_cdf_is_symmetric_and_inverts_the_quantile(self):
+        for df in (1, 3, 7):
+            for p in (0.05, 0.3, 0.9):
+                q = interval.t_quantile(p, df)
+                self.assertAlmostEqual(interval.t_cdf(q, df), p, places=9)
+                self.assertAlmostEqual(interval.t_cdf(-q, df), 1.0 - p, places=9)
+
+    def test_mean_interval(self):
+        iv = interval.mean_interval([1.0, 2.0, 3.0])
+        self.assertEqual(iv["n"], 3)
+        self.assertAlmostEqual(iv["mean"], 2.0)
+        self.assertAlmostEqual(iv["half_width"], 4.302653 * 1.0 / 3 ** 0.5, places=5)
+        one = interval.mean_interval([5.0, None])
+        self.assertEqual((one["mean"], one["half_width"], one["n"]), (5.0, None, 1))
+        self.assertIsNone(interval.mean_interval([])["mean"])
+
+
+class SpecTest(unittest.TestCase):
+    def setUp(self):
+        self.spec = experiment_spec.load(SPEC, ROOT)
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def test_merge_is_key_by_key(self):
+        base = {"a": 1, "env": {"x": 1, "reward": {"kind": "multistage", "alpha": 0.3}}, "l": [1, 2]}
+        over = {"env": {"reward": {"kind": "generic"}}, "l": [3]}
+        self.assertEqual(
+            experiment_spec.merge(base, over),
+            {"a": 1, "env": {"x": 1, "reward": {"kind": "generic", "alpha": 0.3}}, "l": [3]},
+        )
+        self.assertEqual(base["env"]["reward"]["kind"], "multistage")  # inputs unchanged
+
+    def test_the_paper_spec_plans_every_variant_task_and_seed(self):
+        runs = experiment_spec.plan(self.spec, self.tmp)
+        names = [v.name for v in self.spec.variants]
+        self.assertEqual(names, ["3m-drl", "baseline-sac", "no-mptg", "no-multistage", "no-sharing"])
+        # both-task variants: one run per seed; separate ones: one per task and seed
+        self.assertEqual(len(runs), 3 * 3 + 2 * 2 * 3)
+        by = {(r.variant, r.task, r.seed): r for r in runs}
+        base = by[("3m-drl", "both", 0)].config
+        sac = by[("baseline-sac", "plane", 1)].config
+        self.assertEqual((sac["task"], sac["seed"], sac["buffer_size"]), ("plane", 1, 1000000))
+        self.assertEqual(sac["env"]["action_mode"], "no_mptg")
+        self.assertEqual(sac["env"]["reward"]["kind"], "generic")
+        self.assertEqual(sac["total_steps"] * 2, base["total_steps"])
+        self.assertEqual(by[("no-mptg", "both", 2)].config["env"]["action_mode"], "no_mptg")
+        self.assertNotIn("reward", by[("no-mptg", "both", 2)].config["env"])
+        self.assertEqual(by[("no-multistage", "both", 0)].config["env"]["reward"], {"kind": "generic"})
+        self.assertEqual(by[("no-sharing", "platform", 0)].config["task"], "platform")
+        # the base's [env] keys survive the overrides
+        self.assertEqual(sac["env"]["reset"], base["env"]["reset"])
+
+    def test_written_configs_read_back_equal(self):
+        for run in experiment_spec.plan(self.spec, self.tmp, smoke=True):
+            text = experiment_spec.to_toml(run.config)
+            self.assertEqual(tomllib.loads(text), run.config, run.name)
+            self.assertEqual(run.total_steps, self.spec.smoke["train"]["total_steps"])
+
+    def write_spec(self, text):
+        path = os.path.join(self.tmp, "spec.toml")
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_bad_specs_name_the_culprit(self):
+        head = 'seeds = [0]\n[budget.both]\n[budget.single]\n'
+        cases = {
+            '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "alone"\n': "`train`",
+            '[variants.a]\nbase = "nowhere.toml"\ntrain = "both"\n': "nowhere.toml",
+            '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\n'
+            '[variants.a.overrides]\nseed = 3\n': "`seed`",
+            '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\nbudget = 1\n': "budget",
+        }
+        for body, culprit in cases.items():
+            with self.assertRaises(experiment_spec.SpecError) as e:
+                experiment_spec.load(self.write_spec(head + body), ROOT)
+            self.assertIn(culprit, str(e.exception))
+        with self.assertRaises(experiment_spec.SpecError) as e:
+            experiment_spec.load(self.write_spec(
+                'seeds = []\n[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\n'), ROOT)
+        self.assertIn("seeds", str(e.exception))
+
+
+class RunStateTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def touch(self, name, text=""):
+        with open(os.path.join(self.dir, name), "w") as f:
+            f.write(text)
+
+    def test_fresh_resume_done_and_past_budget(self):
+        self.assertEqual(run_state.train_state(self.dir, 100), "fresh")
+        self.touch(run_state.CHECKPOINT)
+        self.assertEqual(run_state.train_state(self.dir, 100), "resume")
+        self.touch(run_state.DONE, json.dumps({"total_steps": 50}))
+        self.assertEqual(run_state.train_state(self.dir, 100), "resume")  # budget raised
+        self.assertEqual(run_state.train_state(self.dir, 50), "done")
+        with self.assertRaises(run_state.RunStateError) as e:
+            run_state.train_state(self.dir, 40)
+        self.assertIn("50 steps", str(e.exception))
+
+    def test_eval_is_current_only_for_the_same_arguments_and_budget(self):
+        args = {"episodes": 2, "jumps": 3, "seed": 1000, "plots": True}
+        self.touch(run_state.METRICS, "{}")
+        self.assertFalse(run_state.eval_current(self.dir, args, 50))
+        self.touch(run_state.EVAL_DONE, json.dumps(run_state.eval_record(args, 50)))
+        self.assertTrue(run_state.eval_current(self.dir, args, 50))
+        self.assertFalse(run_state.eval_current(self.dir, {**args, "jumps": 20}, 50))
+        self.assertFalse(run_state.eval_current(self.dir, args, 60))
+
+    def test_checkpoint_step_reads_the_last_timing_row(self):
+        self.assertEqual(run_state.checkpoint_step(self.dir), 0)
+        self.touch(run_state.TIMING, "step,charts/sps,wall_seconds\n500,1,0.1\n1000,2,0.2\n")
+        self.assertEqual(run_state.checkpoint_step(self.dir), 1000)
+
+
+class OwnStepsTest(unittest.TestCase):
+    def test_alternating_tasks_count_their_own_steps(self):
+        # task 0 runs steps 0-100, task 1 101-250, task 0 again from 250
+        rows = [(100, 0, "charts/episode_length", 100.0), (250, 1, "charts/episode_length", 150.0)]
+        plane = study_data.own_steps(rows, 0, 2, 1)
+        platform = study_data.own_steps(rows, 1, 2, 1)
+        self.assertEqual([plane(s) for s in (50, 100, 200, 300)], [50, 100, 100, 150])
+        self.assertEqual([platform(s) for s in (50, 100, 200, 300)], [0, 0, 100, 150])
+        single = study_data.own_steps(rows[:1], 0, 1, 1)
+        self.assertEqual(single(400), 400)
+
+
+def run(argv, **kw):
+    return subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, **kw)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for_port(port, seconds, proc):
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        if proc.poll() is not None:
+            raise RuntimeError(f"ray start exited with {proc.returncode}")
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                return
+        time.sleep(0.5)
+    raise RuntimeError(f"no Ray head on port {port} after {seconds} s")
+
+
+class SmokeTest(unittest.TestCase):
+    """`--smoke` end to end on both backends, then the report."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not os.path.isfile(BIN):
+            raise RuntimeError(f"{BIN} missing: cargo build --release --bin lunar-leap")
+        cls.tmp = tempfile.mkdtemp(prefix="ablations-smoke-")
+        cls.spec = experiment_spec.load(SPEC, ROOT)
+        cls.env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+        cls.seconds = {}
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+        print("smoke wall-clock: " + ", ".join(f"{k} {v:.1f} s" for k, v in cls.seconds.items()),
+              file=sys.stderr)
+
+    def sweep(self, out, *extra):
+        argv = [sys.executable, os.path.join(HERE, "ablations.py"), "--spec", SPEC, "--smoke",
+                "--jobs", "1", "--out", out, *extra]
+        start = time.time()
+        r = run(argv, env=self.env)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        return r.stdout, time.time() - start
+
+    def assert_all_finished(self, out):
+        runs = experiment_spec.plan(self.spec, out, smoke=True)
+        self.assertEqual(len(runs), 7)
+        for r in runs:
+            self.assertTrue(run_state.finished(r.dir, r.total_steps, r.eval), r.name)
+            self.assertEqual(run_state.checkpoint_step(r.dir), r.total_steps, r.name)
+            with open(os.path.join(r.dir, run_state.METRICS)) as f:
+                metrics = json.load(f)
+            self.assertEqual(metrics["trained_steps"], r.total_steps, r.name)
+            self.assertEqual([t["name"] for t in metrics["tasks"]], r.evaluates(), r.name)
+        return runs
+
+    def half_train(self, run):
+        """Train `run` to half its budget outside the runner: the sweep must resume it."""
+        os.makedirs(run.dir)
+        cfg = os.path.join(run.dir, run_state.TRAIN_CONFIG)
+        with open(cfg, "w") as f:
+            f.write(experiment_spec.to_toml(run.config))
+        half = run.total_steps // 2
+        r = run([BIN, "train", "--config", cfg, "--steps", str(half), "--out", run.dir, "--quiet"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(run_state.checkpoint_step(run.dir), half)
+
+    def local_sweep(self):
+        out = os.path.join(self.tmp, "local")
+        first = experiment_spec.plan(self.spec, out, smoke=True)[0]
+        self.half_train(first)
+        plan, _ = self.sweep(out, "--dry-run")
+        self.assertIn(f"{first.name}: resume", plan)
+        stdout, self.seconds["local"] = self.sweep(out)
+        self.assertIn("7 of 7 runs done", stdout)
+        with open(os.path.join(first.dir, "train.log")) as f:
+            self.assertIn("--resume", f.read())
+        stdout, _ = self.sweep(out)  # everything finished: nothing to do
+        self.assertIn("0 of 0 runs done", stdout)
+        self.assertIn("(7 already finished)", stdout)
+        return out
+
+    def ray_sweep(self):
+        out = os.path.join(self.tmp, "ray")
+        port = free_port()
+        ray = os.path.join(os.path.dirname(sys.executable), "ray")
+        head = subprocess.Popen(
+            [ray, "start", "--head", "--block", "--port", str(port), "--num-cpus", "1",
+             "--include-dashboard=false", "--disable-usage-stats"],
+            env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            start_new_session=True,
+        )
+        try:
+            wait_for_port(port, RAY_START_SECONDS, head)
+            start = time.time()
+            self.sweep(out, "--backend", "ray", "--ray-address", f"127.0.0.1:{port}")
+            self.seconds["ray"] = time.time() - start
+        finally:
+            os.killpg(head.pid, signal.SIGINT)
+            try:
+                head.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                os.killpg(head.pid, signal.SIGKILL)
+                head.wait()
+        return out
+
+    def test_smoke_on_both_backends_then_report(self):
+        local = self.local_sweep()
+        local_runs = self.assert_all_finished(local)
+        ray = self.ray_sweep()
+        ray_runs = self.assert_all_finished(ray)
+        for a, b in zip(local_runs, ray_runs):  # same seeds, same bytes (one of them resumed)
+            for f in ("log.csv", "checkpoint.bin"):
+                with open(os.path.join(a.dir, f), "rb") as fa, open(os.path.join(b.dir, f), "rb") as fb:
+                    self.assertEqual(fa.read(), fb.read(), f"{a.name} {f}")
+        self.check_report(local)
+
+    def check_report(self, runs_dir):
+        out = os.path.join(self.tmp, "report")
+        r = run([sys.executable, os.path.join(HERE, "report.py"), "--runs", runs_dir, "--out", out])
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        tables = {}
+        for name in ("table2.md", "table3.md"):
+            with open(os.path.join(out, name)) as f:
+                tables[name] = f.read()
+            self.assertIn("SMOKE RUN", tables[name])
+        for v in self.spec.variants:
+            for name, text in tables.items():
+                rows = [l for l in text.splitlines() if l.startswith(f"| {v.label} | 1 |")]
+                self.assertEqual(len(rows), 1, f"{name}: {v.label}")
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(list(summary), [v.name for v in self.spec.variants])
+        for v in summary.values():
+            self.assertEqual(sorted(v), ["plane", "platform"])
+            for entry in v.values():
+                self.assertEqual((entry["seeds"], entry["missing_seeds"]), ([0], []))
+                self.assertEqual(entry["policy"]["episodes"], self.spec.smoke["eval"]["episodes"])
+        for png in ("training_curves.png", "violins.png"):
+            with open(os.path.join(out, png), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
+
+
+if __name__ == "__main__":
+    unittest.main()
