@@ -131,6 +131,7 @@ def run_local(jobs, n):
 
 
 def run_ray(jobs, n, address):
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")  # no reports leave the machine
     try:
         import ray
     except ImportError:

@@ -173,7 +173,7 @@ class OwnStepsTest(unittest.TestCase):
         self.assertEqual(single(400), 400)
 
 
-def run(argv, **kw):
+def cli(argv, **kw):
     return subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, **kw)
 
 
@@ -217,7 +217,7 @@ class SmokeTest(unittest.TestCase):
         argv = [sys.executable, os.path.join(HERE, "ablations.py"), "--spec", SPEC, "--smoke",
                 "--jobs", "1", "--out", out, *extra]
         start = time.time()
-        r = run(argv, env=self.env)
+        r = cli(argv, env=self.env)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         return r.stdout, time.time() - start
 
@@ -240,7 +240,7 @@ class SmokeTest(unittest.TestCase):
         with open(cfg, "w") as f:
             f.write(experiment_spec.to_toml(run.config))
         half = run.total_steps // 2
-        r = run([BIN, "train", "--config", cfg, "--steps", str(half), "--out", run.dir, "--quiet"])
+        r = cli([BIN, "train", "--config", cfg, "--steps", str(half), "--out", run.dir, "--quiet"])
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(run_state.checkpoint_step(run.dir), half)
 
@@ -265,7 +265,8 @@ class SmokeTest(unittest.TestCase):
         ray = os.path.join(os.path.dirname(sys.executable), "ray")
         head = subprocess.Popen(
             [ray, "start", "--head", "--block", "--port", str(port), "--num-cpus", "1",
-             "--include-dashboard=false", "--disable-usage-stats"],
+             "--include-dashboard=false", "--disable-usage-stats",
+             "--temp-dir", os.path.join(self.tmp, "ray")],
             env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
             start_new_session=True,
         )
@@ -296,7 +297,7 @@ class SmokeTest(unittest.TestCase):
 
     def check_report(self, runs_dir):
         out = os.path.join(self.tmp, "report")
-        r = run([sys.executable, os.path.join(HERE, "report.py"), "--runs", runs_dir, "--out", out])
+        r = cli([sys.executable, os.path.join(HERE, "report.py"), "--runs", runs_dir, "--out", out])
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         tables = {}
         for name in ("table2.md", "table3.md"):
