@@ -26,7 +26,6 @@ Writes <out>/plan.json (what report.py reads) and appends one line per sweep to
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -90,6 +89,14 @@ def eval_argv(binary, run):
     return argv + ([] if e["plots"] else ["--no-plots"])
 
 
+def write_step(path, text):
+    return {"kind": "write", "path": path, "text": text}
+
+
+def cmd_step(what, argv, log):
+    return {"kind": "cmd", "what": what, "argv": argv, "log": log}
+
+
 def job_of(binary, run):
     """The steps that bring `run` to trained-and-evaluated (none if it already is), and its
     training state before them."""
@@ -97,28 +104,18 @@ def job_of(binary, run):
     path = lambda f: os.path.join(run.dir, f)  # noqa: E731
     steps = []
     if state != "done":
-        steps.append(
-            {"kind": "write", "path": path(run_state.TRAIN_CONFIG),
-             "text": experiment_spec.to_toml(run.config)}
-        )
-        steps.append(
-            {"kind": "cmd", "what": "train", "argv": train_argv(binary, run, state),
-             "log": path("train.log")}
-        )
-        steps.append(
-            {"kind": "write", "path": path(run_state.DONE),
-             "text": json.dumps({"total_steps": run.total_steps}) + "\n"}
-        )
+        done = json.dumps({"total_steps": run.total_steps}) + "\n"
+        steps += [
+            write_step(path(run_state.TRAIN_CONFIG), experiment_spec.to_toml(run.config)),
+            cmd_step("train", train_argv(binary, run, state), path("train.log")),
+            write_step(path(run_state.DONE), done),
+        ]
     if state != "done" or not run_state.eval_current(run.dir, run.eval, run.total_steps):
-        steps.append(
-            {"kind": "cmd", "what": "eval", "argv": eval_argv(binary, run),
-             "log": path("eval.log")}
-        )
-        record = run_state.eval_record(run.eval, run.total_steps)
-        steps.append(
-            {"kind": "write", "path": path(run_state.EVAL_DONE),
-             "text": json.dumps(record) + "\n"}
-        )
+        record = json.dumps(run_state.eval_record(run.eval, run.total_steps)) + "\n"
+        steps += [
+            cmd_step("eval", eval_argv(binary, run), path("eval.log")),
+            write_step(path(run_state.EVAL_DONE), record),
+        ]
     job = {"name": run.name, "dir": run.dir, "cwd": ROOT, "steps": steps}
     return job, state
 
@@ -135,7 +132,10 @@ def run_ray(jobs, n, address):
     try:
         import ray
     except ImportError:
-        sys.exit("--backend ray needs the `ray` package: pip install -r scripts/research/requirements.txt")
+        sys.exit(
+            "--backend ray needs the `ray` package: "
+            "pip install -r scripts/research/requirements.txt"
+        )
     if address:
         ray.init(address=address, log_to_driver=False)
     else:
@@ -158,13 +158,23 @@ def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--spec", required=True, help="experiment spec (TOML)")
     p.add_argument("--backend", choices=("local", "ray"), default="local")
-    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                   help="runs side by side (local), CPUs of a new local Ray instance (ray)")
-    p.add_argument("--ray-address", default=None,
-                   help="Ray cluster to join (ray.init(address=...)); default: a new local one")
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=os.cpu_count() or 1,
+        help="runs side by side (local), CPUs of a new local Ray instance (ray)",
+    )
+    p.add_argument(
+        "--ray-address",
+        default=None,
+        help="Ray cluster to join (ray.init(address=...)); default: a new local one",
+    )
     p.add_argument("--smoke", action="store_true", help="a few thousand steps per variant")
-    p.add_argument("--out", default=None,
-                   help="study directory (default runs/experiments/NAME; --smoke: a temp dir)")
+    p.add_argument(
+        "--out",
+        default=None,
+        help="study directory (default runs/experiments/NAME; --smoke: a temp dir)",
+    )
     p.add_argument("--variants", default=None, help="comma-separated subset of the variants")
     p.add_argument("--seeds", default=None, help="comma-separated subset of the seeds")
     p.add_argument("--bin", default=DEFAULT_BIN, help="the lunar-leap binary")
@@ -200,8 +210,9 @@ def write_json(path, doc):
 def sweep(args):
     spec = experiment_spec.load(args.spec, ROOT)
     out = os.path.abspath(args.out or default_out(spec, args.smoke))
-    runs = experiment_spec.plan(spec, out, args.smoke, parse_list(args.variants),
-                                parse_list(args.seeds, int))
+    runs = experiment_spec.plan(
+        spec, out, args.smoke, parse_list(args.variants), parse_list(args.seeds, int)
+    )
     plan = [(r, *job_of(os.path.abspath(args.bin), r)) for r in runs]
     print(f"{spec.name}{' (smoke)' if args.smoke else ''}: {len(runs)} runs in {out}")
     print_plan(plan)
@@ -213,24 +224,39 @@ def sweep(args):
     write_json(os.path.join(out, "plan.json"), experiment_spec.plan_record(spec, runs, args.smoke))
     jobs = [job for _, job, _ in plan if job["steps"]]
     start = time.time()
-    backend = run_local(jobs, args.jobs) if args.backend == "local" else run_ray(
-        jobs, args.jobs, args.ray_address)
+    backend = (
+        run_local(jobs, args.jobs)
+        if args.backend == "local"
+        else run_ray(jobs, args.jobs, args.ray_address)
+    )
     failed = []
     for k, res in enumerate(backend, 1):
-        print(f"[{k}/{len(jobs)}] {res['name']}: {'ok' if res['ok'] else 'FAILED'}"
-              f" in {res['seconds']:.1f} s", flush=True)
+        print(
+            f"[{k}/{len(jobs)}] {res['name']}: {'ok' if res['ok'] else 'FAILED'}"
+            f" in {res['seconds']:.1f} s",
+            flush=True,
+        )
         if not res["ok"]:
             failed.append(res)
             print(f"  {res['failed']} failed, log {res['log']}:", *res["tail"], sep="\n    ")
     seconds = time.time() - start
-    record = {"backend": args.backend, "jobs": args.jobs, "ray_address": args.ray_address,
-              "smoke": args.smoke, "runs": len(runs), "executed": len(jobs),
-              "failed": [f["name"] for f in failed], "wall_seconds": round(seconds, 1),
-              "finished_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+    record = {
+        "backend": args.backend,
+        "jobs": args.jobs,
+        "ray_address": args.ray_address,
+        "smoke": args.smoke,
+        "runs": len(runs),
+        "executed": len(jobs),
+        "failed": [f["name"] for f in failed],
+        "wall_seconds": round(seconds, 1),
+        "finished_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+    }
     with open(os.path.join(out, "sweeps.jsonl"), "a") as f:
         f.write(json.dumps(record) + "\n")
-    print(f"{len(jobs) - len(failed)} of {len(jobs)} runs done in {seconds:.1f} s"
-          f" ({len(runs) - len(jobs)} already finished)")
+    print(
+        f"{len(jobs) - len(failed)} of {len(jobs)} runs done in {seconds:.1f} s"
+        f" ({len(runs) - len(jobs)} already finished)"
+    )
     return 1 if failed else 0
 
 

@@ -167,9 +167,7 @@ def load(path, root):
             "train": dict(_table(smoke, "train", f"{where} [smoke]")),
             "eval": _eval(_table(smoke, "eval", f"{where} [smoke]"), f"{where} [smoke.eval]"),
         },
-        variants=[
-            _variant(n, v, root, f"{where} [variants.{n}]") for n, v in variants.items()
-        ],
+        variants=[_variant(n, v, root, f"{where} [variants.{n}]") for n, v in variants.items()],
     )
 
 
@@ -187,7 +185,9 @@ def run_config(spec, variant, task, seed, smoke):
     if smoke:
         cfg = merge(cfg, spec.smoke["train"])
     if not isinstance(cfg.get("total_steps"), int) or cfg["total_steps"] < 1:
-        raise SpecError(f"{spec.path}: variant {variant.name}: `total_steps` must be an integer >= 1")
+        raise SpecError(
+            f"{spec.path}: variant {variant.name}: `total_steps` must be an integer >= 1"
+        )
     return cfg
 
 
@@ -227,9 +227,7 @@ def plan_record(spec, runs, smoke):
         "smoke": smoke,
         "tasks": spec.tasks,
         "seeds": spec.smoke["seeds"] if smoke else spec.seeds,
-        "variants": [
-            {"name": v.name, "label": v.label, "train": v.train} for v in spec.variants
-        ],
+        "variants": [{"name": v.name, "label": v.label, "train": v.train} for v in spec.variants],
         "runs": [
             {
                 "variant": r.variant,

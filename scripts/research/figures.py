@@ -49,16 +49,18 @@ def _seed_band(curves):
 def training_curves(plan, records, path):
     variants, tasks = plan["variants"], plan["tasks"]
     w, h = PANEL_INCHES
-    fig, axes = plt.subplots(len(tasks), len(variants), figsize=(w * len(variants), h * len(tasks)),
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        len(tasks), len(variants), figsize=(w * len(variants), h * len(tasks)), squeeze=False
+    )
     for i, task in enumerate(tasks):
         for j, v in enumerate(variants):
             ax = axes[i][j]
             recs = records[v["name"]][task]
             band = _seed_band([study_data.eval_curve(r) for r in recs])
             if band is None:
-                ax.text(0.5, 0.5, "no evaluated run", ha="center", va="center",
-                        transform=ax.transAxes)
+                ax.text(
+                    0.5, 0.5, "no evaluated run", ha="center", va="center", transform=ax.transAxes
+                )
             else:
                 x, m, lo, hi = band
                 ax.plot(x, m, color=f"C{j}", marker="." if len(x) < 10 else None)
@@ -85,16 +87,20 @@ def _violin_values(recs, per_jump_key, mean_key):
 
 def violins(plan, records, path):
     variants, tasks = plan["variants"], plan["tasks"]
-    quantities = (("height (m)", "jump_heights", "mean_jump_height"),
-                  ("distance (m)", "jump_distances", "mean_jump_distance"))
+    quantities = (
+        ("height (m)", "jump_heights", "mean_jump_height"),
+        ("distance (m)", "jump_distances", "mean_jump_distance"),
+    )
     w, h = PANEL_INCHES
-    fig, axes = plt.subplots(len(tasks), 2, figsize=(w * 1.6 * 2, h * 1.2 * len(tasks)),
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        len(tasks), 2, figsize=(w * 1.6 * 2, h * 1.2 * len(tasks)), squeeze=False
+    )
     for i, task in enumerate(tasks):
         for j, (name, per_jump_key, mean_key) in enumerate(quantities):
             ax = axes[i][j]
-            data = [_violin_values(records[v["name"]][task], per_jump_key, mean_key)
-                    for v in variants]
+            data = [
+                _violin_values(records[v["name"]][task], per_jump_key, mean_key) for v in variants
+            ]
             per_jump = any(vals for vals, _ in data) and all(p for vals, p in data if vals)
             for k, (vals, _) in enumerate(data):
                 if len(vals) >= 2:

@@ -44,8 +44,11 @@ def study_record(plan, missing, sweeps):
         "seeds": plan["seeds"],
         "tasks": plan["tasks"],
         "variants": plan["variants"],
-        "missing": {v: {t: s for t, s in per.items() if s} for v, per in missing.items()
-                    if any(per.values())},
+        "missing": {
+            v: {t: s for t, s in per.items() if s}
+            for v, per in missing.items()
+            if any(per.values())
+        },
         "sweeps": sweeps,
     }
 
@@ -84,8 +87,10 @@ def main(argv=None):
         print(f"error: {e}", file=sys.stderr)
         return 2
     n = sum(len(seeds) for per in study["missing"].values() for seeds in per.values())
-    print(f"wrote {args.out}: table2.md, table3.md, summary.json, study.json, "
-          f"training_curves.png, violins.png" + (f" ({n} task runs not evaluated yet)" if n else ""))
+    print(
+        f"wrote {args.out}: table2.md, table3.md, summary.json, study.json, "
+        f"training_curves.png, violins.png" + (f" ({n} task runs not evaluated yet)" if n else "")
+    )
     return 0
 
 

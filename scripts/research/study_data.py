@@ -144,6 +144,9 @@ def eval_curve(record):
     rows = read_log(record.run_dir)
     every = switch_every(record.run_dir) if record.n_tasks > 1 else 1
     at = own_steps(rows, record.task_index, record.n_tasks, every)
-    pts = [(at(s), v) for s, k, key, v in rows
-           if key == "charts/eval_return" and k == record.task_index]
+    pts = [
+        (at(s), v)
+        for s, k, key, v in rows
+        if key == "charts/eval_return" and k == record.task_index
+    ]
     return [p[0] for p in pts], [p[1] for p in pts]

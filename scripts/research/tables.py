@@ -58,7 +58,9 @@ def summarize(plan, records, missing):
                 "confidence_level": LEVEL,
                 "mean_return": mean_interval([r.report.get("mean_return") for r in recs], LEVEL),
                 "policy": _block([r.report["jump"] for r in recs if "jump" in r.report]),
-                "mptg_only": _block([r.report["mptg_only"] for r in recs if "mptg_only" in r.report]),
+                "mptg_only": _block(
+                    [r.report["mptg_only"] for r in recs if "mptg_only" in r.report]
+                ),
             }
             out[v["name"]][task] = entry
     return out
@@ -81,14 +83,19 @@ def fmt_count(c):
 def _header(title, plan, eval_args, notes):
     lines = [f"# {title}", ""]
     if plan.get("smoke"):
-        lines += ["**SMOKE RUN: a few thousand steps per variant to check the plumbing. "
-                  "These numbers are not results.**", ""]
+        lines += [
+            "**SMOKE RUN: a few thousand steps per variant to check the plumbing. "
+            "These numbers are not results.**",
+            "",
+        ]
     seeds = ", ".join(str(s) for s in plan["seeds"])
     lines.append(f"Study `{plan['name']}`; seeds {seeds}.")
     if eval_args:
-        lines.append(f"Evaluation: `lunar-leap eval --episodes {eval_args['episodes']} "
-                     f"--jumps {eval_args['jumps']} --seed {eval_args['seed']}` per run "
-                     "(deterministic policy; seeds training never used).")
+        lines.append(
+            f"Evaluation: `lunar-leap eval --episodes {eval_args['episodes']} "
+            f"--jumps {eval_args['jumps']} --seed {eval_args['seed']}` per run "
+            "(deterministic policy; seeds training never used)."
+        )
     lines += [""] + notes + [""]
     return lines
 
@@ -107,18 +114,26 @@ def table2(plan, summary, eval_args):
         "that ended in a fall, over seeds × episodes. — : no jump.",
     ]
     lines = _header("Table 2: continuous jumping on the plane", plan, eval_args, notes)
-    lines.append("| Variant | Seeds | Height (m) | Height std (m) | Height var (m²) | "
-                 "Distance (m) | Distance std (m) | Distance var (m²) | Jumps / episode | Falls |")
+    lines.append(
+        "| Variant | Seeds | Height (m) | Height std (m) | Height var (m²) | "
+        "Distance (m) | Distance std (m) | Distance var (m²) | Jumps / episode | Falls |"
+    )
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
     for v in plan["variants"]:
         e = summary[v["name"]].get("plane")
         if e is None:
             continue
         p = e["policy"]
-        cells = [fmt_interval(p["mean_jump_height"]), fmt_interval(p["jump_height_std"]),
-                 fmt_interval(p["jump_height_variance"], 4), fmt_interval(p["mean_jump_distance"]),
-                 fmt_interval(p["jump_distance_std"]), fmt_interval(p["jump_distance_variance"], 4),
-                 fmt_interval(p["mean_jumps"], 1), fmt_count(p["falls"])]
+        cells = [
+            fmt_interval(p["mean_jump_height"]),
+            fmt_interval(p["jump_height_std"]),
+            fmt_interval(p["jump_height_variance"], 4),
+            fmt_interval(p["mean_jump_distance"]),
+            fmt_interval(p["jump_distance_std"]),
+            fmt_interval(p["jump_distance_variance"], 4),
+            fmt_interval(p["mean_jumps"], 1),
+            fmt_count(p["falls"]),
+        ]
         lines.append(f"| {v['label']} | {_seeds_cell(e)} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

@@ -1,4 +1,6 @@
-"""Tests of the ablation study's runner and report (python3 -m unittest scripts/research/test_ablations.py).
+"""Tests of the ablation study's runner and report.
+
+    python3 -m unittest scripts/research/test_ablations.py
 
 The unit tests need only the standard library. `SmokeTest` needs the release binary
 (target/release/lunar-leap), ray, numpy and matplotlib (scripts/research/requirements.txt): it
@@ -26,6 +28,7 @@ import experiment_spec  # noqa: E402
 import interval  # noqa: E402
 import run_state  # noqa: E402
 import study_data  # noqa: E402
+import tables  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 SPEC = os.path.join(ROOT, "assets", "experiments", "paper.toml")
@@ -50,7 +53,7 @@ class IntervalTest(unittest.TestCase):
         iv = interval.mean_interval([1.0, 2.0, 3.0])
         self.assertEqual(iv["n"], 3)
         self.assertAlmostEqual(iv["mean"], 2.0)
-        self.assertAlmostEqual(iv["half_width"], 4.302653 * 1.0 / 3 ** 0.5, places=5)
+        self.assertAlmostEqual(iv["half_width"], 4.302653 * 1.0 / 3**0.5, places=5)
         one = interval.mean_interval([5.0, None])
         self.assertEqual((one["mean"], one["half_width"], one["n"]), (5.0, None, 1))
         self.assertIsNone(interval.mean_interval([])["mean"])
@@ -65,7 +68,11 @@ class SpecTest(unittest.TestCase):
         shutil.rmtree(self.tmp)
 
     def test_merge_is_key_by_key(self):
-        base = {"a": 1, "env": {"x": 1, "reward": {"kind": "multistage", "alpha": 0.3}}, "l": [1, 2]}
+        base = {
+            "a": 1,
+            "env": {"x": 1, "reward": {"kind": "multistage", "alpha": 0.3}},
+            "l": [1, 2],
+        }
         over = {"env": {"reward": {"kind": "generic"}}, "l": [3]}
         self.assertEqual(
             experiment_spec.merge(base, over),
@@ -76,7 +83,9 @@ class SpecTest(unittest.TestCase):
     def test_the_paper_spec_plans_every_variant_task_and_seed(self):
         runs = experiment_spec.plan(self.spec, self.tmp)
         names = [v.name for v in self.spec.variants]
-        self.assertEqual(names, ["3m-drl", "baseline-sac", "no-mptg", "no-multistage", "no-sharing"])
+        self.assertEqual(
+            names, ["3m-drl", "baseline-sac", "no-mptg", "no-multistage", "no-sharing"]
+        )
         # both-task variants: one run per seed; separate ones: one per task and seed
         self.assertEqual(len(runs), 3 * 3 + 2 * 2 * 3)
         by = {(r.variant, r.task, r.seed): r for r in runs}
@@ -88,7 +97,9 @@ class SpecTest(unittest.TestCase):
         self.assertEqual(sac["total_steps"] * 2, base["total_steps"])
         self.assertEqual(by[("no-mptg", "both", 2)].config["env"]["action_mode"], "no_mptg")
         self.assertNotIn("reward", by[("no-mptg", "both", 2)].config["env"])
-        self.assertEqual(by[("no-multistage", "both", 0)].config["env"]["reward"], {"kind": "generic"})
+        self.assertEqual(
+            by[("no-multistage", "both", 0)].config["env"]["reward"], {"kind": "generic"}
+        )
         self.assertEqual(by[("no-sharing", "platform", 0)].config["task"], "platform")
         # the base's [env] keys survive the overrides
         self.assertEqual(sac["env"]["reset"], base["env"]["reset"])
@@ -106,21 +117,27 @@ class SpecTest(unittest.TestCase):
         return path
 
     def test_bad_specs_name_the_culprit(self):
-        head = 'seeds = [0]\n[budget.both]\n[budget.single]\n'
+        head = "seeds = [0]\n[budget.both]\n[budget.single]\n"
         cases = {
             '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "alone"\n': "`train`",
             '[variants.a]\nbase = "nowhere.toml"\ntrain = "both"\n': "nowhere.toml",
             '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\n'
-            '[variants.a.overrides]\nseed = 3\n': "`seed`",
-            '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\nbudget = 1\n': "budget",
+            "[variants.a.overrides]\nseed = 3\n": "`seed`",
+            '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\nbudget = 1\n': (
+                "budget"
+            ),
         }
         for body, culprit in cases.items():
             with self.assertRaises(experiment_spec.SpecError) as e:
                 experiment_spec.load(self.write_spec(head + body), ROOT)
             self.assertIn(culprit, str(e.exception))
         with self.assertRaises(experiment_spec.SpecError) as e:
-            experiment_spec.load(self.write_spec(
-                'seeds = []\n[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\n'), ROOT)
+            experiment_spec.load(
+                self.write_spec(
+                    'seeds = []\n[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\n'
+                ),
+                ROOT,
+            )
         self.assertIn("seeds", str(e.exception))
 
 
@@ -173,6 +190,81 @@ class OwnStepsTest(unittest.TestCase):
         self.assertEqual(single(400), 400)
 
 
+def jump_summary(height, distance, falls, episodes=10, **checkpoints):
+    return {
+        "mean_jump_height": height,
+        "jump_height_std": 0.1 * height if height else None,
+        "mean_jump_distance": distance,
+        "jump_distance_std": 0.2,
+        "mean_jumps": 4.0,
+        "episodes": episodes,
+        "falls": falls,
+        **checkpoints,
+    }
+
+
+class TablesTest(unittest.TestCase):
+    """summary.json and the tables of a made-up study: 3 seeds of one variant, one of another."""
+
+    def setUp(self):
+        self.plan = {
+            "name": "t",
+            "smoke": False,
+            "seeds": [0, 1, 2],
+            "tasks": ["plane", "platform"],
+            "variants": [
+                {"name": "a", "label": "A", "train": "both"},
+                {"name": "b", "label": "B", "train": "separate"},
+            ],
+        }
+        rec = lambda seed, task, jump: study_data.SeedRecord(  # noqa: E731
+            seed, "", "both", 0, 2, {"name": task, "mean_return": 1.0, "jump": jump}, {}
+        )
+        plat = dict(landed_on_platform=9, jumped_off=5, kept_jumping=1)
+        self.records = {
+            "a": {
+                "plane": [
+                    rec(s, "plane", jump_summary(h, 2 * h, s))
+                    for s, h in [(0, 1.0), (1, 2.0), (2, 3.0)]
+                ],
+                "platform": [
+                    rec(s, "platform", jump_summary(1.0, 1.0, 1, **plat)) for s in (0, 1, 2)
+                ],
+            },
+            "b": {"plane": [rec(0, "plane", jump_summary(None, None, 10))], "platform": []},
+        }
+        self.missing = {
+            "a": {"plane": [], "platform": []},
+            "b": {"plane": [1, 2], "platform": [0, 1, 2]},
+        }
+        self.summary = tables.summarize(self.plan, self.records, self.missing)
+
+    def test_intervals_over_seeds_and_counts_over_episodes(self):
+        a = self.summary["a"]["plane"]["policy"]
+        self.assertAlmostEqual(a["mean_jump_height"]["mean"], 2.0)
+        self.assertAlmostEqual(a["mean_jump_height"]["half_width"], 4.302653 / 3**0.5, places=5)
+        for got, want in zip(a["jump_height_variance"]["values"], [0.01, 0.04, 0.09], strict=True):
+            self.assertAlmostEqual(got, want)  # (0.1 h)^2, the seed's std squared
+        self.assertEqual(a["falls"], {"count": 0 + 1 + 2, "episodes": 30})
+        p = self.summary["a"]["platform"]["policy"]
+        self.assertEqual((p["landed_on_platform"]["count"], p["kept_jumping"]["count"]), (27, 3))
+        b = self.summary["b"]["plane"]
+        self.assertEqual((b["seeds"], b["missing_seeds"]), ([0], [1, 2]))
+        self.assertEqual(b["policy"]["seeds_without_jumps"], 1)
+
+    def test_tables_list_every_variant_with_its_cells(self):
+        t2 = tables.table2(self.plan, self.summary, None)
+        self.assertIn("| A | 3 | 2.000 ± 2.484 |", t2)
+        self.assertIn("| 3 / 30 (10 %) |", t2)
+        self.assertIn("| B | 1 (missing 1, 2) | — |", t2)
+        self.assertNotIn("SMOKE", t2)
+        t3 = tables.table3(self.plan, self.summary, None)
+        self.assertIn(
+            "| A | 3 | 27 / 30 (90 %) | 15 / 30 (50 %) | 3 / 30 (10 %) | 3 / 30 (10 %) |", t3
+        )
+        self.assertIn("| B | 0 (missing 0, 1, 2) | — | — | — | — |", t3)
+
+
 def cli(argv, **kw):
     return subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, **kw)
 
@@ -210,12 +302,24 @@ class SmokeTest(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp)
-        print("smoke wall-clock: " + ", ".join(f"{k} {v:.1f} s" for k, v in cls.seconds.items()),
-              file=sys.stderr)
+        print(
+            "smoke wall-clock: " + ", ".join(f"{k} {v:.1f} s" for k, v in cls.seconds.items()),
+            file=sys.stderr,
+        )
 
     def sweep(self, out, *extra):
-        argv = [sys.executable, os.path.join(HERE, "ablations.py"), "--spec", SPEC, "--smoke",
-                "--jobs", "1", "--out", out, *extra]
+        argv = [
+            sys.executable,
+            os.path.join(HERE, "ablations.py"),
+            "--spec",
+            SPEC,
+            "--smoke",
+            "--jobs",
+            "1",
+            "--out",
+            out,
+            *extra,
+        ]
         start = time.time()
         r = cli(argv, env=self.env)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
@@ -264,10 +368,23 @@ class SmokeTest(unittest.TestCase):
         port = free_port()
         ray = os.path.join(os.path.dirname(sys.executable), "ray")
         head = subprocess.Popen(
-            [ray, "start", "--head", "--block", "--port", str(port), "--num-cpus", "1",
-             "--include-dashboard=false", "--disable-usage-stats",
-             "--temp-dir", os.path.join(self.tmp, "ray")],
-            env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            [
+                ray,
+                "start",
+                "--head",
+                "--block",
+                "--port",
+                str(port),
+                "--num-cpus",
+                "1",
+                "--include-dashboard=false",
+                "--disable-usage-stats",
+                "--temp-dir",
+                os.path.join(self.tmp, "ray"),
+            ],
+            env=self.env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
             start_new_session=True,
         )
         try:
@@ -289,9 +406,13 @@ class SmokeTest(unittest.TestCase):
         local_runs = self.assert_all_finished(local)
         ray = self.ray_sweep()
         ray_runs = self.assert_all_finished(ray)
-        for a, b in zip(local_runs, ray_runs):  # same seeds, same bytes (one of them resumed)
+        # same seeds, same bytes (the first local run was resumed)
+        for a, b in zip(local_runs, ray_runs, strict=True):
             for f in ("log.csv", "checkpoint.bin"):
-                with open(os.path.join(a.dir, f), "rb") as fa, open(os.path.join(b.dir, f), "rb") as fb:
+                with (
+                    open(os.path.join(a.dir, f), "rb") as fa,
+                    open(os.path.join(b.dir, f), "rb") as fb,
+                ):
                     self.assertEqual(fa.read(), fb.read(), f"{a.name} {f}")
         self.check_report(local)
 
@@ -306,7 +427,7 @@ class SmokeTest(unittest.TestCase):
             self.assertIn("SMOKE RUN", tables[name])
         for v in self.spec.variants:
             for name, text in tables.items():
-                rows = [l for l in text.splitlines() if l.startswith(f"| {v.label} | 1 |")]
+                rows = [row for row in text.splitlines() if row.startswith(f"| {v.label} | 1 |")]
                 self.assertEqual(len(rows), 1, f"{name}: {v.label}")
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
