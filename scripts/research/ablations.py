@@ -86,7 +86,7 @@ def eval_argv(binary, run):
     e = run.eval
     argv = [binary, "eval", "--run", run.dir, "--episodes", str(e["episodes"])]
     argv += ["--jumps", str(e["jumps"]), "--seed", str(e["seed"])]
-    return argv + ([] if e["plots"] else ["--no-plots"])
+    return argv + ([] if e["plots"] else ["--no-plots"]) + (["--best"] if e["best"] else [])
 
 
 def write_step(path, text):

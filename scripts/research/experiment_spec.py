@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 TRAIN_MODES = ("both", "separate")
 # The jump tasks a run can train (`both`: the two together).
 JUMP_TASKS = ("plane", "platform")
-EVAL_KEYS = ("episodes", "jumps", "seed", "plots")
+EVAL_KEYS = ("episodes", "jumps", "seed", "plots", "best")
 BARE_KEY = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-")
 
 
@@ -101,7 +101,7 @@ def _eval(v, where):
     unknown = set(v) - set(EVAL_KEYS)
     if unknown:
         raise SpecError(f"{where}: unknown key(s) {sorted(unknown)} (expected {EVAL_KEYS})")
-    out = {"episodes": 10, "jumps": 20, "seed": 1000, "plots": True, **v}
+    out = {"episodes": 10, "jumps": 20, "seed": 1000, "plots": True, "best": False, **v}
     for k in ("episodes", "jumps"):
         if not isinstance(out[k], int) or out[k] < 1:
             raise SpecError(f"{where}: `{k}` must be an integer >= 1")

@@ -93,8 +93,10 @@ def _header(title, plan, eval_args, notes):
     if eval_args:
         lines.append(
             f"Evaluation: `lunar-leap eval --episodes {eval_args['episodes']} "
-            f"--jumps {eval_args['jumps']} --seed {eval_args['seed']}` per run "
-            "(deterministic policy; seeds training never used)."
+            f"--jumps {eval_args['jumps']} --seed {eval_args['seed']}"
+            f"{' --best' if eval_args.get('best') else ''}` per run (deterministic policy"
+            f"{', the best training evaluation' if eval_args.get('best') else ', the last'}"
+            "; seeds training never used)."
         )
     lines += [""] + notes + [""]
     return lines

@@ -101,6 +101,7 @@ class SpecTest(unittest.TestCase):
             by[("no-multistage", "both", 0)].config["env"]["reward"], {"kind": "generic"}
         )
         self.assertEqual(by[("no-sharing", "platform", 0)].config["task"], "platform")
+        self.assertTrue(runs[0].eval["best"])  # the kept best policy, as `reproduce`
         # the base's [env] keys survive the overrides
         self.assertEqual(sac["env"]["reset"], base["env"]["reset"])
 
@@ -164,7 +165,7 @@ class RunStateTest(unittest.TestCase):
         self.assertIn("50 steps", str(e.exception))
 
     def test_eval_is_current_only_for_the_same_arguments_and_budget(self):
-        args = {"episodes": 2, "jumps": 3, "seed": 1000, "plots": True}
+        args = {"episodes": 2, "jumps": 3, "seed": 1000, "plots": True, "best": True}
         self.touch(run_state.METRICS, "{}")
         self.assertFalse(run_state.eval_current(self.dir, args, 50))
         self.touch(run_state.EVAL_DONE, json.dumps(run_state.eval_record(args, 50)))
