@@ -1,14 +1,17 @@
-"""The study's figures (PNG, matplotlib): training curves with seed bands (Fig. 16) and violin
-plots of apex height and jump distance (Fig. 17).
+"""The study's figures (PNG, matplotlib): training curves with seed bands (Fig. 16), violin
+plots of apex height and jump distance (Fig. 17), and each variant's trunk path (Figs. 13, 15).
 
 Curves: training's own evaluations (`charts/eval_return` in log.csv) against the task's own
 environment steps, the mean over seeds with a min-max band; one panel per task and variant,
 each on its own y axis (the generic and multistage rewards are on different scales). Violins:
 over every jump when metrics.json lists them (`jump_heights`, `jump_distances` per task),
-else over the seeds' means, as the title says.
+else over the seeds' means, as the title says. Trunk paths: the `<task>_path_xz.png` that
+`lunar-leap eval` drew in the run directory of the variant's lowest evaluated seed (the learned
+policy's first episode beside MPTG alone), copied as `paths/<variant>-<task>-seed<k>.png`.
 """
 
 import os
+import shutil
 import sys
 
 import matplotlib
@@ -116,3 +119,21 @@ def violins(plan, records, path):
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
+
+
+def trunk_paths(plan, records, out_dir):
+    """Copy each variant's trunk path figure per task; returns the files copied."""
+    copied = []
+    for v in plan["variants"]:
+        for task in plan["tasks"]:
+            recs = sorted(records[v["name"]][task], key=lambda r: r.seed)
+            src = [os.path.join(r.run_dir, f"{task}_path_xz.png") for r in recs]
+            src = [(r, p) for r, p in zip(recs, src, strict=True) if os.path.isfile(p)]
+            if not src:
+                continue
+            r, path = src[0]
+            os.makedirs(out_dir, exist_ok=True)
+            name = f"{v['name']}-{task}-seed{r.seed}.png"
+            shutil.copyfile(path, os.path.join(out_dir, name))
+            copied.append(name)
+    return copied

@@ -9,7 +9,9 @@ Reads DIR/plan.json and each evaluated run's metrics.json and log.csv; writes in
 * table3.md: the platform (Table 3): checkpoints counted over seeds × episodes;
 * summary.json: the same numbers, `{variant: {task: {...}}}` (policy and MPTG alone);
 * study.json: the plan (smoke or not, seeds, runs missing) and the sweeps' wall-clock;
-* training_curves.png (Fig. 16) and violins.png (Fig. 17).
+* training_curves.png (Fig. 16) and violins.png (Fig. 17);
+* paths/<variant>-<task>-seed<k>.png (Figs. 13, 15): the trunk path eval drew in the run
+  directory of each variant's lowest evaluated seed, when eval drew one.
 A smoke study's tables and figures say so in their titles. Runs not yet evaluated are left out
 and named. Needs numpy and matplotlib (scripts/research/requirements.txt).
 """
@@ -68,11 +70,12 @@ def report(runs_dir, out):
     write(os.path.join(out, "table3.md"), tables.table3(plan, summary, eval_args))
     write(os.path.join(out, "summary.json"), json.dumps(summary, indent=1) + "\n")
     study = study_record(plan, missing, study_data.load_sweeps(runs_dir))
-    write(os.path.join(out, "study.json"), json.dumps(study, indent=1) + "\n")
     import figures  # matplotlib only here: the tables need nothing beyond the standard library
 
     figures.training_curves(plan, records, os.path.join(out, "training_curves.png"))
     figures.violins(plan, records, os.path.join(out, "violins.png"))
+    study["trunk_paths"] = figures.trunk_paths(plan, records, os.path.join(out, "paths"))
+    write(os.path.join(out, "study.json"), json.dumps(study, indent=1) + "\n")
     return study
 
 
@@ -89,7 +92,8 @@ def main(argv=None):
     n = sum(len(seeds) for per in study["missing"].values() for seeds in per.values())
     print(
         f"wrote {args.out}: table2.md, table3.md, summary.json, study.json, "
-        f"training_curves.png, violins.png" + (f" ({n} task runs not evaluated yet)" if n else "")
+        f"training_curves.png, violins.png, {len(study['trunk_paths'])} trunk paths"
+        + (f" ({n} task runs not evaluated yet)" if n else "")
     )
     return 0
 

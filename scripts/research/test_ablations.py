@@ -334,7 +334,12 @@ class SmokeTest(unittest.TestCase):
             self.assertEqual(run_state.checkpoint_step(r.dir), r.total_steps, r.name)
             with open(os.path.join(r.dir, run_state.METRICS)) as f:
                 metrics = json.load(f)
-            self.assertEqual(metrics["trained_steps"], r.total_steps, r.name)
+            # the evaluated policy's steps: the kept best one's with eval --best
+            steps = metrics["trained_steps"]
+            if r.eval["best"]:
+                self.assertTrue(0 < steps <= r.total_steps, f"{r.name}: {steps}")
+            else:
+                self.assertEqual(steps, r.total_steps, r.name)
             self.assertEqual([t["name"] for t in metrics["tasks"]], r.evaluates(), r.name)
         return runs
 
@@ -438,7 +443,11 @@ class SmokeTest(unittest.TestCase):
             for entry in v.values():
                 self.assertEqual((entry["seeds"], entry["missing_seeds"]), ([0], []))
                 self.assertEqual(entry["policy"]["episodes"], self.spec.smoke["eval"]["episodes"])
-        for png in ("training_curves.png", "violins.png"):
+        with open(os.path.join(out, "study.json")) as f:
+            paths = json.load(f)["trunk_paths"]
+        # eval draws a path per task of every run: one figure per variant and task
+        self.assertEqual(len(paths), 2 * len(self.spec.variants), paths)
+        for png in ["training_curves.png", "violins.png"] + [f"paths/{p}" for p in paths]:
             with open(os.path.join(out, png), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
 
