@@ -221,7 +221,9 @@ def sweep(args):
     if not os.path.isfile(args.bin):
         sys.exit(f"no binary at {args.bin}: build it with cargo build --release --bin lunar-leap")
     os.makedirs(out, exist_ok=True)
-    write_json(os.path.join(out, "plan.json"), experiment_spec.plan_record(spec, runs, args.smoke))
+    # the whole study, whatever subset this sweep runs: the report shows what is still missing
+    study = experiment_spec.plan(spec, out, args.smoke)
+    write_json(os.path.join(out, "plan.json"), experiment_spec.plan_record(spec, study, args.smoke))
     jobs = [job for _, job, _ in plan if job["steps"]]
     start = time.time()
     backend = (
