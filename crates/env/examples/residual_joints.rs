@@ -1,0 +1,59 @@
+//! Which joints' residuals fell the prior? MPTG alone on the plane under a uniform per-step
+//! residual of ± `noise` rad applied to one joint group only (hips = ab/adduction, thighs,
+//! knees) or to all, `trials` trials × `jumps` jumps (seeds 0…):
+//!
+//! ```sh
+//! cargo run --release -p lunar-env --example residual_joints -- [noise] [trials] [jumps]
+//! ```
+
+use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, time_for_jumps};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let noise: f64 = args.get(1).map_or(Ok(0.01), |s| s.parse())?;
+    let trials: u64 = args.get(2).map_or(Ok(20), |s| s.parse())?;
+    let jumps: usize = args.get(3).map_or(Ok(20), |s| s.parse())?;
+    let mut s = JumpSettings::default();
+    s.time_limit = s
+        .time_limit
+        .max(time_for_jumps(jumps, s.main_points.period));
+    let bound = s.action_bound;
+    let mut env = JumpEnv::new(s)?;
+    // joint order per leg: hip (ab/adduction), thigh, knee
+    for (name, group) in [
+        ("all", None),
+        ("hips", Some(0)),
+        ("thighs", Some(1)),
+        ("knees", Some(2)),
+    ] {
+        let mut survived = 0;
+        for seed in 0..trials {
+            let mut obs = [0.0f32; OBS_DIM];
+            env.reset(seed, &mut obs)?;
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
+            let mut action = [0.0f32; ACT_DIM];
+            loop {
+                for (j, a) in action.iter_mut().enumerate() {
+                    let on = group.is_none_or(|g| j % 3 == g);
+                    *a = if on {
+                        (rng.random_range(-noise..=noise) / bound) as f32
+                    } else {
+                        0.0
+                    };
+                }
+                let tr = env.step(&action, &mut obs)?;
+                if tr.terminated || tr.truncated || env.tracker().jumps().len() >= jumps {
+                    break;
+                }
+            }
+            let m = env.metrics();
+            if !m.fell && m.jumps.len() >= jumps {
+                survived += 1;
+            }
+        }
+        println!("±{noise} rad on {name}: {survived}/{trials} trials survive {jumps} jumps");
+    }
+    Ok(())
+}
