@@ -313,15 +313,20 @@ impl JumpEnv {
         self.tracker.metrics(platform)
     }
 
+    /// The residual bound of joint `j` (rad): `action_bound` × its joint type's
+    /// `action_bound_scale` (joints are hip, thigh, knee per leg).
+    pub fn joint_bound(&self, j: usize) -> f64 {
+        self.settings.action_bound * self.settings.action_bound_scale[j % 3]
+    }
+
     /// The PD targets at prior time `t` for a clipped action `a`.
     fn targets_at(&self, t: f64, a: &[f32]) -> [f64; N_JOINTS] {
         let mut q = [0.0; N_JOINTS];
         match self.settings.action_mode {
             ActionMode::Residual => {
                 let prior = self.mptg.joint_targets(t);
-                let b = self.settings.action_bound;
                 for j in 0..N_JOINTS {
-                    q[j] = prior[j] + b * a[j].clamp(-1.0, 1.0) as f64;
+                    q[j] = prior[j] + self.joint_bound(j) * a[j].clamp(-1.0, 1.0) as f64;
                 }
                 if self.settings.velocity_feedforward {
                     let h = self.settings.sim.dt;

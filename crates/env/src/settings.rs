@@ -158,6 +158,11 @@ pub struct JumpSettings {
     pub control_dt: f64,
     /// Residual bound (rad): action 1 adds this much to the MPTG target. Default 0.3 rad.
     pub action_bound: f64,
+    /// The bound of each joint type, hip (ab/adduction), thigh, knee, as a multiple of
+    /// `action_bound` (each in [0, 1]; 0 freezes that joint type at the prior). Default
+    /// `[1, 1, 1]`. The prior tolerates per-step residuals on its thighs far better than on its
+    /// hips (example `residual_joints`).
+    pub action_bound_scale: [f64; 3],
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -228,6 +233,7 @@ impl Default for JumpSettings {
             task: Task::Plane,
             control_dt: 0.02,
             action_bound: 0.3,
+            action_bound_scale: [1.0; 3],
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -423,6 +429,17 @@ impl JumpSettings {
                 "action_bound",
                 self.action_bound,
                 "must be finite and >= 0 rad",
+            ));
+        }
+        if let Some(k) = self
+            .action_bound_scale
+            .iter()
+            .position(|x| !(x.is_finite() && (0.0..=1.0).contains(x)))
+        {
+            return Err(bad(
+                &format!("action_bound_scale[{k}]"),
+                self.action_bound_scale[k],
+                "must be in [0, 1] (hip, thigh, knee multiples of action_bound)",
             ));
         }
         if !fin_pos(self.time_limit) {

@@ -297,3 +297,64 @@ fn settings_errors_name_the_culprit() {
     let back = JumpSettings::from_toml_str(&s.to_toml_string(), "<t>").unwrap();
     assert_eq!(back, s);
 }
+
+#[test]
+fn action_bound_scale_gives_each_joint_type_its_own_bound() {
+    let (mut e, mut obs) = env(JumpSettings {
+        velocity_feedforward: false,
+        action_bound: 0.01,
+        action_bound_scale: [0.2, 1.0, 0.0],
+        ..JumpSettings::default()
+    });
+    e.step(&[1.0; ACT_DIM], &mut obs).unwrap();
+    let t_last = e.time() - e.settings().sim.dt;
+    let prior = e.mptg().joint_targets(t_last);
+    for j in 0..ACT_DIM {
+        let want = prior[j] + [0.002, 0.01, 0.0][j % 3];
+        assert!((e.targets()[j] - want).abs() < 1e-12, "joint {j}");
+        assert!((e.joint_bound(j) - [0.002, 0.01, 0.0][j % 3]).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn action_bound_scale_out_of_range_is_named() {
+    for (k, bad) in [(0usize, -0.1), (1, 1.5), (2, f64::NAN)] {
+        let mut scale = [1.0; 3];
+        scale[k] = bad;
+        let s = JumpSettings {
+            action_bound_scale: scale,
+            ..JumpSettings::default()
+        };
+        match JumpEnv::new(s) {
+            Err(EnvError::Setting { key, .. }) => {
+                assert_eq!(key, format!("action_bound_scale[{k}]"))
+            }
+            other => panic!("scale {scale:?}: {:?}", other.err()),
+        }
+    }
+}
+
+#[test]
+fn residual_noise_above_the_smallest_joint_bound_is_refused() {
+    let s = JumpSettings {
+        action_bound: 0.01,
+        action_bound_scale: [0.2, 1.0, 0.5],
+        ..JumpSettings::default()
+    };
+    let p = lunar_env::Perturbation {
+        residual_noise: 0.003,
+        ..Default::default()
+    };
+    match p.validate(&s) {
+        Err(EnvError::Setting { key, reason, .. }) => {
+            assert_eq!(key, "residual_noise");
+            assert!(reason.contains("0.002"), "{reason}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let ok = lunar_env::Perturbation {
+        residual_noise: 0.002,
+        ..Default::default()
+    };
+    assert!(ok.validate(&s).is_ok());
+}
