@@ -9,6 +9,7 @@ use crate::env_factory::EnvFactory;
 use crate::error::RlError;
 use crate::rng::Rng;
 use crate::train::CHECKPOINT_FILE;
+use crate::trainer::penalized_reward;
 use crate::trainer_checkpoint::{read_config, read_dims};
 use lunar_env::{Env, Transition};
 use serde::Serialize;
@@ -158,7 +159,6 @@ pub fn q_check(
 ) -> Result<Option<QCheck>, RlError> {
     let (mut obs, mut act, mut rew) = (Vec::new(), Vec::new(), Vec::new());
     let mut dummy = Rng::new(0);
-    let lam = config.action_penalty;
     let scale = config.reward_scale;
     let mut acting = agent.clone();
     let end = run_episode(
@@ -170,9 +170,7 @@ pub fn q_check(
             if let Some(v) = view {
                 obs.extend_from_slice(v.obs);
                 act.extend_from_slice(v.action);
-                let ms = v.action.iter().map(|&x| (x as f64).powi(2)).sum::<f64>()
-                    / v.action.len() as f64;
-                rew.push(scale * (v.transition.reward - lam * ms));
+                rew.push(scale * penalized_reward(config, v.transition.reward, v.action));
             }
             false
         },

@@ -67,6 +67,17 @@ impl std::fmt::Debug for Trainer {
     }
 }
 
+/// `reward` − `action_penalty` · mean_j a_j² (actions in [−1, 1]): what the learner stores
+/// (before `reward_scale`), and what [`crate::q_check`] sums.
+pub fn penalized_reward(config: &TrainConfig, reward: f64, action: &[f32]) -> f64 {
+    let lam = config.action_penalty;
+    if lam == 0.0 {
+        return reward;
+    }
+    let ms = action.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>() / action.len() as f64;
+    reward - lam * ms
+}
+
 impl Trainer {
     /// A fresh learner for `factory`'s tasks (validates the config and the task sizes).
     pub fn new(config: &TrainConfig, factory: &dyn EnvFactory) -> Result<Self, RlError> {
@@ -197,12 +208,7 @@ impl Trainer {
     /// The reward the learner stores: the environment's minus the action penalty
     /// (`action_penalty` · mean_j a_j², actions in [−1, 1]).
     pub fn learning_reward(&self, reward: f64, action: &[f32]) -> f64 {
-        let lam = self.config.action_penalty;
-        if lam == 0.0 {
-            return reward;
-        }
-        let ms = action.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>() / action.len() as f64;
-        reward - lam * ms
+        penalized_reward(&self.config, reward, action)
     }
 
     /// Log rows produced since the last call (the caller appends them to `log.csv`).
