@@ -90,9 +90,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     }
     let mut reports = Vec::new();
     for dir in &runs {
-        let name = dir
-            .file_name()
-            .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into());
+        let name = run_name(dir);
         let eval = EvalArgs {
             run: dir.clone(),
             episodes: args.episodes,
@@ -130,9 +128,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
 fn curves(runs: &[PathBuf], args: &ReproduceArgs) -> Result<()> {
     let mut series = Vec::new();
     for dir in runs {
-        let name = dir
-            .file_name()
-            .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into());
+        let name = run_name(dir);
         let evals = read_log(&dir.join(lunar_rl::train::LOG_FILE), "charts/eval_return")?;
         for (k, pts) in evals.into_iter().enumerate() {
             series.push(Series {
@@ -151,6 +147,18 @@ fn curves(runs: &[PathBuf], args: &ReproduceArgs) -> Result<()> {
         &series,
         &[],
     )
+}
+
+/// A run's short name: its directory's last component.
+fn run_name(dir: &std::path::Path) -> String {
+    dir.file_name()
+        .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into())
+}
+
+/// The table's run column: name, trained steps, and whether it is the kept best policy.
+fn run_label(name: &str, r: &Report, best: bool) -> String {
+    let kept = if best { ", best" } else { "" };
+    format!("{name} ({} steps{kept})", r.trained_steps)
 }
 
 fn task<'a>(r: &'a Report, name: &str) -> Option<&'a crate::commands::eval::TaskReport> {
@@ -229,11 +237,7 @@ fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
                 t.residual_max_rad.unwrap_or(0.0),
                 t.prior_amplitude_rad.unwrap_or(0.0)
             );
-            let label = format!(
-                "{name} ({} steps{})",
-                r.trained_steps,
-                if *best { ", best" } else { "" }
-            );
+            let label = run_label(name, r, *best);
             plane_row(&mut s, "3M-DRL (ours)", &label, j, &extra);
             plane_row(&mut s, "MPTG alone", name, b, "0");
         }
@@ -246,11 +250,7 @@ fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
         if let Some(t) = task(r, "platform")
             && let (Some(j), Some(b)) = (&t.jump, &t.mptg_only)
         {
-            let label = format!(
-                "{name} ({} steps{})",
-                r.trained_steps,
-                if *best { ", best" } else { "" }
-            );
+            let label = run_label(name, r, *best);
             platform_row(&mut s, "3M-DRL (ours)", &label, j);
             platform_row(&mut s, "MPTG alone", name, b);
         }
