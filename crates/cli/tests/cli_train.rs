@@ -329,6 +329,25 @@ fn plane_task_trains_and_evaluates_with_jump_metrics() {
             "{k} missing from the baseline: {t}"
         );
     }
+    // the per-jump lists are the jumps the summary pools: same count, same mean
+    let jumps = t["jump"]["jumps"].as_u64().unwrap() as usize;
+    for (list, mean) in [
+        ("jump_heights", "mean_jump_height"),
+        ("jump_distances", "mean_jump_distance"),
+    ] {
+        let xs: Vec<f64> = t[list]
+            .as_array()
+            .unwrap_or_else(|| panic!("{list} missing: {t}"))
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(xs.len(), jumps, "{list}: {t}");
+        let m = xs.iter().sum::<f64>() / xs.len().max(1) as f64;
+        assert!(
+            (m - t["jump"][mean].as_f64().unwrap()).abs() < 1e-9,
+            "{list}: {t}"
+        );
+    }
     let _ = std::fs::remove_dir_all(d);
 }
 

@@ -13,7 +13,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use lunar_env::{Env, JumpEnv, JumpMetrics, JumpSummary, Pendulum, Task, time_for_jumps};
+use lunar_env::{
+    Env, JumpEnv, JumpMetrics, JumpRecord, JumpSummary, Pendulum, Task, time_for_jumps,
+};
 use lunar_rl::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE};
 use lunar_rl::{Policy, load_policy, load_policy_from, run_episode};
 use serde::Serialize;
@@ -62,6 +64,13 @@ pub struct TaskReport {
     /// Jump tasks: the trained policy's figures.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub jump: Option<JumpSummary>,
+    /// Jump tasks: the apex height of every jump of the trained policy, episode by episode
+    /// (m, above the surface left): what a violin plot of Table 2 is drawn from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jump_heights: Option<Vec<f64>>,
+    /// Jump tasks: the touchdown-to-touchdown distance of every jump, in the same order (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jump_distances: Option<Vec<f64>>,
     /// Jump tasks: the MPTG prior alone (zero residual) on the same episodes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mptg_only: Option<JumpSummary>,
@@ -177,6 +186,11 @@ fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
     if n == 0 { 0.0 } else { s / n as f64 }
 }
 
+/// `f` of every jump of the episodes `ms`, episode by episode.
+fn per_jump(ms: &[JumpMetrics], f: fn(&JumpRecord) -> f64) -> Vec<f64> {
+    ms.iter().flat_map(|m| m.jumps.iter().map(f)).collect()
+}
+
 /// A jump task's evaluation and the first episode's control steps (learned, MPTG alone).
 struct JumpEval {
     report: TaskReport,
@@ -268,6 +282,8 @@ fn eval_jump(
         mean_return: mean(returns.iter().copied()),
         returns,
         jump: Some(JumpSummary::of(&metrics)),
+        jump_heights: Some(per_jump(&metrics, |j| j.apex_height)),
+        jump_distances: Some(per_jump(&metrics, |j| j.distance)),
         mptg_only: Some(JumpSummary::of(&base_metrics)),
         mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
         residual_rms_rad: Some(bound * (size.0 / size.1.max(1) as f64).sqrt()),
@@ -326,6 +342,8 @@ fn eval_pendulum(
         mean_return: mean(returns.iter().copied()),
         returns,
         jump: None,
+        jump_heights: None,
+        jump_distances: None,
         mptg_only: None,
         mptg_only_mean_return: None,
         residual_rms_rad: None,
