@@ -344,6 +344,10 @@ pub struct JumpSummary {
     pub falls: usize,
     /// Episodes that ended (by a fall or the time limit) without a single jump.
     pub episodes_without_jumps: usize,
+    /// Episodes that did the requested number of jumps without a fall (set by
+    /// [`JumpSummary::completing`]; `None` when no number was requested).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub completed: Option<usize>,
     /// Platform task: episodes that landed on the platform.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub landed_on_platform: Option<usize>,
@@ -356,6 +360,19 @@ pub struct JumpSummary {
 }
 
 impl JumpSummary {
+    /// The summary of the episodes `ms`, counting as completed the episodes that did `jumps`
+    /// jumps without a fall.
+    pub fn completing(ms: &[JumpMetrics], jumps: usize) -> Self {
+        let done = ms
+            .iter()
+            .filter(|m| !m.fell && m.jumps.len() >= jumps)
+            .count();
+        Self {
+            completed: Some(done),
+            ..Self::of(ms)
+        }
+    }
+
     /// The summary of the episodes `ms`.
     pub fn of(ms: &[JumpMetrics]) -> Self {
         let pooled = |f: fn(&JumpRecord) -> f64| -> Vec<f64> {
@@ -391,6 +408,7 @@ impl JumpSummary {
             episodes: ms.len(),
             falls,
             episodes_without_jumps: count(&|m| m.jumps.is_empty()),
+            completed: None,
             landed_on_platform: platform
                 .then(|| count(&|m| m.checkpoints.is_some_and(|c| c.landed_on_platform))),
             jumped_off: platform.then(|| count(&|m| m.checkpoints.is_some_and(|c| c.jumped_off))),

@@ -1,7 +1,9 @@
 //! Jump metrics on scripted trajectories (Tables 2 and 3 definitions).
 
 use lunar_env::metrics::MIN_RISE;
-use lunar_env::{JumpRecord, JumpTracker, PlatformCheckpoints, Stats, TrackSample};
+use lunar_env::{
+    JumpMetrics, JumpRecord, JumpSummary, JumpTracker, PlatformCheckpoints, Stats, TrackSample,
+};
 
 const DT: f64 = 1e-3;
 const G: f64 = 1.633;
@@ -192,4 +194,25 @@ fn platform_checkpoints_need_the_order() {
     // Off-platform first (never landed on it): nothing.
     let c = PlatformCheckpoints::evaluate(&[rec(1.0, 0.0, 1.0)], 1.0, 0.05, 0);
     assert!(!c.landed_on_platform && !c.jumped_off && !c.kept_jumping);
+}
+
+#[test]
+fn completed_counts_episodes_with_every_jump_and_no_fall() {
+    let ep = |n: usize, fell: bool| JumpMetrics {
+        jumps: (0..n).map(|k| rec(0.0, 0.0, 1.0 + k as f64)).collect(),
+        fell,
+        ..Default::default()
+    };
+    // 3 jumps, no fall: done; 3 jumps then a fall: not; 2 jumps (time limit): not
+    let ms = [ep(3, false), ep(3, true), ep(2, false), ep(4, false)];
+    let s = JumpSummary::completing(&ms, 3);
+    assert_eq!(s.completed, Some(2));
+    assert_eq!(JumpSummary::of(&ms).completed, None);
+    assert_eq!(
+        JumpSummary {
+            completed: None,
+            ..s.clone()
+        },
+        JumpSummary::of(&ms)
+    );
 }
