@@ -17,6 +17,19 @@ TRAIN_MODES = ("both", "separate")
 # The jump tasks a run can train (`both`: the two together).
 JUMP_TASKS = ("plane", "platform")
 EVAL_KEYS = ("episodes", "jumps", "seed", "plots", "best")
+# A variant's published figures (`[variants.NAME.paper]`), per task: numbers on the plane,
+# checkpoints passed (true/false) on the platform.
+PAPER_KEYS = {
+    "plane": ("mean_jump_height", "jump_height_std", "mean_jump_distance", "jump_distance_std"),
+    "platform": ("landed_on_platform", "jumped_off", "kept_jumping"),
+}
+# What a `[[claims]]` entry may assert (claims.py evaluates them), and the keys each needs.
+CLAIM_KINDS = {
+    "best": ("variant", "task"),  # above every other variant on height and distance
+    "fails": ("variant", "tasks"),  # fails every listed task
+    "lower": ("variant", "than", "task", "below"),  # mean height < below x than's
+    "checkpoints": ("variant", "task", "expect"),  # passes / fails the named checkpoints
+}
 BARE_KEY = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-")
 
 
@@ -31,6 +44,7 @@ class Variant:
     train: str  # "both" | "separate"
     base: str  # absolute path of the base training config
     overrides: dict = field(default_factory=dict)
+    paper: dict = field(default_factory=dict)  # {task: {figure: value}}, the published ones
 
     def run_tasks(self, tasks):
         """The `task` of each of its runs: ["both"] or the evaluated tasks, one run each."""
@@ -69,6 +83,7 @@ class Spec:
     eval: dict
     smoke: dict  # {"seeds": [...], "train": {...}, "eval": {...}}
     variants: list  # [Variant], in the spec's order
+    claims: list = field(default_factory=list)  # [{text, kind, ...}], the paper's claims
 
 
 def merge(base, over):
@@ -113,7 +128,7 @@ def _eval(v, where):
 def _variant(name, v, root, where):
     if not isinstance(v, dict):
         raise SpecError(f"{where}: must be a table")
-    unknown = set(v) - {"base", "train", "label", "overrides"}
+    unknown = set(v) - {"base", "train", "label", "overrides", "paper"}
     if unknown:
         raise SpecError(f"{where}: unknown key(s) {sorted(unknown)}")
     if v.get("train") not in TRAIN_MODES:
@@ -127,7 +142,62 @@ def _variant(name, v, root, where):
     for k in ("task", "seed"):
         if k in overrides:
             raise SpecError(f"{where}: overrides may not set `{k}` (the runner sets it per run)")
-    return Variant(name, v.get("label", name), v["train"], base, overrides)
+    paper = _paper(_table(v, "paper", where), f"{where} [paper]")
+    return Variant(name, v.get("label", name), v["train"], base, overrides, paper)
+
+
+def _paper(v, where):
+    for task, figures in v.items():
+        if task not in PAPER_KEYS:
+            raise SpecError(f"{where}: unknown task {task!r} (expected {sorted(PAPER_KEYS)})")
+        if not isinstance(figures, dict):
+            raise SpecError(f"{where}: `{task}` must be a table")
+        unknown = set(figures) - set(PAPER_KEYS[task])
+        if unknown:
+            raise SpecError(f"{where}: `{task}` has unknown key(s) {sorted(unknown)}")
+        want = bool if task == "platform" else (int, float)
+        for k, x in figures.items():
+            if not isinstance(x, want) or (want is not bool and isinstance(x, bool)):
+                kind = "boolean" if want is bool else "number"
+                raise SpecError(f"{where}: `{task}.{k}` must be a {kind}")
+    return {t: dict(f) for t, f in v.items()}
+
+
+def _claims(doc, names, where):
+    claims = doc.get("claims", [])
+    if not isinstance(claims, list):
+        raise SpecError(f"{where}: `claims` must be an array of tables ([[claims]])")
+    out = []
+    for i, c in enumerate(claims, 1):
+        at = f"{where} [[claims]] #{i}"
+        if not isinstance(c, dict) or not isinstance(c.get("text"), str):
+            raise SpecError(f"{at}: needs a `text`")
+        kind = c.get("kind")
+        if kind not in CLAIM_KINDS:
+            raise SpecError(f"{at}: `kind` must be one of {sorted(CLAIM_KINDS)}, not {kind!r}")
+        need = CLAIM_KINDS[kind]
+        unknown = set(c) - set(need) - {"text", "kind"}
+        if unknown:
+            raise SpecError(f"{at}: unknown key(s) {sorted(unknown)} for kind {kind!r}")
+        for k in need:
+            if k not in c:
+                raise SpecError(f"{at}: kind {kind!r} needs `{k}`")
+        for k in ("variant", "than"):
+            if k in c and c[k] not in names:
+                raise SpecError(f"{at}: `{k}` = {c[k]!r} is not a variant ({names})")
+        for t in c.get("tasks", [c.get("task")] if "task" in c else []):
+            if t not in JUMP_TASKS:
+                raise SpecError(f"{at}: task {t!r} is not one of {JUMP_TASKS}")
+        if kind == "lower" and not (isinstance(c["below"], (int, float)) and 0 < c["below"] <= 1):
+            raise SpecError(f"{at}: `below` must be a number in (0, 1]")
+        if kind == "checkpoints":
+            e = c["expect"]
+            if not isinstance(e, dict) or not e or set(e) - set(PAPER_KEYS["platform"]):
+                raise SpecError(f"{at}: `expect` must map checkpoints of {PAPER_KEYS['platform']}")
+            if not all(isinstance(x, bool) for x in e.values()):
+                raise SpecError(f"{at}: `expect` values must be booleans")
+        out.append(dict(c))
+    return out
 
 
 def load(path, root):
@@ -168,6 +238,7 @@ def load(path, root):
             "eval": _eval(_table(smoke, "eval", f"{where} [smoke]"), f"{where} [smoke.eval]"),
         },
         variants=[_variant(n, v, root, f"{where} [variants.{n}]") for n, v in variants.items()],
+        claims=_claims(doc, list(variants), where),
     )
 
 
@@ -227,7 +298,11 @@ def plan_record(spec, runs, smoke):
         "smoke": smoke,
         "tasks": spec.tasks,
         "seeds": spec.smoke["seeds"] if smoke else spec.seeds,
-        "variants": [{"name": v.name, "label": v.label, "train": v.train} for v in spec.variants],
+        "variants": [
+            {"name": v.name, "label": v.label, "train": v.train, "paper": v.paper}
+            for v in spec.variants
+        ],
+        "claims": spec.claims,
         "runs": [
             {
                 "variant": r.variant,

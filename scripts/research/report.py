@@ -8,6 +8,8 @@ Reads DIR/plan.json and each evaluated run's metrics.json and log.csv; writes in
   per episode, falls; mean ± 95 % t-interval over seeds;
 * table3.md: the platform (Table 3): checkpoints counted over seeds × episodes;
 * summary.json: the same numbers, `{variant: {task: {...}}}` (policy and MPTG alone);
+* claims.md: each of the spec's `[[claims]]` (the paper's) checked on these numbers
+  (claims.py), holds / does not hold / undecided, also in study.json;
 * study.json: the plan (smoke or not, seeds, runs missing) and the sweeps' wall-clock;
 * training_curves.png (Fig. 16) and violins.png (Fig. 17);
 * paths/<variant>-<task>-seed<k>.png (Figs. 13, 15): the trunk path eval drew in the run
@@ -24,6 +26,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import claims  # noqa: E402
 import study_data  # noqa: E402
 import tables  # noqa: E402
 
@@ -69,7 +72,10 @@ def report(runs_dir, out):
     write(os.path.join(out, "table2.md"), tables.table2(plan, summary, eval_args))
     write(os.path.join(out, "table3.md"), tables.table3(plan, summary, eval_args))
     write(os.path.join(out, "summary.json"), json.dumps(summary, indent=1) + "\n")
+    verdicts = claims.evaluate(plan, summary)
+    write(os.path.join(out, "claims.md"), claims.markdown(plan, verdicts))
     study = study_record(plan, missing, study_data.load_sweeps(runs_dir))
+    study["claims"] = verdicts
     import figures  # matplotlib only here: the tables need nothing beyond the standard library
 
     figures.training_curves(plan, records, os.path.join(out, "training_curves.png"))
@@ -91,7 +97,7 @@ def main(argv=None):
         return 2
     n = sum(len(seeds) for per in study["missing"].values() for seeds in per.values())
     print(
-        f"wrote {args.out}: table2.md, table3.md, summary.json, study.json, "
+        f"wrote {args.out}: table2.md, table3.md, claims.md, summary.json, study.json, "
         f"training_curves.png, violins.png, {len(study['trunk_paths'])} trunk paths"
         + (f" ({n} task runs not evaluated yet)" if n else "")
     )

@@ -24,7 +24,10 @@ CONTINUOUS = (
     ("jump_distance_variance", lambda j: _sq(j.get("jump_distance_std"))),
     ("mean_jumps", lambda j: j.get("mean_jumps")),
 )
-COUNTS = ("falls", "landed_on_platform", "jumped_off", "kept_jumping")
+COUNTS = ("falls", "completed", "landed_on_platform", "jumped_off", "kept_jumping")
+CHECKPOINTS = ("landed_on_platform", "jumped_off", "kept_jumping")
+# The prior alone (zero residual) is reported once, from this variant's runs' `mptg_only`.
+MPTG_VARIANT = "3m-drl"
 
 
 def _sq(x):
@@ -36,7 +39,7 @@ def _block(summaries):
     out = {k: mean_interval([f(j) for j in summaries], LEVEL) for k, f in CONTINUOUS}
     episodes = sum(j.get("episodes", 0) for j in summaries)
     for k in COUNTS:
-        if k == "falls" or any(k in j for j in summaries):
+        if k == "falls" or any(j.get(k) is not None for j in summaries):
             out[k] = {"count": sum(j.get(k) or 0 for j in summaries), "episodes": episodes}
     out["episodes"] = episodes
     out["seeds_without_jumps"] = sum(1 for j in summaries if j.get("mean_jump_height") is None)
@@ -113,31 +116,61 @@ def table2(plan, summary, eval_args):
     notes = [
         f"Each cell: mean ± half-width of the {LEVEL:.0%} t-interval over seeds of the seed's "
         "value (std and variance: over the jumps of that seed's episodes); falls: episodes "
-        "that ended in a fall, over seeds × episodes. — : no jump.",
+        "that ended in a fall, over seeds × episodes; every jump, no fall: episodes that did "
+        "all the requested jumps without falling. — : no jump. (paper): the published run.",
     ]
     lines = _header("Table 2: continuous jumping on the plane", plan, eval_args, notes)
     lines.append(
         "| Variant | Seeds | Height (m) | Height std (m) | Height var (m²) | "
-        "Distance (m) | Distance std (m) | Distance var (m²) | Jumps / episode | Falls |"
+        "Distance (m) | Distance std (m) | Distance var (m²) | Jumps / episode | Falls | "
+        "Every jump, no fall |"
     )
-    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for v in plan["variants"]:
         e = summary[v["name"]].get("plane")
         if e is None:
             continue
-        p = e["policy"]
-        cells = [
-            fmt_interval(p["mean_jump_height"]),
-            fmt_interval(p["jump_height_std"]),
-            fmt_interval(p["jump_height_variance"], 4),
-            fmt_interval(p["mean_jump_distance"]),
-            fmt_interval(p["jump_distance_std"]),
-            fmt_interval(p["jump_distance_variance"], 4),
-            fmt_interval(p["mean_jumps"], 1),
-            fmt_count(p["falls"]),
-        ]
-        lines.append(f"| {v['label']} | {_seeds_cell(e)} | " + " | ".join(cells) + " |")
+        lines.append(_row(v["label"], _seeds_cell(e), _plane_cells(e["policy"])))
+        paper = v.get("paper", {}).get("plane")
+        if paper:
+            lines.append(_row(f"{v['label']} (paper)", "one run", _paper_plane_cells(paper)))
+    mptg = summary.get(MPTG_VARIANT, {}).get("plane")
+    if mptg and mptg["mptg_only"]["episodes"]:
+        cells = _plane_cells(mptg["mptg_only"])
+        lines.append(_row("MPTG alone (same episodes)", _seeds_cell(mptg), cells))
     return "\n".join(lines) + "\n"
+
+
+def _row(label, seeds, cells):
+    return f"| {label} | {seeds} | " + " | ".join(cells) + " |"
+
+
+def _plane_cells(p):
+    return [
+        fmt_interval(p["mean_jump_height"]),
+        fmt_interval(p["jump_height_std"]),
+        fmt_interval(p["jump_height_variance"], 4),
+        fmt_interval(p["mean_jump_distance"]),
+        fmt_interval(p["jump_distance_std"]),
+        fmt_interval(p["jump_distance_variance"], 4),
+        fmt_interval(p["mean_jumps"], 1),
+        fmt_count(p["falls"]),
+        fmt_count(p.get("completed", {"count": 0, "episodes": 0})),
+    ]
+
+
+def _paper_plane_cells(paper):
+    def num(k, digits=4):
+        return f"{paper[k]:.{digits}f}" if k in paper else "–"
+
+    def var(k):
+        return f"{paper[k] ** 2:.4f}" if k in paper else "–"
+
+    return [
+        num("mean_jump_height"), num("jump_height_std"), var("jump_height_std"),
+        num("mean_jump_distance"), num("jump_distance_std"), var("jump_distance_std"),
+        "20", "–", "–",
+    ]
 
 
 def table3(plan, summary, eval_args):
@@ -153,8 +186,18 @@ def table3(plan, summary, eval_args):
         e = summary[v["name"]].get("platform")
         if e is None:
             continue
-        p = e["policy"]
-        empty = {"count": 0, "episodes": 0}
-        cells = [fmt_count(p.get(k, empty)) for k in COUNTS[1:]] + [fmt_count(p["falls"])]
-        lines.append(f"| {v['label']} | {_seeds_cell(e)} | " + " | ".join(cells) + " |")
+        lines.append(_row(v["label"], _seeds_cell(e), _platform_cells(e["policy"])))
+        paper = v.get("paper", {}).get("platform")
+        if paper:
+            marks = [("✓" if paper[k] else "✗") if k in paper else "–" for k in CHECKPOINTS]
+            lines.append(_row(f"{v['label']} (paper)", "one run", marks + ["–"]))
+    mptg = summary.get(MPTG_VARIANT, {}).get("platform")
+    if mptg and mptg["mptg_only"]["episodes"]:
+        cells = _platform_cells(mptg["mptg_only"])
+        lines.append(_row("MPTG alone (same episodes)", _seeds_cell(mptg), cells))
     return "\n".join(lines) + "\n"
+
+
+def _platform_cells(p):
+    empty = {"count": 0, "episodes": 0}
+    return [fmt_count(p.get(k, empty)) for k in CHECKPOINTS] + [fmt_count(p["falls"])]

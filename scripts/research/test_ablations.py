@@ -24,6 +24,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import claims as claims_mod  # noqa: E402
 import experiment_spec  # noqa: E402
 import interval  # noqa: E402
 import run_state  # noqa: E402
@@ -141,6 +142,39 @@ class SpecTest(unittest.TestCase):
             )
         self.assertIn("seeds", str(e.exception))
 
+    def test_bad_claims_and_paper_figures_name_the_culprit(self):
+        head = "seeds = [0]\n[budget.both]\n[budget.single]\n"
+        variant = '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\n'
+        claim = '[[claims]]\ntext = "x"\n'
+        cases = {
+            claim + 'kind = "wins"\nvariant = "a"\n': "`kind`",
+            claim + 'kind = "best"\nvariant = "z"\ntask = "plane"\n': "'z'",
+            claim + 'kind = "best"\nvariant = "a"\n': "`task`",
+            claim + 'kind = "best"\nvariant = "a"\ntask = "moon"\n': "'moon'",
+            claim + 'kind = "lower"\nvariant = "a"\nthan = "a"\ntask = "plane"\nbelow = 2\n': (
+                "`below`"
+            ),
+            claim + 'kind = "checkpoints"\nvariant = "a"\ntask = "platform"\n'
+            "expect = { landed = true }\n": "`expect`",
+            claim + 'kind = "fails"\nvariant = "a"\ntasks = ["plane"]\nextra = 1\n': "extra",
+        }
+        for body, culprit in cases.items():
+            with self.assertRaises(experiment_spec.SpecError) as e:
+                experiment_spec.load(self.write_spec(head + body + variant), ROOT)
+            self.assertIn(culprit, str(e.exception))
+            self.assertIn("[[claims]] #1", str(e.exception))
+        for paper, culprit in {
+            "plane = { height = 2.0 }": "height",
+            'plane = { mean_jump_height = "2" }': "mean_jump_height",
+            "platform = { jumped_off = 1 }": "jumped_off",
+            "moon = {}": "moon",
+        }.items():
+            with self.assertRaises(experiment_spec.SpecError) as e:
+                experiment_spec.load(
+                    self.write_spec(head + variant + "[variants.a.paper]\n" + paper + "\n"), ROOT
+                )
+            self.assertIn(culprit, str(e.exception))
+
 
 class RunStateTest(unittest.TestCase):
     def setUp(self):
@@ -253,6 +287,30 @@ class TablesTest(unittest.TestCase):
         self.assertEqual((b["seeds"], b["missing_seeds"]), ([0], [1, 2]))
         self.assertEqual(b["policy"]["seeds_without_jumps"], 1)
 
+    def test_paper_rows_and_the_prior_alone_follow_the_variants(self):
+        plan = dict(self.plan)
+        plan["variants"] = [
+            {**self.plan["variants"][0], "name": "3m-drl",
+             "paper": {"plane": {"mean_jump_height": 2.0012, "jump_height_std": 0.0575},
+                       "platform": {"landed_on_platform": True, "jumped_off": False}}},
+            self.plan["variants"][1],
+        ]
+        records = {"3m-drl": self.records["a"], "b": self.records["b"]}
+        for recs in records["3m-drl"].values():
+            for r in recs:
+                r.report["mptg_only"] = jump_summary(2.5, 3.0, 0, completed=10)
+        summary = tables.summarize(
+            plan, records, {"3m-drl": self.missing["a"], "b": self.missing["b"]}
+        )
+        t2 = tables.table2(plan, summary, None)
+        self.assertIn("| A (paper) | one run | 2.0012 | 0.0575 | 0.0033 | – |", t2)
+        self.assertIn("| MPTG alone (same episodes) | 3 | 2.500 ± 0.000 |", t2)
+        self.assertIn("| 30 / 30 (100 %) |", t2)
+        t3 = tables.table3(plan, summary, None)
+        self.assertIn("| A (paper) | one run | ✓ | ✗ | – | – |", t3)
+        for r in records["3m-drl"]["plane"] + records["3m-drl"]["platform"]:
+            del r.report["mptg_only"]
+
     def test_tables_list_every_variant_with_its_cells(self):
         t2 = tables.table2(self.plan, self.summary, None)
         self.assertIn("| A | 3 | 2.000 ± 2.484 |", t2)
@@ -264,6 +322,63 @@ class TablesTest(unittest.TestCase):
             "| A | 3 | 27 / 30 (90 %) | 15 / 30 (50 %) | 3 / 30 (10 %) | 3 / 30 (10 %) |", t3
         )
         self.assertIn("| B | 0 (missing 0, 1, 2) | — | — | — | — |", t3)
+
+
+def entry(height, distance, completed=None, episodes=30, **checkpoints):
+    """A summary.json entry with these seed-mean figures and counts."""
+    iv = lambda x: {"mean": x, "half_width": None, "n": 1, "values": [x]}  # noqa: E731
+    policy = {"mean_jump_height": iv(height), "mean_jump_distance": iv(distance)}
+    if completed is not None:
+        policy["completed"] = {"count": completed, "episodes": episodes}
+    for k, n in checkpoints.items():
+        policy[k] = {"count": n, "episodes": episodes}
+    return {"seeds": [0, 1, 2], "policy": policy}
+
+
+class ClaimsTest(unittest.TestCase):
+    def setUp(self):
+        self.plan = {
+            "name": "t",
+            "seeds": [0, 1, 2],
+            "variants": [{"name": n, "label": n.upper()} for n in ("full", "abl", "low")],
+        }
+        self.summary = {
+            "full": {"plane": entry(2.1, 3.3, 30), "platform": entry(1.5, 1.3, kept_jumping=30)},
+            "abl": {"plane": entry(None, None, 0), "platform": entry(0.2, 0.1, kept_jumping=20)},
+            "low": {"plane": entry(1.2, 3.4, 30)},
+        }
+
+    def verdicts(self, *claims):
+        plan = {**self.plan, "claims": list(claims)}
+        return [v["verdict"] for v in claims_mod.evaluate(plan, self.summary)]
+
+    def test_each_rule_holds_fails_or_waits(self):
+        best = {"text": "t", "kind": "best", "variant": "full", "task": "plane"}
+        # "low" jumps farther (3.4 > 3.3): best needs height and distance
+        self.assertEqual(self.verdicts(best), [claims_mod.FAILS])
+        self.summary["low"]["plane"] = entry(1.2, 3.0, 30)
+        self.assertEqual(self.verdicts(best), [claims_mod.HOLDS])
+        fails = {"text": "t", "kind": "fails", "variant": "abl", "tasks": ["plane", "platform"]}
+        # 20 of 30 platform episodes kept jumping: a majority, so it did not fail there
+        self.assertEqual(self.verdicts(fails), [claims_mod.FAILS])
+        self.summary["abl"]["platform"] = entry(0.2, 0.1, kept_jumping=14)
+        self.assertEqual(self.verdicts(fails), [claims_mod.HOLDS])
+        lower = {"text": "t", "kind": "lower", "variant": "low", "than": "full",
+                 "task": "plane", "below": 0.5}
+        self.assertEqual(self.verdicts(lower), [claims_mod.FAILS])  # 1.2 > 0.5 x 2.1
+        lower_abl = {**lower, "variant": "abl"}
+        self.assertEqual(self.verdicts(lower_abl), [claims_mod.HOLDS])  # no jump at all
+        cp = {"text": "t", "kind": "checkpoints", "variant": "full", "task": "platform",
+              "expect": {"kept_jumping": False}}
+        self.assertEqual(self.verdicts(cp), [claims_mod.FAILS])
+        cp["expect"] = {"kept_jumping": True}
+        self.assertEqual(self.verdicts(cp), [claims_mod.HOLDS])
+        # a variant not evaluated on the task leaves the claim undecided
+        cp["variant"] = "low"
+        self.assertEqual(self.verdicts(cp), [claims_mod.UNDECIDED])
+        plan = {**self.plan, "claims": [cp]}
+        md = claims_mod.markdown(plan, claims_mod.evaluate(plan, self.summary))
+        self.assertIn("| t | **undecided** |", md)
 
 
 def cli(argv, **kw):
@@ -435,6 +550,11 @@ class SmokeTest(unittest.TestCase):
             for name, text in tables.items():
                 rows = [row for row in text.splitlines() if row.startswith(f"| {v.label} | 1 |")]
                 self.assertEqual(len(rows), 1, f"{name}: {v.label}")
+        with open(os.path.join(out, "claims.md")) as f:
+            claims_md = f.read()
+        self.assertIn("SMOKE RUN", claims_md)
+        for c in self.spec.claims:
+            self.assertIn(f"| {c['text']} | **", claims_md)
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         self.assertEqual(list(summary), [v.name for v in self.spec.variants])
