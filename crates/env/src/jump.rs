@@ -138,6 +138,11 @@ pub struct JumpEnv {
     fell: bool,
     reward_total: f64,
     power: f64,
+    /// The residual bound's phase multiplier of the current control step (1 in flight,
+    /// `stance_bound_scale` in stance), latched at the step's start.
+    step_bound_scale: f64,
+    /// The residual the last control step added to the prior (rad, (12)).
+    residual: [f64; N_JOINTS],
 }
 
 impl JumpEnv {
@@ -233,6 +238,8 @@ impl JumpEnv {
             fell: false,
             reward_total: 0.0,
             power: 0.0,
+            step_bound_scale: 1.0,
+            residual: [0.0; N_JOINTS],
             settings,
         })
     }
@@ -313,20 +320,47 @@ impl JumpEnv {
         self.tracker.metrics(platform)
     }
 
-    /// The residual bound of joint `j` (rad): `action_bound` × its joint type's
-    /// `action_bound_scale` (joints are hip, thigh, knee per leg).
+    /// The residual bound of joint `j` (rad) for the next control step: `action_bound` × its
+    /// joint type's `action_bound_scale` (joints are hip, thigh, knee per leg), × the
+    /// `stance_bound_scale` when a foot touches the ground now.
     pub fn joint_bound(&self, j: usize) -> f64 {
+        self.type_bound(j) * self.phase_bound_scale()
+    }
+
+    /// The residual the last control step added to the prior (rad, joint order of
+    /// [`RobotState::q`]); zeros after a reset.
+    pub fn residual(&self) -> &[f64; N_JOINTS] {
+        &self.residual
+    }
+
+    /// `action_bound` × joint `j`'s type scale (rad).
+    fn type_bound(&self, j: usize) -> f64 {
         self.settings.action_bound * self.settings.action_bound_scale[j % 3]
     }
 
-    /// The PD targets at prior time `t` for a clipped action `a`.
+    /// The bound's phase multiplier: `stance_bound_scale` with a foot on the ground, else 1.
+    fn phase_bound_scale(&self) -> f64 {
+        if self.state.foot_contact.iter().any(|&c| c) {
+            self.settings.stance_bound_scale
+        } else {
+            1.0
+        }
+    }
+
+    /// Joint `j`'s residual (rad) in the current control step for action `a` (clipped).
+    fn step_residual(&self, j: usize, a: f32) -> f64 {
+        self.type_bound(j) * self.step_bound_scale * a.clamp(-1.0, 1.0) as f64
+    }
+
+    /// The PD targets at prior time `t`: the prior plus this step's residual, or (no-MPTG) the
+    /// joint range's point of the clipped action `a`.
     fn targets_at(&self, t: f64, a: &[f32]) -> [f64; N_JOINTS] {
         let mut q = [0.0; N_JOINTS];
         match self.settings.action_mode {
             ActionMode::Residual => {
                 let prior = self.mptg.joint_targets(t);
                 for j in 0..N_JOINTS {
-                    q[j] = prior[j] + self.joint_bound(j) * a[j].clamp(-1.0, 1.0) as f64;
+                    q[j] = prior[j] + self.residual[j];
                 }
                 if self.settings.velocity_feedforward {
                     let h = self.settings.sim.dt;
@@ -586,6 +620,7 @@ impl Env for JumpEnv {
         self.fell = false;
         self.power = 0.0;
         self.reward_total = 0.0;
+        self.residual = [0.0; N_JOINTS];
         self.breakdown.fill(0.0);
         self.update_info();
         self.write_obs(obs);
@@ -602,6 +637,10 @@ impl Env for JumpEnv {
         let dt = self.settings.sim.dt;
         let (mut power, mut peak, mut nontactile) = (0.0, 0.0_f64, 0);
         let mut done_sub = 0;
+        self.step_bound_scale = self.phase_bound_scale();
+        if self.settings.action_mode == ActionMode::Residual {
+            self.residual = std::array::from_fn(|j| self.step_residual(j, action[j]));
+        }
         for _ in 0..self.substeps {
             let targets = self.targets_at(self.clock.tau(), action);
             let info = match self.world.step(&targets) {

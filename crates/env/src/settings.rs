@@ -163,6 +163,13 @@ pub struct JumpSettings {
     /// `[1, 1, 1]`. The prior tolerates per-step residuals on its thighs far better than on its
     /// hips (example `residual_joints`).
     pub action_bound_scale: [f64; 3],
+    /// Multiplies every joint's residual bound during a control step that starts with a foot
+    /// on the ground (stance: squat, push, landing, recovery); steps that start with every
+    /// foot in the air keep the full bound. In [0, 1]; default 1 (one bound throughout, the
+    /// paper's). The prior tolerates a per-step residual of ±0.05 rad in flight but only a
+    /// few mrad in stance (example `residual_phases`), so a small value lets a policy explore
+    /// and act in the air without breaking the push and the landing.
+    pub stance_bound_scale: f64,
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -234,6 +241,7 @@ impl Default for JumpSettings {
             control_dt: 0.02,
             action_bound: 0.3,
             action_bound_scale: [1.0; 3],
+            stance_bound_scale: 1.0,
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -440,6 +448,14 @@ impl JumpSettings {
                 &format!("action_bound_scale[{k}]"),
                 self.action_bound_scale[k],
                 "must be in [0, 1] (hip, thigh, knee multiples of action_bound)",
+            ));
+        }
+        if !(self.stance_bound_scale.is_finite() && (0.0..=1.0).contains(&self.stance_bound_scale))
+        {
+            return Err(bad(
+                "stance_bound_scale",
+                self.stance_bound_scale,
+                "must be in [0, 1] (a multiple of the residual bound in stance)",
             ));
         }
         if !fin_pos(self.time_limit) {

@@ -60,18 +60,24 @@ impl Perturbation {
                 "must be finite and >= 0 rad",
             ));
         }
+        let stance = match settings.stance_bound_scale {
+            k if k > 0.0 => k,
+            _ => 1.0,
+        };
         let tightest = settings
             .action_bound_scale
             .iter()
             .filter(|&&k| k > 0.0)
-            .fold(f64::INFINITY, |m, &k| m.min(k * settings.action_bound));
+            .fold(f64::INFINITY, |m, &k| {
+                m.min(k * settings.action_bound * stance)
+            });
         if self.residual_noise > 0.0 && self.residual_noise > tightest {
             return Err(bad(
                 "residual_noise",
                 self.residual_noise,
                 &format!(
                     "exceeds the task's smallest joint bound {tightest} rad (action_bound × \
-                     action_bound_scale): the residual would be clipped"
+                     action_bound_scale × stance_bound_scale): the residual would be clipped"
                 ),
             ));
         }
@@ -201,12 +207,13 @@ pub fn noisy_episode(
 ) -> Result<(JumpMetrics, f64), EnvError> {
     let mut obs = [0.0f32; OBS_DIM];
     env.reset(seed, &mut obs)?;
-    let bounds: [f64; ACT_DIM] = std::array::from_fn(|j| env.joint_bound(j));
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
     let mut action = [0.0f32; ACT_DIM];
     let mut ret = 0.0;
     loop {
         if noise > 0.0 {
+            // the bounds of this step (they shrink in stance with `stance_bound_scale`)
+            let bounds: [f64; ACT_DIM] = std::array::from_fn(|j| env.joint_bound(j));
             for (a, b) in action.iter_mut().zip(bounds) {
                 let u = rng.random_range(-noise..=noise);
                 // a joint type frozen at the prior (bound 0) takes no residual

@@ -358,3 +358,71 @@ fn residual_noise_above_the_smallest_joint_bound_is_refused() {
     };
     assert!(ok.validate(&s).is_ok());
 }
+
+#[test]
+fn stance_bound_scale_shrinks_the_residual_only_with_a_foot_down() {
+    let (mut e, mut obs) = env(JumpSettings {
+        velocity_feedforward: false,
+        action_bound: 0.05,
+        action_bound_scale: [0.5, 1.0, 1.0],
+        stance_bound_scale: 0.1,
+        ..JumpSettings::default()
+    });
+    // after the reset the feet stand on the ground: stance
+    assert!(e.state().foot_contact.iter().any(|&c| c));
+    let bound: Vec<f64> = (0..ACT_DIM).map(|j| e.joint_bound(j)).collect();
+    e.step(&[1.0; ACT_DIM], &mut obs).unwrap();
+    let prior = e.mptg().joint_targets(e.clock().tau() - e.settings().sim.dt);
+    for j in 0..ACT_DIM {
+        let want = [0.0025, 0.005, 0.005][j % 3];
+        assert!((bound[j] - want).abs() < 1e-15, "joint {j}: {}", bound[j]);
+        assert!((e.residual()[j] - want).abs() < 1e-15, "joint {j}");
+        assert!((e.targets()[j] - (prior[j] + want)).abs() < 1e-9, "joint {j}");
+    }
+    // zero residual until every foot is in the air, then the full bound
+    let mut steps = 0;
+    while e.state().foot_contact.iter().any(|&c| c) {
+        e.step(&[0.0; ACT_DIM], &mut obs).unwrap();
+        steps += 1;
+        assert!(steps < 200, "no liftoff within 4 s");
+    }
+    assert_eq!(e.residual(), &[0.0; ACT_DIM]);
+    e.step(&[-1.0; ACT_DIM], &mut obs).unwrap();
+    for j in 0..ACT_DIM {
+        assert!((e.residual()[j] + [0.025, 0.05, 0.05][j % 3]).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn stance_bound_scale_out_of_range_is_named() {
+    for bad in [-0.1, 1.5, f64::NAN, f64::INFINITY] {
+        let s = JumpSettings {
+            stance_bound_scale: bad,
+            ..JumpSettings::default()
+        };
+        match JumpEnv::new(s) {
+            Err(EnvError::Setting { key, .. }) => assert_eq!(key, "stance_bound_scale"),
+            other => panic!("{bad}: {:?}", other.err()),
+        }
+    }
+}
+
+#[test]
+fn residual_noise_above_the_stance_bound_is_refused() {
+    let s = JumpSettings {
+        action_bound: 0.05,
+        stance_bound_scale: 0.1,
+        ..JumpSettings::default()
+    };
+    let p = lunar_env::Perturbation {
+        residual_noise: 0.01,
+        ..Default::default()
+    };
+    match p.validate(&s) {
+        Err(EnvError::Setting { key, reason, .. }) => {
+            assert_eq!(key, "residual_noise");
+            assert!(reason.contains("0.005"), "{reason}");
+        }
+        other => panic!("{other:?}"),
+    }
+}

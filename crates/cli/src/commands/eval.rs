@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use lunar_env::{
-    Env, JumpEnv, JumpMetrics, JumpRecord, JumpSummary, Pendulum, Task, time_for_jumps,
+    ActionMode, Env, JumpEnv, JumpMetrics, JumpRecord, JumpSummary, Pendulum, Task, time_for_jumps,
 };
 use lunar_rl::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE};
 use lunar_rl::{Policy, load_policy, load_policy_from, run_episode};
@@ -77,7 +77,8 @@ pub struct TaskReport {
     /// Jump tasks: return of the MPTG prior alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mptg_only_mean_return: Option<f64>,
-    /// Jump tasks: RMS of the learned residual over every step and joint of every episode (rad).
+    /// Jump tasks: RMS of the residual the steps applied, over every step and joint of every
+    /// episode (rad); absent in the no-MPTG ablation (its action is the target itself).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub residual_rms_rad: Option<f64>,
     /// Jump tasks: the largest |residual| of any step and joint (rad).
@@ -214,11 +215,12 @@ fn eval_jump(
     settings.time_limit = settings
         .time_limit
         .max(time_for_jumps(args.jumps, probe.mptg().period()));
-    let bound = settings.action_bound;
     let cycle = settings.main_points.period;
+    // the no-MPTG ablation's action is the joint target itself: no residual to measure
+    let residual = settings.action_mode == ActionMode::Residual;
     let mut env = JumpEnv::new(settings)?;
     let jumps = args.jumps;
-    // (sum of squares, count, max |a|) of the actions, in the actor's [−1, 1] units
+    // (sum of squares, count, max |r|) of the residuals the steps applied (rad)
     let mut size = (0.0f64, 0usize, 0.0f64);
     let mut run = |actor: &mut Actor,
                    trace: Option<&mut Vec<Sample>>,
@@ -230,20 +232,19 @@ fn eval_jump(
         let mut trace = trace;
         for i in 0..args.episodes {
             let mut local = Vec::new();
-            let mut measured = |obs: &[f32], action: &mut [f32]| {
-                actor.act(obs, action);
-                for &a in action.iter() {
-                    size.0 += (a as f64).powi(2);
-                    size.1 += 1;
-                    size.2 = size.2.max((a as f64).abs());
-                }
-            };
             let end = run_episode(
                 &mut env,
                 args.seed + i,
                 EVAL_MAX_STEPS,
-                &mut measured,
+                &mut |obs, action| actor.act(obs, action),
                 &mut |e: &JumpEnv, view| {
+                    if view.is_some() {
+                        for &r in e.residual() {
+                            size.0 += r * r;
+                            size.1 += 1;
+                            size.2 = size.2.max(r.abs());
+                        }
+                    }
                     if i == 0 {
                         let s = e.state();
                         local.push(Sample {
@@ -286,8 +287,8 @@ fn eval_jump(
         jump_distances: Some(per_jump(&metrics, |j| j.distance)),
         mptg_only: Some(JumpSummary::completing(&base_metrics, args.jumps)),
         mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
-        residual_rms_rad: Some(bound * (size.0 / size.1.max(1) as f64).sqrt()),
-        residual_max_rad: Some(bound * size.2),
+        residual_rms_rad: residual.then(|| (size.0 / size.1.max(1) as f64).sqrt()),
+        residual_max_rad: residual.then_some(size.2),
         prior_amplitude_rad: Some(amplitude(&base_rows)),
     };
     Ok(JumpEval {
