@@ -5,6 +5,7 @@
 
 mod commands;
 mod plot;
+mod render;
 
 use std::process::ExitCode;
 
@@ -41,6 +42,9 @@ enum Command {
     /// Roll out a policy (the MPTG prior alone) on a jump task: trajectory CSV, metrics.json,
     /// the trunk x–z path (Fig. 7) and joint torques with stage bands (Fig. 8).
     Rollout(commands::rollout::RolloutArgs),
+    /// Motion snapshots (Figs. 6, 9, 12, 14): the robot's collision shapes from the side at
+    /// chosen moments of one rollout, overlaid on one world-scale strip (PNG).
+    Render(commands::render::RenderArgs),
 }
 
 fn main() -> ExitCode {
@@ -54,6 +58,7 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => commands::reproduce::run(args),
         Command::Mptg(cmd) => commands::mptg::run(cmd),
         Command::Rollout(args) => commands::rollout::run(args),
+        Command::Render(args) => commands::render::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -16,7 +16,8 @@ const SIZE: (u32, u32) = (1000, 600);
 
 static REGISTER: Once = Once::new();
 
-fn register_font() {
+/// Registers the bundled font as `sans-serif` (once per process).
+pub(crate) fn register_font() {
     REGISTER.call_once(|| {
         // The bytes are a valid TTF compiled into the binary; failure would be a build error.
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);

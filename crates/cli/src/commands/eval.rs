@@ -21,6 +21,9 @@ use serde::Serialize;
 use crate::commands::rollout::{Row, joint_amplitude as amplitude, stage_plots};
 use crate::plot::{Series, line_plot};
 
+/// Jumps per evaluation episode by default (`--jumps`).
+pub const EVAL_JUMPS: usize = 20;
+
 /// `lunar-leap eval` arguments.
 #[derive(Debug, Args)]
 pub struct EvalArgs {
@@ -36,7 +39,7 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = EVAL_SEED_BASE)]
     pub seed: u64,
     /// Jump tasks: jumps per episode (the episode ends earlier on a fall).
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = EVAL_JUMPS)]
     pub jumps: usize,
     /// Skip the PNG plots.
     #[arg(long)]
@@ -147,7 +150,19 @@ fn episode<E: Env>(
     Ok(end.ret)
 }
 
-fn check_sizes(env: &dyn Env, policy: &Policy) -> Result<()> {
+/// The jump tasks of a run's `task`, in the order of its policies (none for the pendulum).
+pub(crate) fn jump_tasks(task: &str) -> Result<&'static [Task]> {
+    Ok(match task {
+        "pendulum" => &[],
+        "plane" => &[Task::Plane],
+        "platform" => &[Task::Platform],
+        "both" => &[Task::Plane, Task::Platform],
+        other => bail!("the run's task `{other}` is unknown to this build"),
+    })
+}
+
+/// Checks `policy` takes `env`'s observations and gives its actions.
+pub(crate) fn check_sizes(env: &dyn Env, policy: &Policy) -> Result<()> {
     if env.obs_dim() != policy.obs_dim() {
         bail!(
             "observation size mismatch for task {}: the policy takes {}, the task gives {}",
@@ -386,13 +401,7 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     let mut traces = Vec::new();
     let mut tasks = Vec::new();
     let mut stage_rows = Vec::new();
-    let jump_tasks: &[Task] = match task.as_str() {
-        "pendulum" => &[],
-        "plane" => &[Task::Plane],
-        "platform" => &[Task::Platform],
-        "both" => &[Task::Plane, Task::Platform],
-        other => bail!("the run's task `{other}` is unknown to this build"),
-    };
+    let jump_tasks = jump_tasks(&task)?;
     if policy.agents.len() != jump_tasks.len().max(1) {
         bail!(
             "the checkpoint holds {} policies, task `{task}` needs {}",

@@ -5,6 +5,7 @@ pub mod eval;
 pub mod model;
 pub mod mptg;
 pub mod optimize;
+pub mod render;
 pub mod reproduce;
 pub mod rollout;
 pub mod sim;

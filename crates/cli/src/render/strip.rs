@@ -1,0 +1,477 @@
+//! One world-scale strip: every snapshot's outlines overlaid in the x–z plane (equal aspect,
+//! axes in metres), the ground and terrain boxes behind them, the trunk's path as a thin line
+//! and each pose's label (its time) under it, in the pose's colour. Colours run along time
+//! (dark blue → green); the primitives on the far side of the trunk (larger y: the left legs
+//! seen from the robot's right) are drawn first and paler.
+
+use std::path::Path;
+
+use anyhow::{Result, anyhow, bail};
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::plot::register_font;
+use crate::render::project::{Outline, Point2};
+
+/// The strip's look: sizes in pixels, paddings in metres.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StripStyle {
+    /// Image width (px); the height follows from the scene at equal aspect.
+    pub width: u32,
+    /// Title font size (px).
+    pub title_font: u32,
+    /// Axis description and tick label font size (px).
+    pub axis_font: u32,
+    /// Pose label font size (px).
+    pub label_font: u32,
+    /// Outer margin (px).
+    pub margin: u32,
+    /// Room for the title above the plot (px).
+    pub title_area: u32,
+    /// Room for the x ticks and description (px).
+    pub x_label_area: u32,
+    /// Room for the z ticks and description (px).
+    pub y_label_area: u32,
+    /// Free space around the scene (m).
+    pub pad: f64,
+    /// Gap between a pose's lowest point and its label (m).
+    pub label_gap: f64,
+    /// Depth of ground shown below z = 0 when no label needs more (m).
+    pub ground_depth: f64,
+}
+
+impl Default for StripStyle {
+    fn default() -> Self {
+        StripStyle {
+            width: 2400,
+            title_font: 44,
+            axis_font: 36,
+            label_font: 32,
+            margin: 20,
+            title_area: 70,
+            x_label_area: 100,
+            y_label_area: 120,
+            pad: 0.25,
+            label_gap: 0.03,
+            ground_depth: 0.15,
+        }
+    }
+}
+
+impl StripStyle {
+    /// Checks the sizes leave a plot area and the paddings are finite and ≥ 0.
+    pub fn validate(&self) -> Result<()> {
+        let used = 2 * self.margin + self.y_label_area;
+        if self.width < used + 100 {
+            bail!(
+                "--width {} px leaves no room for the plot (at least {} px)",
+                self.width,
+                used + 100
+            );
+        }
+        for (name, v) in [
+            ("pad", self.pad),
+            ("label_gap", self.label_gap),
+            ("ground_depth", self.ground_depth),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                bail!("strip style `{name}` = {v} must be finite and ≥ 0");
+            }
+        }
+        Ok(())
+    }
+
+    /// Width of the plot area (px).
+    fn area_width(&self) -> u32 {
+        self.width - 2 * self.margin - self.y_label_area
+    }
+
+    /// Image height (px) for a plot area of `area_height` px.
+    fn height(&self, area_height: u32) -> u32 {
+        area_height + 2 * self.margin + self.title_area + self.x_label_area
+    }
+}
+
+/// One pose of the strip.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Snapshot {
+    /// Outlines, drawing order (farthest first).
+    pub outlines: Vec<Outline>,
+    /// World y of the trunk (m): outlines beyond it are the far side.
+    pub trunk_y: f64,
+    /// Label lines under the pose.
+    pub label: Vec<String>,
+}
+
+/// What the strip shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Title above the plot.
+    pub title: String,
+    /// The poses, in time order.
+    pub snapshots: Vec<Snapshot>,
+    /// Whether the ground `z ≤ 0` is there.
+    pub ground: bool,
+    /// Terrain boxes' side views (x–z rectangles).
+    pub boxes: Vec<Vec<Point2>>,
+    /// The trunk's path over the shown interval (x, z).
+    pub path: Vec<Point2>,
+}
+
+/// What was drawn: image size and the plot's scale along each axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StripInfo {
+    /// Image (width, height) in px.
+    pub size: (u32, u32),
+    /// Plot-area pixels per metre along x.
+    pub px_per_m_x: f64,
+    /// Plot-area pixels per metre along z.
+    pub px_per_m_z: f64,
+}
+
+/// A label placed in world coordinates: top centre and size (m).
+#[derive(Clone, Copy, Debug)]
+struct Placed {
+    x: f64,
+    top: f64,
+    w: f64,
+    h: f64,
+}
+
+impl Placed {
+    fn overlaps(&self, o: &Placed) -> bool {
+        (self.x - o.x).abs() < 0.5 * (self.w + o.w)
+            && self.top > o.top - o.h
+            && o.top > self.top - self.h
+    }
+}
+
+/// Colour of snapshot `i` of `n`: a dark-blue → teal → green ramp (viridis, 0–0.8).
+fn ramp(i: usize, n: usize) -> RGBColor {
+    const STOPS: [(u8, u8, u8); 5] = [
+        (68, 1, 84),
+        (59, 82, 139),
+        (33, 145, 140),
+        (53, 183, 121),
+        (122, 209, 81),
+    ];
+    let s = if n > 1 {
+        i as f64 / (n - 1) as f64
+    } else {
+        0.0
+    } * (STOPS.len() - 1) as f64;
+    let k = (s.floor() as usize).min(STOPS.len() - 2);
+    let f = s - k as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// `c` mixed with white by `f ∈ [0, 1]`.
+fn pale(c: RGBColor, f: f64) -> RGBColor {
+    let m = |x: u8| (x as f64 + f * (255.0 - x as f64)).round() as u8;
+    RGBColor(m(c.0), m(c.1), m(c.2))
+}
+
+/// (min, max) of `f` over every point, or `None` without points.
+fn span<'a>(
+    points: impl Iterator<Item = &'a Point2>,
+    f: impl Fn(&Point2) -> f64,
+) -> Option<(f64, f64)> {
+    points.fold(None, |acc, p| {
+        let v = f(p);
+        Some(match acc {
+            None => (v, v),
+            Some((lo, hi)) => (lo.min(v), hi.max(v)),
+        })
+    })
+}
+
+/// Every outline point of the snapshots.
+fn pose_points(scene: &Scene) -> impl Iterator<Item = &Point2> {
+    scene
+        .snapshots
+        .iter()
+        .flat_map(|s| s.outlines.iter().flat_map(|o| o.points.iter()))
+}
+
+/// Size (w, h) in px of `lines` of text in `font`.
+fn text_size(lines: &[String], font: &TextStyle) -> Result<(u32, u32)> {
+    let mut buf = vec![0u8; 3];
+    let probe = BitMapBackend::with_buffer(&mut buf, (1, 1)).into_drawing_area();
+    let (mut w, mut h) = (0, 0);
+    for l in lines {
+        let (lw, lh) = probe
+            .estimate_text_size(l, font)
+            .map_err(|e| anyhow!("cannot measure the label `{l}`: {e}"))?;
+        w = w.max(lw);
+        h += lh + 2;
+    }
+    Ok((w, h))
+}
+
+/// Bounding box of a snapshot's outlines as a [`Placed`], or `None` without outlines.
+fn bounds(s: &Snapshot) -> Option<Placed> {
+    let pts = || s.outlines.iter().flat_map(|o| o.points.iter());
+    let ((x0, x1), (z0, z1)) = (span(pts(), |p| p[0])?, span(pts(), |p| p[1])?);
+    Some(Placed {
+        x: 0.5 * (x0 + x1),
+        top: z1,
+        w: x1 - x0,
+        h: z1 - z0,
+    })
+}
+
+/// Most positions tried for one label (under its pose, over it, then lower and lower).
+const LABEL_TRIES: usize = 12;
+
+/// Places each snapshot's label under its pose, or over it, or lower under it, at the first
+/// place clear of the labels placed before and of the other poses' bounding boxes; when none
+/// is, under the labels it would overlap (clear of labels only).
+fn place_labels(
+    scene: &Scene,
+    px_per_m: f64,
+    style: &StripStyle,
+    font: &TextStyle,
+) -> Result<Vec<Placed>> {
+    let boxes: Vec<Option<Placed>> = scene.snapshots.iter().map(bounds).collect();
+    let mut placed: Vec<Placed> = Vec::new();
+    for (i, s) in scene.snapshots.iter().enumerate() {
+        let Some(own) = boxes[i] else {
+            placed.push(Placed {
+                x: 0.0,
+                top: 0.0,
+                w: 0.0,
+                h: 0.0,
+            });
+            continue;
+        };
+        let (w, h) = text_size(&s.label, font)?;
+        let (w, h) = (w as f64 / px_per_m, h as f64 / px_per_m);
+        let at = |top: f64| Placed {
+            x: own.x,
+            top,
+            w,
+            h,
+        };
+        let under = own.top - own.h - style.label_gap;
+        let clear = |p: &Placed| {
+            !placed.iter().any(|o| o.overlaps(p))
+                && !boxes
+                    .iter()
+                    .enumerate()
+                    .any(|(k, b)| k != i && b.is_some_and(|b| b.overlaps(p)))
+        };
+        let mut tries = vec![at(under), at(own.top + style.label_gap + h)];
+        tries.extend((1..LABEL_TRIES - 1).map(|k| at(under - k as f64 * 0.5 * h)));
+        let p = match tries.into_iter().find(|p| clear(p)) {
+            Some(p) => p,
+            None => {
+                let mut p = at(under);
+                while let Some(o) = placed.iter().find(|o| o.overlaps(&p)) {
+                    p.top = o.top - o.h - 0.2 * style.label_gap;
+                }
+                p
+            }
+        };
+        placed.push(p);
+    }
+    Ok(placed)
+}
+
+/// Draws `scene` into the PNG file `path`; the image is `style.width` px wide and as high as
+/// the scene needs at equal aspect.
+pub fn draw_strip(path: &Path, scene: &Scene, style: &StripStyle) -> Result<StripInfo> {
+    style.validate()?;
+    register_font();
+    let all = || pose_points(scene).chain(scene.path.iter());
+    let (Some((xa, xb)), Some((_, za))) = (span(all(), |p| p[0]), span(all(), |p| p[1])) else {
+        bail!("nothing to draw: the snapshots have no collision outline");
+    };
+    let (x0, x1) = (xa - style.pad, xb + style.pad);
+    let area_w = style.area_width();
+    let px_per_m = area_w as f64 / (x1 - x0);
+    let label_font = TextStyle::from(("sans-serif", style.label_font).into_font());
+    let labels = place_labels(scene, px_per_m, style, &label_font)?;
+    let label_low = labels
+        .iter()
+        .map(|l| l.top - l.h)
+        .fold(f64::INFINITY, f64::min);
+    let box_top = scene
+        .boxes
+        .iter()
+        .filter_map(|b| span(b.iter(), |p| p[1]))
+        .map(|(_, hi)| hi)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let z0 = label_low.min(-style.ground_depth) - 0.5 * style.pad;
+    let z1 = za.max(box_top) + style.pad;
+    let area_h = ((z1 - z0) * px_per_m).round() as u32;
+    let size = (style.width, style.height(area_h));
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    let mut info = StripInfo {
+        size,
+        px_per_m_x: 0.0,
+        px_per_m_z: 0.0,
+    };
+    let mut draw = || -> Result<(), Box<dyn std::error::Error + '_>> {
+        root.fill(&WHITE)?;
+        root.draw(&Text::new(
+            scene.title.clone(),
+            ((style.width / 2) as i32, style.margin as i32),
+            ("sans-serif", style.title_font)
+                .into_font()
+                .into_text_style(&root)
+                .pos(Pos::new(HPos::Center, VPos::Top)),
+        ))?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(style.margin)
+            .margin_top(style.margin + style.title_area)
+            .x_label_area_size(style.x_label_area)
+            .y_label_area_size(style.y_label_area)
+            .build_cartesian_2d(x0..x1, z0..z1)?;
+        chart
+            .configure_mesh()
+            .x_desc("x (m)")
+            .y_desc("z (m)")
+            .axis_desc_style(("sans-serif", style.axis_font))
+            .label_style(("sans-serif", style.axis_font))
+            .light_line_style(WHITE)
+            .bold_line_style(RGBColor(225, 225, 225))
+            .draw()?;
+        if scene.ground {
+            let soil = RGBColor(222, 214, 196);
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x0, z0), (x1, 0.0)],
+                soil.filled(),
+            )))?;
+            chart.draw_series(LineSeries::new(
+                [(x0, 0.0), (x1, 0.0)],
+                BLACK.stroke_width(2),
+            ))?;
+        }
+        for b in &scene.boxes {
+            let clip = |p: &Point2| (p[0].clamp(x0, x1), p[1].clamp(z0, z1));
+            let pts: Vec<(f64, f64)> = b.iter().map(clip).collect();
+            chart.draw_series(std::iter::once(Polygon::new(
+                pts.clone(),
+                RGBColor(190, 190, 190).filled(),
+            )))?;
+            let mut ring = pts;
+            ring.push(ring[0]);
+            chart.draw_series(LineSeries::new(ring, BLACK.stroke_width(2)))?;
+        }
+        if scene.path.len() > 1 {
+            chart.draw_series(LineSeries::new(
+                scene.path.iter().map(|p| (p[0], p[1])),
+                RGBColor(150, 150, 150).stroke_width(2),
+            ))?;
+        }
+        let n = scene.snapshots.len();
+        for (i, s) in scene.snapshots.iter().enumerate() {
+            let c = ramp(i, n);
+            for o in &s.outlines {
+                let far = o.depth > s.trunk_y + 1e-3;
+                let fill = pale(c, if far { 0.7 } else { 0.35 });
+                let pts: Vec<(f64, f64)> = o.points.iter().map(|p| (p[0], p[1])).collect();
+                chart.draw_series(std::iter::once(Polygon::new(pts.clone(), fill.filled())))?;
+                let mut ring = pts;
+                ring.push(ring[0]);
+                let edge = if far { pale(c, 0.4) } else { c };
+                chart.draw_series(LineSeries::new(ring, edge.stroke_width(2)))?;
+            }
+            let l = &labels[i];
+            let line_h = l.h / s.label.len().max(1) as f64;
+            for (k, line) in s.label.iter().enumerate() {
+                chart.draw_series(std::iter::once(Text::new(
+                    line.clone(),
+                    (l.x, l.top - k as f64 * line_h),
+                    ("sans-serif", style.label_font)
+                        .into_font()
+                        .color(&c)
+                        .pos(Pos::new(HPos::Center, VPos::Top)),
+                )))?;
+            }
+        }
+        let (pw, ph) = chart.plotting_area().dim_in_pixel();
+        info.px_per_m_x = pw as f64 / (x1 - x0);
+        info.px_per_m_z = ph as f64 / (z1 - z0);
+        root.present()?;
+        Ok(())
+    };
+    draw().map_err(|e| anyhow!("cannot write the strip {}: {e}", path.display()))?;
+    Ok(info)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x: f64, z: f64, h: f64) -> Outline {
+        Outline {
+            points: vec![
+                [x - h, z - h],
+                [x + h, z - h],
+                [x + h, z + h],
+                [x - h, z + h],
+            ],
+            depth: 0.0,
+            body: 0,
+        }
+    }
+
+    #[test]
+    fn strip_has_equal_aspect_and_the_requested_width() {
+        let dir = std::env::temp_dir().join(format!("lunar-strip-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let snap = |x: f64, z: f64| Snapshot {
+            outlines: vec![square(x, z, 0.1)],
+            trunk_y: 0.0,
+            label: vec!["0.00 s".into()],
+        };
+        let scene = Scene {
+            title: "test".into(),
+            snapshots: vec![snap(0.1, 0.1), snap(0.15, 0.1), snap(3.0, 2.0)],
+            ground: true,
+            boxes: vec![vec![[1.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0]]],
+            path: vec![[0.1, 0.1], [3.0, 2.0]],
+        };
+        let style = StripStyle::default();
+        let info = draw_strip(&dir.join("s.png"), &scene, &style).unwrap();
+        assert_eq!(info.size.0, style.width);
+        let rel = (info.px_per_m_x - info.px_per_m_z).abs() / info.px_per_m_x;
+        assert!(
+            rel < 0.01,
+            "x {} px/m, z {} px/m",
+            info.px_per_m_x,
+            info.px_per_m_z
+        );
+        // the close poses' labels overlap neither each other nor the other pose
+        let font = TextStyle::from(("sans-serif", style.label_font).into_font());
+        let placed = place_labels(&scene, info.px_per_m_x, &style, &font).unwrap();
+        assert!(!placed[0].overlaps(&placed[1]));
+        let pose0 = bounds(&scene.snapshots[0]).unwrap();
+        assert!(
+            !pose0.overlaps(&placed[1]),
+            "{:?} over pose 0 {pose0:?}",
+            placed[1]
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn empty_scene_is_an_error() {
+        let scene = Scene {
+            title: String::new(),
+            snapshots: vec![],
+            ground: true,
+            boxes: vec![],
+            path: vec![],
+        };
+        let e = draw_strip(
+            Path::new("/nonexistent/x.png"),
+            &scene,
+            &StripStyle::default(),
+        );
+        assert!(e.unwrap_err().to_string().contains("nothing to draw"));
+    }
+}
