@@ -57,7 +57,7 @@ pub struct RenderArgs {
     pub task: TaskArg,
     /// Episode times (s) to draw, increasing: `t1,t2,...`. Default: squat, rise, apex,
     /// descent and touchdown of each of the first two jumps.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub times: Option<String>,
     /// The PNG file to write.
     #[arg(long)]
