@@ -139,12 +139,17 @@ struct Placed {
 }
 
 impl Placed {
+    /// Whether the two rectangles share more than a sliver ([`TOUCH`]) of area.
     fn overlaps(&self, o: &Placed) -> bool {
-        (self.x - o.x).abs() < 0.5 * (self.w + o.w)
-            && self.top > o.top - o.h
-            && o.top > self.top - self.h
+        (self.x - o.x).abs() < 0.5 * (self.w + o.w) - TOUCH
+            && self.top > o.top - o.h + TOUCH
+            && o.top > self.top - self.h + TOUCH
     }
 }
+
+/// Rectangles that share an edge up to this (m) do not overlap: labels stacked exactly one
+/// under the other would otherwise collide by rounding.
+const TOUCH: f64 = 1e-9;
 
 /// Colour of snapshot `i` of `n`: a dark-blue → teal → green ramp (viridis, 0–0.8).
 fn ramp(i: usize, n: usize) -> RGBColor {
@@ -222,12 +227,9 @@ fn bounds(s: &Snapshot) -> Option<Placed> {
     })
 }
 
-/// Most positions tried for one label (under its pose, over it, then lower and lower).
-const LABEL_TRIES: usize = 12;
-
-/// Places each snapshot's label under its pose, or over it, or lower under it, at the first
-/// place clear of the labels placed before and of the other poses' bounding boxes; when none
-/// is, under the labels it would overlap (clear of labels only).
+/// Places each snapshot's label under its pose, or over it, or just under one of the labels
+/// placed before, at the first place clear of those labels and of the other poses' bounding
+/// boxes; when none is, under the labels it would overlap (clear of labels only).
 fn place_labels(
     scene: &Scene,
     px_per_m: f64,
@@ -262,8 +264,15 @@ fn place_labels(
                     .enumerate()
                     .any(|(k, b)| k != i && b.is_some_and(|b| b.overlaps(p)))
         };
+        // under the pose, over it, then just under each label placed below `under`
+        let mut lower: Vec<f64> = placed
+            .iter()
+            .map(|o| o.top - o.h - 0.2 * style.label_gap)
+            .filter(|&t| t < under)
+            .collect();
+        lower.sort_by(|a, b| b.total_cmp(a));
         let mut tries = vec![at(under), at(own.top + style.label_gap + h)];
-        tries.extend((1..LABEL_TRIES - 1).map(|k| at(under - k as f64 * 0.5 * h)));
+        tries.extend(lower.into_iter().map(at));
         let p = match tries.into_iter().find(|p| clear(p)) {
             Some(p) => p,
             None => {
