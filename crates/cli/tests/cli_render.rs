@@ -4,7 +4,7 @@
 mod common;
 
 use common::{assert_exit_naming, assert_fails_naming, repo, run};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Output;
 
 fn tmp(name: &str) -> PathBuf {
@@ -23,7 +23,7 @@ fn ok(out: &Output) -> serde_json::Value {
 }
 
 /// (width, height) from a PNG's IHDR chunk.
-fn png_size(path: &PathBuf) -> (u32, u32) {
+fn png_size(path: &Path) -> (u32, u32) {
     let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     assert!(
         bytes.len() > 10_000,
@@ -37,7 +37,7 @@ fn png_size(path: &PathBuf) -> (u32, u32) {
     (be(&bytes[16..20]), be(&bytes[20..24]))
 }
 
-fn render(task: &str, times: &str, out: &PathBuf, extra: &[&str]) -> Output {
+fn render(task: &str, times: &str, out: &Path, extra: &[&str]) -> Output {
     let mut args = vec![
         "render",
         "--policy",

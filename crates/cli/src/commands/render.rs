@@ -30,7 +30,7 @@ use crate::commands::rollout::TaskArg;
 use crate::render::project::{lowest_z, robot_outlines, terrain_box_outline};
 use crate::render::strip::{Scene, Snapshot, StripStyle, draw_strip};
 use crate::render::times::{
-    CROWD_GAP, DEFAULT_JUMPS, Ending, Moment, default_moments, drop_crowded, parse_times,
+    CROWD_GAP, DEFAULT_JUMPS, Ending, Moment, default_moments, drop_crowded, parse_times, pick,
 };
 
 /// `--policy` values.
@@ -226,19 +226,20 @@ fn seed_name(seed: u64) -> String {
     }
 }
 
-/// Run `lunar-leap render`.
-pub fn run(args: RenderArgs) -> Result<()> {
-    let task = match args.task {
-        TaskArg::Plane => Task::Plane,
-        TaskArg::Platform => Task::Platform,
-    };
-    let style = StripStyle {
-        width: args.width,
-        ..StripStyle::default()
-    };
-    style.validate()?;
-    let times = args.times.as_deref().map(parse_times).transpose()?;
-    let (mut settings, mut actor, who) = setup(&args, task)?;
+/// The episode of a render: the env after it, its frames, how it ended, the moments to draw
+/// and who acted.
+struct Episode {
+    env: JumpEnv,
+    frames: Vec<Frame>,
+    ending: Ending,
+    moments: Vec<Moment>,
+    who: String,
+}
+
+/// Builds the task as eval does, runs the episode until the last requested time (or the
+/// default moments' jumps) and finds the moments.
+fn simulate(args: &RenderArgs, task: Task, times: Option<&[f64]>) -> Result<Episode> {
+    let (mut settings, mut actor, who) = setup(args, task)?;
     let probe = JumpEnv::new(settings.clone()).context("cannot build the task")?;
     if let Actor::Run(p, _) = &actor {
         check_sizes(&probe, p)?;
@@ -249,9 +250,9 @@ pub fn run(args: RenderArgs) -> Result<()> {
         .max(time_for_jumps(EVAL_JUMPS, probe.mptg().period()));
     let points = settings.main_points.clone();
     let mut env = JumpEnv::new(settings).context("cannot build the task")?;
-    let (frames, ending) = match &times {
+    let (frames, ending) = match times {
         Some(ts) => {
-            let last = *ts.last().unwrap_or(&0.0);
+            let last = ts.last().copied().unwrap_or(0.0);
             rollout(&mut env, &mut actor, args.seed, |e| e.time() >= last)?
         }
         None => rollout(&mut env, &mut actor, args.seed, |e| {
@@ -259,19 +260,31 @@ pub fn run(args: RenderArgs) -> Result<()> {
         })?,
     };
     let frame_t: Vec<f64> = frames.iter().map(|f| f.t).collect();
-    let moments: Vec<Moment> = match &times {
-        Some(ts) => crate::render::times::pick(&frame_t, ts, ending)?,
+    let moments = match times {
+        Some(ts) => pick(&frame_t, ts, ending)?,
         None => {
             let tau: Vec<f64> = frames.iter().map(|f| f.tau).collect();
             default_moments(&frame_t, &tau, &points, env.tracker().jumps(), ending)?
         }
     };
-    let model = env.world().model();
+    Ok(Episode {
+        env,
+        frames,
+        ending,
+        moments,
+        who,
+    })
+}
+
+/// The robot's outlines and summary at each moment, without the crowded fill-ins; and the
+/// last frame drawn.
+fn poses(ep: &Episode) -> Result<(Vec<Snapshot>, Vec<SnapshotReport>, usize)> {
+    let model = ep.env.world().model();
     let mut data = Data::new(model);
-    let mut snapshots = Vec::with_capacity(moments.len());
-    let mut reports = Vec::with_capacity(moments.len());
-    for m in &moments {
-        let f = &frames[m.frame];
+    let mut snapshots = Vec::with_capacity(ep.moments.len());
+    let mut reports = Vec::with_capacity(ep.moments.len());
+    for m in &ep.moments {
+        let f = &ep.frames[m.frame];
         forward_kinematics_placements(model, &mut data, &f.q)
             .context("forward kinematics of a recorded frame")?;
         let outlines = robot_outlines(model, &data);
@@ -289,15 +302,30 @@ pub fn run(args: RenderArgs) -> Result<()> {
         });
     }
     let trunks: Vec<[f64; 2]> = reports.iter().map(|r| r.trunk_xz_m).collect();
-    let keep = drop_crowded(&moments, &trunks, CROWD_GAP);
-    let moments = kept(moments, &keep);
-    let snapshots = kept(snapshots, &keep);
-    let reports = kept(reports, &keep);
-    let last_frame = moments.iter().map(|m| m.frame).max().unwrap_or(0);
-    let terrain = &env.world().settings().terrain;
+    let keep = drop_crowded(&ep.moments, &trunks, CROWD_GAP);
+    let last = keep.iter().map(|&i| ep.moments[i].frame).max().unwrap_or(0);
+    Ok((kept(snapshots, &keep), kept(reports, &keep), last))
+}
+
+/// Run `lunar-leap render`.
+pub fn run(args: RenderArgs) -> Result<()> {
+    let task = match args.task {
+        TaskArg::Plane => Task::Plane,
+        TaskArg::Platform => Task::Platform,
+    };
+    let style = StripStyle {
+        width: args.width,
+        ..StripStyle::default()
+    };
+    style.validate()?;
+    let times = args.times.as_deref().map(parse_times).transpose()?;
+    let ep = simulate(&args, task, times.as_deref())?;
+    let (snapshots, reports, last_frame) = poses(&ep)?;
+    let terrain = &ep.env.world().settings().terrain;
     let scene = Scene {
         title: format!(
-            "{who}, {} task, seed {}: side view of the collision shapes",
+            "{}, {} task, seed {}: side view of the collision shapes",
+            ep.who,
             task.name(),
             seed_name(args.seed)
         ),
@@ -308,7 +336,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
             .iter()
             .map(|b| terrain_box_outline(b.center, b.size))
             .collect(),
-        path: frames[..=last_frame]
+        path: ep.frames[..=last_frame]
             .iter()
             .map(|f| [f.q[0], f.q[2]])
             .collect(),
@@ -320,12 +348,12 @@ pub fn run(args: RenderArgs) -> Result<()> {
     let report = Report {
         out: args.out.display().to_string(),
         task: task.name().into(),
-        policy: who,
+        policy: ep.who.clone(),
         seed: args.seed,
         width_px: info.size.0,
         height_px: info.size.1,
-        episode_end_s: frame_t.last().copied().unwrap_or(0.0),
-        ending: ending.name().into(),
+        episode_end_s: ep.frames.last().map_or(0.0, |f| f.t),
+        ending: ep.ending.name().into(),
         snapshots: reports,
     };
     println!("{}", serde_json::to_string_pretty(&report)?);

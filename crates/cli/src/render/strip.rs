@@ -6,7 +6,8 @@
 
 use std::path::Path;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Context, Result, anyhow, bail};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -288,18 +289,23 @@ fn place_labels(
     Ok(placed)
 }
 
-/// Draws `scene` into the PNG file `path`; the image is `style.width` px wide and as high as
-/// the scene needs at equal aspect.
-pub fn draw_strip(path: &Path, scene: &Scene, style: &StripStyle) -> Result<StripInfo> {
-    style.validate()?;
-    register_font();
+/// The strip's world window (m), its labels and its image size.
+struct Layout {
+    x: (f64, f64),
+    z: (f64, f64),
+    labels: Vec<Placed>,
+    size: (u32, u32),
+}
+
+/// The window around the poses and path (padded), the labels placed at the scale the width
+/// gives, and the height that keeps the aspect equal.
+fn layout(scene: &Scene, style: &StripStyle) -> Result<Layout> {
     let all = || pose_points(scene).chain(scene.path.iter());
     let (Some((xa, xb)), Some((_, za))) = (span(all(), |p| p[0]), span(all(), |p| p[1])) else {
         bail!("nothing to draw: the snapshots have no collision outline");
     };
     let (x0, x1) = (xa - style.pad, xb + style.pad);
-    let area_w = style.area_width();
-    let px_per_m = area_w as f64 / (x1 - x0);
+    let px_per_m = style.area_width() as f64 / (x1 - x0);
     let label_font = TextStyle::from(("sans-serif", style.label_font).into_font());
     let labels = place_labels(scene, px_per_m, style, &label_font)?;
     let label_low = labels
@@ -315,14 +321,98 @@ pub fn draw_strip(path: &Path, scene: &Scene, style: &StripStyle) -> Result<Stri
     let z0 = label_low.min(-style.ground_depth) - 0.5 * style.pad;
     let z1 = za.max(box_top) + style.pad;
     let area_h = ((z1 - z0) * px_per_m).round() as u32;
-    let size = (style.width, style.height(area_h));
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    let mut info = StripInfo {
-        size,
-        px_per_m_x: 0.0,
-        px_per_m_z: 0.0,
-    };
-    let mut draw = || -> Result<(), Box<dyn std::error::Error + '_>> {
+    Ok(Layout {
+        x: (x0, x1),
+        z: (z0, z1),
+        labels,
+        size: (style.width, style.height(area_h)),
+    })
+}
+
+/// The chart of a strip.
+type Chart<'a, 'b> =
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A closed polygon: filled with `fill`, edged with `edge`.
+fn polygon(chart: &mut Chart, pts: Vec<(f64, f64)>, fill: RGBColor, edge: RGBColor) -> Result<()> {
+    chart.draw_series(std::iter::once(Polygon::new(pts.clone(), fill.filled())))?;
+    let mut ring = pts;
+    ring.push(ring[0]);
+    chart.draw_series(LineSeries::new(ring, edge.stroke_width(2)))?;
+    Ok(())
+}
+
+/// The ground band, the terrain boxes (clipped to the window) and the trunk's path.
+fn draw_terrain(chart: &mut Chart, scene: &Scene, lay: &Layout) -> Result<()> {
+    let ((x0, x1), (z0, z1)) = (lay.x, lay.z);
+    if scene.ground {
+        let soil = RGBColor(222, 214, 196);
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(x0, z0), (x1, 0.0)],
+            soil.filled(),
+        )))?;
+        chart.draw_series(LineSeries::new(
+            [(x0, 0.0), (x1, 0.0)],
+            BLACK.stroke_width(2),
+        ))?;
+    }
+    for b in &scene.boxes {
+        let pts = b.iter().map(|p| (p[0].clamp(x0, x1), p[1].clamp(z0, z1)));
+        polygon(chart, pts.collect(), RGBColor(190, 190, 190), BLACK)?;
+    }
+    if scene.path.len() > 1 {
+        chart.draw_series(LineSeries::new(
+            scene.path.iter().map(|p| (p[0], p[1])),
+            RGBColor(150, 150, 150).stroke_width(2),
+        ))?;
+    }
+    Ok(())
+}
+
+/// Each snapshot's outlines (far side paler) and label, in its colour along time.
+fn draw_poses(chart: &mut Chart, scene: &Scene, lay: &Layout, style: &StripStyle) -> Result<()> {
+    let n = scene.snapshots.len();
+    for (i, s) in scene.snapshots.iter().enumerate() {
+        let c = ramp(i, n);
+        for o in &s.outlines {
+            let far = o.depth > s.trunk_y + 1e-3;
+            let (fill, edge) = if far {
+                (pale(c, 0.7), pale(c, 0.4))
+            } else {
+                (pale(c, 0.35), c)
+            };
+            polygon(
+                chart,
+                o.points.iter().map(|p| (p[0], p[1])).collect(),
+                fill,
+                edge,
+            )?;
+        }
+        let l = &lay.labels[i];
+        let line_h = l.h / s.label.len().max(1) as f64;
+        for (k, line) in s.label.iter().enumerate() {
+            chart.draw_series(std::iter::once(Text::new(
+                line.clone(),
+                (l.x, l.top - k as f64 * line_h),
+                ("sans-serif", style.label_font)
+                    .into_font()
+                    .color(&c)
+                    .pos(Pos::new(HPos::Center, VPos::Top)),
+            )))?;
+        }
+    }
+    Ok(())
+}
+
+/// Draws `scene` into the PNG file `path`; the image is `style.width` px wide and as high as
+/// the scene needs at equal aspect.
+pub fn draw_strip(path: &Path, scene: &Scene, style: &StripStyle) -> Result<StripInfo> {
+    style.validate()?;
+    register_font();
+    let lay = layout(scene, style)?;
+    let ((x0, x1), (z0, z1)) = (lay.x, lay.z);
+    let root = BitMapBackend::new(path, lay.size).into_drawing_area();
+    let draw = || -> Result<StripInfo> {
         root.fill(&WHITE)?;
         root.draw(&Text::new(
             scene.title.clone(),
@@ -347,68 +437,17 @@ pub fn draw_strip(path: &Path, scene: &Scene, style: &StripStyle) -> Result<Stri
             .light_line_style(WHITE)
             .bold_line_style(RGBColor(225, 225, 225))
             .draw()?;
-        if scene.ground {
-            let soil = RGBColor(222, 214, 196);
-            chart.draw_series(std::iter::once(Rectangle::new(
-                [(x0, z0), (x1, 0.0)],
-                soil.filled(),
-            )))?;
-            chart.draw_series(LineSeries::new(
-                [(x0, 0.0), (x1, 0.0)],
-                BLACK.stroke_width(2),
-            ))?;
-        }
-        for b in &scene.boxes {
-            let clip = |p: &Point2| (p[0].clamp(x0, x1), p[1].clamp(z0, z1));
-            let pts: Vec<(f64, f64)> = b.iter().map(clip).collect();
-            chart.draw_series(std::iter::once(Polygon::new(
-                pts.clone(),
-                RGBColor(190, 190, 190).filled(),
-            )))?;
-            let mut ring = pts;
-            ring.push(ring[0]);
-            chart.draw_series(LineSeries::new(ring, BLACK.stroke_width(2)))?;
-        }
-        if scene.path.len() > 1 {
-            chart.draw_series(LineSeries::new(
-                scene.path.iter().map(|p| (p[0], p[1])),
-                RGBColor(150, 150, 150).stroke_width(2),
-            ))?;
-        }
-        let n = scene.snapshots.len();
-        for (i, s) in scene.snapshots.iter().enumerate() {
-            let c = ramp(i, n);
-            for o in &s.outlines {
-                let far = o.depth > s.trunk_y + 1e-3;
-                let fill = pale(c, if far { 0.7 } else { 0.35 });
-                let pts: Vec<(f64, f64)> = o.points.iter().map(|p| (p[0], p[1])).collect();
-                chart.draw_series(std::iter::once(Polygon::new(pts.clone(), fill.filled())))?;
-                let mut ring = pts;
-                ring.push(ring[0]);
-                let edge = if far { pale(c, 0.4) } else { c };
-                chart.draw_series(LineSeries::new(ring, edge.stroke_width(2)))?;
-            }
-            let l = &labels[i];
-            let line_h = l.h / s.label.len().max(1) as f64;
-            for (k, line) in s.label.iter().enumerate() {
-                chart.draw_series(std::iter::once(Text::new(
-                    line.clone(),
-                    (l.x, l.top - k as f64 * line_h),
-                    ("sans-serif", style.label_font)
-                        .into_font()
-                        .color(&c)
-                        .pos(Pos::new(HPos::Center, VPos::Top)),
-                )))?;
-            }
-        }
+        draw_terrain(&mut chart, scene, &lay)?;
+        draw_poses(&mut chart, scene, &lay, style)?;
         let (pw, ph) = chart.plotting_area().dim_in_pixel();
-        info.px_per_m_x = pw as f64 / (x1 - x0);
-        info.px_per_m_z = ph as f64 / (z1 - z0);
         root.present()?;
-        Ok(())
+        Ok(StripInfo {
+            size: lay.size,
+            px_per_m_x: pw as f64 / (x1 - x0),
+            px_per_m_z: ph as f64 / (z1 - z0),
+        })
     };
-    draw().map_err(|e| anyhow!("cannot write the strip {}: {e}", path.display()))?;
-    Ok(info)
+    draw().with_context(|| format!("cannot write the strip {}", path.display()))
 }
 
 #[cfg(test)]
