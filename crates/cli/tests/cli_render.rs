@@ -163,6 +163,12 @@ fn bad_times_are_errors_naming_the_entry() {
     assert_fails_naming(&render("plane", "0,inf", &out, &[]), "not finite");
     assert_fails_naming(&render("plane", "0,a", &out, &[]), "`a` is not a number");
     assert!(!out.exists());
+    assert_fails_naming(
+        &render("plane", "0", &out, &["--width", "10"]),
+        "--width 10 px",
+    );
+    assert_fails_naming(&render("plane", "0", &out, &["--best"]), "--best");
+    assert!(!out.exists());
 }
 
 #[test]

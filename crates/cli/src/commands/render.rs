@@ -50,7 +50,7 @@ pub struct RenderArgs {
     #[arg(long, value_enum)]
     pub policy: Option<RenderPolicy>,
     /// With --run: the run's best evaluation policy (`policy_best.safetensors`).
-    #[arg(long, requires = "run")]
+    #[arg(long)]
     pub best: bool,
     /// Which task.
     #[arg(long, value_enum)]
@@ -121,6 +121,9 @@ enum Actor {
 /// The task's settings, actor and a label for the title.
 fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)> {
     let Some(run) = &args.run else {
+        if args.best {
+            bail!("--best picks a run's best policy: it needs --run, not --policy mptg");
+        }
         let settings = match &args.settings {
             Some(p) => {
                 let text = std::fs::read_to_string(p)

@@ -296,6 +296,33 @@ mod tests {
     }
 
     #[test]
+    fn hull_keeps_the_corners_of_an_edge_whose_x_has_rounding_noise() {
+        // Regression: a cylinder seen side-on gave a hull without two of its corners, because
+        // 10⁻¹⁸ m of noise in x put a vertical edge's points out of z order in the sweep.
+        let e = 4e-18;
+        let pts = [
+            [-0.02 - e, 0.03],
+            [-0.02 + e, -0.046],
+            [-0.02 - e, -0.03],
+            [-0.02 + e, 0.046],
+            [0.02 + e, 0.03],
+            [0.02 - e, -0.046],
+            [0.02 + e, -0.03],
+            [0.02 - e, 0.046],
+        ];
+        let hull = convex_hull(&pts);
+        assert_eq!(hull.len(), 4, "{hull:?}");
+        for c in [
+            [-0.02, -0.046],
+            [0.02, -0.046],
+            [0.02, 0.046],
+            [-0.02, 0.046],
+        ] {
+            assert!(hull.iter().any(|&p| close(p, c)), "{c:?} not in {hull:?}");
+        }
+    }
+
+    #[test]
     fn hull_drops_interior_and_collinear_points_counter_clockwise() {
         let pts = [
             [0.0, 0.0],
