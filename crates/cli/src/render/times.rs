@@ -156,7 +156,8 @@ pub fn crossed(prev: f64, now: f64, at: f64) -> bool {
 /// The default moments, found in the rollout: for each of the first [`DEFAULT_JUMPS`] jumps
 /// the squat (the prior passes main point 2), then from the episode's jump records `jumps` the
 /// rise (halfway in time from liftoff to apex), the apex, the descent (halfway from apex to
-/// touchdown: the legs reaching for the ground) and the touchdown. Rise and descent are
+/// touchdown: the legs reaching for the ground) and the touchdown, each at the first frame at
+/// or after its time (a touchdown frame shows the contact). Rise and descent are
 /// fill-ins (see [`drop_crowded`]). Liftoff itself is left out: it follows the squat by a few
 /// control steps at the same place. `frame_t` and `frame_tau` are each
 /// frame's episode time and clock `τ`.
