@@ -372,12 +372,17 @@ fn stance_bound_scale_shrinks_the_residual_only_with_a_foot_down() {
     assert!(e.state().foot_contact.iter().any(|&c| c));
     let bound: Vec<f64> = (0..ACT_DIM).map(|j| e.joint_bound(j)).collect();
     e.step(&[1.0; ACT_DIM], &mut obs).unwrap();
-    let prior = e.mptg().joint_targets(e.clock().tau() - e.settings().sim.dt);
+    let prior = e
+        .mptg()
+        .joint_targets(e.clock().tau() - e.settings().sim.dt);
     for j in 0..ACT_DIM {
         let want = [0.0025, 0.005, 0.005][j % 3];
         assert!((bound[j] - want).abs() < 1e-15, "joint {j}: {}", bound[j]);
         assert!((e.residual()[j] - want).abs() < 1e-15, "joint {j}");
-        assert!((e.targets()[j] - (prior[j] + want)).abs() < 1e-9, "joint {j}");
+        assert!(
+            (e.targets()[j] - (prior[j] + want)).abs() < 1e-9,
+            "joint {j}"
+        );
     }
     // zero residual until every foot is in the air, then the full bound
     let mut steps = 0;

@@ -7,6 +7,7 @@
 //! total_steps = 20000
 //! learning_starts = 1000
 //! actor_starts = 0       # the actor's first gradient step (critics only before: warm-up)
+//! actor_every = 1        # then one actor step per this many critic steps (policy delay)
 //! updates_per_step = 1
 //! batch_size = 256
 //! buffer_size = 1000000  # per buffer (the paper's shared buffer is 1.5e6)
@@ -104,6 +105,11 @@ pub struct TrainConfig {
     /// rollouts (for a residual: the prior with small exploration) before the actor moves.
     /// 0 (default): the actor learns with the critics, as the paper.
     pub actor_starts: u64,
+    /// From `actor_starts` on, the actor (and v2's α) takes a gradient step on one update in
+    /// `actor_every` (the critics on every one): a delayed policy update (TD3's "policy
+    /// delay"), so the actor follows a critic that has caught up with the last policy change.
+    /// 1 (default): every update, as the paper.
+    pub actor_every: u64,
     /// Gradient steps per environment step once learning started.
     pub updates_per_step: u32,
     /// Minibatch size.
@@ -171,6 +177,7 @@ impl Default for TrainConfig {
             total_steps: 20_000,
             learning_starts: 1000,
             actor_starts: 0,
+            actor_every: 1,
             updates_per_step: 1,
             batch_size: 256,
             buffer_size: 1_000_000,
@@ -243,6 +250,9 @@ impl TrainConfig {
         }
         if self.total_steps == 0 {
             return Err(RlError::config("total_steps", "must be > 0"));
+        }
+        if self.actor_every == 0 {
+            return Err(RlError::config("actor_every", "must be >= 1"));
         }
         if self.updates_per_step == 0 {
             return Err(RlError::config("updates_per_step", "must be > 0"));

@@ -263,8 +263,9 @@ impl Trainer {
         if self.step > self.config.learning_starts
             && self.buffers[b].len() >= self.config.batch_size
         {
-            let update_actor = self.step > self.config.actor_starts;
+            let actor_on = self.step > self.config.actor_starts;
             for _ in 0..self.config.updates_per_step {
+                let update_actor = actor_on && self.updates % self.config.actor_every == 0;
                 self.buffers[b].sample(&mut self.update_rng, &mut self.batch);
                 let losses = self.agents[t].update(&self.batch, &mut self.update_rng, update_actor);
                 for (s, (_, v)) in self.loss_sums.iter_mut().zip(losses) {

@@ -1,5 +1,5 @@
 //! The residual learner's switches (issue "3M-DRL learns to jump"): the critic warm-up before
-//! the actor moves (`actor_starts`), the penalty on the residual's size (`action_penalty`),
+//! the actor moves (`actor_starts`) and its delayed updates (`actor_every`), the penalty on the residual's size (`action_penalty`),
 //! and the critic-versus-Monte-Carlo check logged as `losses/q_minus_mc`.
 
 use lunar_env::{Env, EnvError, Transition};
@@ -56,6 +56,41 @@ fn the_actor_stays_put_before_actor_starts_while_the_critics_learn() {
             actor0,
             "{algo:?}: the actor never started"
         );
+    }
+}
+
+#[test]
+fn with_actor_every_the_actor_moves_on_one_update_in_k() {
+    for algo in [Algo::V1, Algo::V2] {
+        let cfg = TrainConfig {
+            actor_every: 3,
+            ..small(algo)
+        };
+        let mut tr = Trainer::new(&cfg, &PendulumTasks::single()).unwrap();
+        while tr.updates == 0 {
+            tr.step_once().unwrap();
+        }
+        // one update per step: the actor moved on update 0 (0 % 3 == 0), then on 3, 6, …
+        let mut moved = Vec::new();
+        let mut before = actor_params(&tr);
+        for _ in 0..9 {
+            let u = tr.updates;
+            tr.step_once().unwrap();
+            let now = actor_params(&tr);
+            moved.push((u, now != before));
+            before = now;
+        }
+        for (u, m) in moved {
+            assert_eq!(m, u % 3 == 0, "{algo:?}: update {u}");
+        }
+    }
+    let bad = TrainConfig {
+        actor_every: 0,
+        ..small(Algo::V1)
+    };
+    match bad.validate() {
+        Err(RlError::Config { field, .. }) => assert_eq!(field, "actor_every"),
+        other => panic!("actor_every 0: {other:?}"),
     }
 }
 
