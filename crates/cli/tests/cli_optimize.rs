@@ -147,3 +147,69 @@ fn bad_params_and_unknown_config_keys_are_named() {
     ]);
     assert_fails_naming(&r, "apexx");
 }
+
+/// `--robust --scenarios 2`: the expected objective over two scenarios, 18 parameters by
+/// default; `metrics.json` lists both scenarios' terms before and after, and the last
+/// accepted main points are checkpointed.
+#[test]
+fn robust_tiny_run_reports_every_scenario() {
+    let out = tmp("robust");
+    let mp = repo("assets/mptg/default.toml");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--robust",
+        "--scenarios",
+        "2",
+        "--iterations",
+        "1",
+        "--cycles",
+        "1",
+        "--eval-cycles",
+        "1",
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(m["scenarios"], 2);
+    assert_eq!(m["params"], "times_and_positions");
+    let per = m["per_scenario"].as_array().unwrap();
+    assert_eq!(per.len(), 2);
+    assert!(
+        per[0]["friction"].is_null(),
+        "scenario 0 is the nominal task"
+    );
+    assert!(per[1]["friction"].as_f64().unwrap() >= 0.6);
+    let mean = |side: &str| {
+        per.iter()
+            .map(|s| s[side]["objective"].as_f64().unwrap())
+            .sum::<f64>()
+            / 2.0
+    };
+    let before = m["objective"]["before"]["objective"].as_f64().unwrap();
+    assert!((before - mean("before")).abs() <= 1e-9 * before.abs().max(1.0));
+    let accepted = m["accepted_steps"].as_u64().unwrap();
+    assert_eq!(
+        out.join("checkpoint_main_points.toml").exists(),
+        accepted > 0
+    );
+}
+
+#[test]
+fn scenarios_without_robust_is_refused() {
+    let out = tmp("scenarios");
+    let mp = repo("assets/mptg/default.toml");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--scenarios",
+        "4",
+    ]);
+    assert_fails_naming(&r, "--scenarios needs --robust");
+}

@@ -1,6 +1,8 @@
 //! Cost of one exact gradient of `J` (18 parameters: times, x, z) against one primal rollout,
-//! over a 1 s horizon of the default main points. `cargo bench -p lunar-opt --bench gradient`;
-//! the ratio is printed by `cargo run --release -p lunar-opt --example gradient_cost`.
+//! over a 1 s horizon of the default main points, and of the robust objective's gradient over
+//! a 4-scenario set (one robust SCP iteration is one such gradient plus one primal trial).
+//! `cargo bench -p lunar-opt --bench gradient`; the ratio is printed by
+//! `cargo run --release -p lunar-opt --example gradient_cost`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use lunar_model::{BaseKind, Model};
@@ -9,6 +11,11 @@ use lunar_opt::{Objective, ObjectiveSettings, ParamSet};
 use lunar_sim::SimSettings;
 
 fn objective(params: ParamSet) -> Objective {
+    objective_with(params, 0)
+}
+
+/// `scenarios` = 0: the nominal objective; else the robust one over that many scenarios.
+fn objective_with(params: ParamSet, scenarios: usize) -> Objective {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
     let model = Model::from_urdf_file(format!("{root}/assets/a1/a1.urdf"), BaseKind::Floating)
         .expect("bundled A1")
@@ -18,6 +25,10 @@ fn objective(params: ParamSet) -> Objective {
         ..Default::default()
     };
     s.rollout.duration = Some(1.0);
+    if scenarios > 0 {
+        s.robust.enabled = true;
+        s.robust.scenarios = scenarios;
+    }
     Objective::new(
         model,
         SimSettings::default(),
@@ -44,6 +55,16 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("gradient_18_chunk_6", |b| {
         b.iter(|| obj.gradient_chunked::<6>(&th).expect("gradient"))
+    });
+    g.finish();
+    let robust = objective_with(ParamSet::TimesAndPositions, 4);
+    let mut g = c.benchmark_group("robust_objective_1s_4_scenarios");
+    g.sample_size(10);
+    g.bench_function("primal_rollouts", |b| {
+        b.iter(|| robust.value(&th).expect("rollouts"))
+    });
+    g.bench_function("gradient_18", |b| {
+        b.iter(|| robust.gradient(&th).expect("gradient"))
     });
     g.finish();
 }

@@ -9,12 +9,14 @@
 //! - [`params`]: θ (6 times, or 18 = times, x, z) and [`GenericMptg`], the scalar-generic
 //!   prior built from `lunar_mptg`'s generic spline and IK;
 //! - [`settings`]: [`ObjectiveSettings`], [`ScpSettings`], the TOML [`OptimizeConfig`];
+//! - [`scenario`]: the seeded scenario set of the robust (expected) objective;
 //! - [`metrics`]: per-cycle apex, distance and falls of an `f64` trace.
 
 pub mod error;
 pub mod metrics;
 pub mod objective;
 pub mod params;
+pub mod scenario;
 pub mod scp;
 pub mod settings;
 
@@ -22,7 +24,9 @@ pub use error::OptError;
 pub use metrics::{CycleMetrics, OpenLoopMetrics};
 pub use objective::{Evaluation, GRADIENT_CHUNK, Objective, Terms, TraceRow};
 pub use params::{GenericMptg, ParamSet};
+pub use scenario::{Scenario, scenarios};
 pub use scp::{IterationLog, ScpResult, Termination, optimize};
 pub use settings::{
-    ObjectiveSettings, OptimizeConfig, RolloutSettings, ScpSettings, Smoothing, Weights,
+    ClearanceSettings, ObjectiveSettings, OptimizeConfig, RobustSettings, RolloutSettings,
+    ScpSettings, Smoothing, Weights,
 };

@@ -1,4 +1,4 @@
-//! Open-loop jump metrics of an `f64` trace, per MPTG cycle: apex height (largest trunk-origin
+//! Open-loop jump metrics of an `f64` trace, per prior-clock cycle: apex height (largest trunk-origin
 //! z in the cycle; the robot starts on flat ground at z = 0, so this is Table 2's apex height
 //! above the surface left), forward distance (trunk x at the end minus at the start of the
 //! cycle), airborne time (no foot force), largest |pitch|, and whether the robot fell
@@ -53,13 +53,24 @@ fn mean_std(xs: &[f64]) -> (f64, f64) {
 }
 
 impl OpenLoopMetrics {
-    /// Metrics of `trace` (rows after each step, `dt` apart) for cycles of `steps_per_cycle`
-    /// rows; `x0` is the trunk x before the first step.
-    pub fn from_trace(trace: &[TraceRow], steps_per_cycle: usize, dt: f64, x0: f64) -> Self {
-        let spc = steps_per_cycle.max(1);
+    /// Metrics of `trace` (rows after each step, `dt` apart), one cycle per turn of the prior
+    /// clock (a new cycle starts where τ wraps back); `x0` is the trunk x before the first
+    /// step.
+    pub fn from_trace(trace: &[TraceRow], dt: f64, x0: f64) -> Self {
         let mut cycles = Vec::new();
         let mut start_x = x0;
-        for (c, chunk) in trace.chunks(spc).enumerate() {
+        let mut chunks: Vec<&[TraceRow]> = Vec::new();
+        let mut begin = 0;
+        for k in 1..trace.len() {
+            if trace[k].tau < trace[k - 1].tau {
+                chunks.push(&trace[begin..k]);
+                begin = k;
+            }
+        }
+        if begin < trace.len() {
+            chunks.push(&trace[begin..]);
+        }
+        for (c, chunk) in chunks.into_iter().enumerate() {
             let apex_height = chunk.iter().map(|r| r.z).fold(f64::NEG_INFINITY, f64::max);
             let end_x = chunk.last().map_or(start_x, |r| r.x);
             cycles.push(CycleMetrics {

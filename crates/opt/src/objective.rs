@@ -10,14 +10,22 @@
 //! `τ_jk = K_p(q*_j − q_j) − K_d q̇_j` (before clipping) and effort limit `τ̄_j`:
 //!
 //! ```text
-//! (1) J = −w_h·H − w_d·D + w_a·A + w_τ·E + w_n·N_c                     (minimised)
+//! (1) J = −w_h·H − w_d·D + w_a·A + w_τ·E + w_n·N_c + w_s·S + w_c·C + w_f·F   (minimised)
 //! (2) H = (1/C) Σ_c  smax_β{z_k : k ∈ c},   smax_β(y) = max y + ln Σ exp(β(y_k − max y))/β
 //! (3) A = (1/N) Σ_k  (1 − R_zz,k) · F_k/(F_k + f₀),   1 − R_zz = 2(q_x² + q_y²)
 //! (4) E = (1/N) Σ_k Σ_j  max(0, |τ_jk|/τ̄_j − 1)²,   N_c = (1/N) Σ_k G_k/(m g)
 //!     D = (x_N − x_0)/C
 //! (4b) S = (1/C) Σ_c [ (1 − R_zz) + (s_ω‖ω‖)² + (s_v‖v‖)² ] at the end of cycle c
+//! (4c) C = (max(0, g − h)/g)²,   h = −smax_{β_c}{−h_k},   F = 1 − (progress at a fall)
 //! (5) g_τ = smax_{β_τ}{|τ_jk|/τ̄_j}   (the torque constraint g_τ ≤ r̄ of the SCP)
 //! ```
+//!
+//! with `h_k` the lowest non-foot probe's gap to the ground after step `k`
+//! ([`World::nonfoot_gap`], the box corners of thighs, calves and trunk) and `g` the clearance
+//! goal. The rollout stops at a fall (more than `fall_contacts` non-foot contact points, the
+//! jump tasks' termination), and `F` is the fraction of the horizon it lost (piecewise
+//! constant: it counts in the SCP's merit, its derivative is zero). Over a scenario set
+//! ([`crate::scenario`]) `J` and every term are the means over the scenarios.
 //!
 //! `H` rewards the apex height (soft maximum instead of apex detection), `D` the forward
 //! distance per cycle, `A` penalises a tilted trunk while the feet carry load (landing and
@@ -31,14 +39,16 @@
 //! so they are exact and overflow-free in any scalar.
 
 use lunar_model::{Model, Scalar};
-use lunar_mptg::{LegGeometry, MainPoints, N_JOINTS};
+use lunar_mptg::{LegGeometry, MainPoints, N_JOINTS, PRE_LANDING_POINT, PriorClock};
 use lunar_sim::{SimSettings, World};
 use nalgebra::{Const, U1};
 use num_dual::DualSVec64;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::OptError;
 use crate::params::GenericMptg;
+use crate::scenario::{Scenario, scenarios};
 use crate::settings::ObjectiveSettings;
 
 /// Directions per dual rollout in [`Objective::gradient`] (three `DualSVec64<6>` rollouts for
@@ -65,6 +75,10 @@ pub struct Terms<S: Scalar> {
     pub torque_ratio: S,
     /// `S`: mean end-of-cycle state error (eq. (4b)).
     pub terminal: S,
+    /// `h`: soft minimum over the rollout of the non-foot clearance (m, eq. (4c)).
+    pub clearance: S,
+    /// `F`: fraction of the horizon lost to a fall (0 without a fall; primal only).
+    pub fall: S,
 }
 
 impl<S: Scalar> Terms<S> {
@@ -79,6 +93,28 @@ impl<S: Scalar> Terms<S> {
             non_foot: self.non_foot.val(),
             torque_ratio: self.torque_ratio.val(),
             terminal: self.terminal.val(),
+            clearance: self.clearance.val(),
+            fall: self.fall.val(),
+        }
+    }
+}
+
+impl Terms<f64> {
+    /// The mean of every term over `terms` (the scenarios' terms; not empty).
+    pub fn mean(terms: &[Terms<f64>]) -> Terms<f64> {
+        let n = terms.len().max(1) as f64;
+        let m = |f: fn(&Terms<f64>) -> f64| terms.iter().map(f).sum::<f64>() / n;
+        Terms {
+            objective: m(|t| t.objective),
+            apex: m(|t| t.apex),
+            distance: m(|t| t.distance),
+            attitude: m(|t| t.attitude),
+            torque_excess: m(|t| t.torque_excess),
+            non_foot: m(|t| t.non_foot),
+            torque_ratio: m(|t| t.torque_ratio),
+            terminal: m(|t| t.terminal),
+            clearance: m(|t| t.clearance),
+            fall: m(|t| t.fall),
         }
     }
 }
@@ -86,8 +122,10 @@ impl<S: Scalar> Terms<S> {
 /// One sample of a traced `f64` rollout (after each physics step).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct TraceRow {
-    /// MPTG time (s).
+    /// Rollout time (s).
     pub t: f64,
+    /// The prior clock's time τ (s) after the step.
+    pub tau: f64,
     /// Trunk origin (m).
     pub x: f64,
     /// Trunk origin (m).
@@ -102,6 +140,8 @@ pub struct TraceRow {
     pub foot_forces: [f64; 4],
     /// Non-foot contact points.
     pub non_foot_contacts: usize,
+    /// Non-foot clearance (m, [`World::nonfoot_clearance`]).
+    pub clearance: f64,
     /// Largest commanded torque ratio `|τ|/τ̄` over the joints.
     pub torque_ratio: f64,
     /// Thigh target (rad).
@@ -155,7 +195,38 @@ impl<S: Scalar> SoftMax<S> {
     }
 }
 
-/// The objective over a fixed model, simulator settings and base main points.
+/// Rotation matrix (row-major) of a unit quaternion `(x, y, z, w)`.
+fn rotation<S: Scalar>(x: S, y: S, z: S, w: S) -> [[S; 3]; 3] {
+    let (one, two) = (S::one(), S::of(2.0));
+    [
+        [
+            one - two * (y * y + z * z),
+            two * (x * y - z * w),
+            two * (x * z + y * w),
+        ],
+        [
+            two * (x * y + z * w),
+            one - two * (x * x + z * z),
+            two * (y * z - x * w),
+        ],
+        [
+            two * (x * z - y * w),
+            two * (y * z + x * w),
+            one - two * (x * x + y * y),
+        ],
+    ]
+}
+
+/// One member of the scenario set: the scenario and the simulator settings it implies.
+#[derive(Debug, Clone)]
+struct Member {
+    scenario: Scenario,
+    sim: SimSettings,
+}
+
+/// The objective over a fixed model, simulator settings, scenario set and base main points:
+/// `J(θ)` is the mean of eq. (1) over the scenarios ([`crate::scenario`]; one nominal
+/// scenario unless `robust.enabled`).
 #[derive(Debug, Clone)]
 pub struct Objective {
     model: Model<f64>,
@@ -163,20 +234,19 @@ pub struct Objective {
     settings: ObjectiveSettings,
     base: MainPoints,
     geometry: LegGeometry,
-    /// `lowest foot point − z_foot(0)`: the constant part of the spawn height (m).
-    foot_offset: f64,
-    nq: usize,
-    nv: usize,
+    members: Vec<Member>,
     idx_q: Vec<usize>,
     settle_steps: usize,
     weight: f64,
-    n_steps: usize,
-    steps_per_cycle: usize,
+    /// Physics steps after which the rollout ends (`duration`) or is cut (cycles mode).
+    max_steps: usize,
+    /// Steps per control period (the residual's hold).
+    hold_steps: usize,
 }
 
 impl Objective {
-    /// Validates the settings, the base main points (full MPTG validation) and settles the
-    /// robot in its standing pose (`f64`, once).
+    /// Validates the settings, the base main points (full MPTG validation) and the model,
+    /// and builds the scenario set.
     pub fn new(
         model: Model<f64>,
         sim: SimSettings,
@@ -187,7 +257,7 @@ impl Objective {
         settings.validate()?;
         sim.validate().map_err(OptError::World)?;
         base.validate(&geometry)?;
-        let mut world = World::new(model.clone(), sim.clone()).map_err(OptError::World)?;
+        let world = World::new(model.clone(), sim.clone()).map_err(OptError::World)?;
         if world.actuation().len() != N_JOINTS {
             return Err(OptError::Model(format!(
                 "model `{}` has {} actuated joints, the MPTG drives {N_JOINTS}",
@@ -210,52 +280,39 @@ impl Objective {
                 model.name
             )));
         }
-        let r = &settings.rollout;
-        // Spawn as the jump tasks do (`lunar_env::JumpEnv::reset`): level at the origin in the
-        // MPTG initial posture a_MPTG(0), lowest foot sphere `stand_clearance` above the ground.
-        // With all legs alike and the trunk level, that lowest point is `c + z_foot(0)` with a
-        // constant `c` (thigh-joint height in the trunk minus the foot radius), found here once.
-        let base_mptg = lunar_mptg::Mptg::new(base.clone(), geometry)?;
-        let pose = base_mptg.joint_targets(0.0);
-        let idx_q = world.actuation().idx_q.clone();
-        let mut q: Vec<f64> = world.q().iter().copied().collect();
-        for (j, &iq) in idx_q.iter().enumerate() {
-            q[iq] = pose[j];
-        }
-        let v = vec![0.0; model.nv];
-        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
-        world.update_kinematics();
-        let lowest = world
-            .feet()
-            .iter()
-            .map(|f| {
-                let p = &world.primitives()[f.primitive];
-                let x = &world.data().world_from_body[p.body];
-                (x.rotation * p.points[0] + x.translation).z - p.radius
+        let members = scenarios(&settings.robust)
+            .into_iter()
+            .map(|scenario| {
+                let sim = scenario.apply(&sim);
+                sim.validate().map_err(OptError::World)?;
+                Ok(Member { scenario, sim })
             })
-            .fold(f64::INFINITY, f64::min);
-        let foot_offset = lowest - base_mptg.foot(0.0).1;
+            .collect::<Result<Vec<_>, OptError>>()?;
+        let r = &settings.rollout;
         let dt = sim.dt;
         let settle_steps = (r.settle_time / dt).round() as usize;
-        let duration = r.duration.unwrap_or(r.cycles as f64 * base.period);
-        let n_steps = ((duration / dt).round() as usize).max(1);
-        let steps_per_cycle = ((base.period / dt).round() as usize).max(1);
+        // cycles mode: K clock cycles, cut at twice K·T (a touchdown clock holds each cycle
+        // for the flight's excess; `lunar_env::time_for_jumps` allows the same factor)
+        let max_time = match r.duration {
+            Some(d) => d,
+            None => 2.0 * r.cycles as f64 * base.period,
+        };
+        let max_steps = ((max_time / dt).round() as usize).max(1);
+        let hold_steps = ((r.control_dt / dt).round() as usize).max(1);
         let weight = model.total_mass() * sim.gravity_magnitude();
-        let (nq, nv) = (model.nq, model.nv);
+        let idx_q = world.actuation().idx_q.clone();
         Ok(Self {
             model,
             sim,
             settings,
             base,
             geometry,
-            foot_offset,
-            nq,
-            nv,
+            members,
             idx_q,
             settle_steps,
             weight: weight.max(f64::MIN_POSITIVE),
-            n_steps,
-            steps_per_cycle,
+            max_steps,
+            hold_steps,
         })
     }
 
@@ -271,40 +328,97 @@ impl Objective {
     pub fn geometry(&self) -> &LegGeometry {
         &self.geometry
     }
-    /// The simulator settings.
+    /// The (nominal) simulator settings.
     pub fn sim(&self) -> &SimSettings {
         &self.sim
     }
-    /// Physics steps per rollout.
+    /// Most physics steps per rollout (the horizon `duration`, or the cut at 2·K·T).
     pub fn n_steps(&self) -> usize {
-        self.n_steps
+        self.max_steps
+    }
+    /// The scenarios (the first is the nominal one unless `robust.include_nominal` is off).
+    pub fn scenarios(&self) -> Vec<&Scenario> {
+        self.members.iter().map(|m| &m.scenario).collect()
     }
     /// θ of the base main points.
     pub fn theta0(&self) -> Vec<f64> {
         self.settings.params.theta(&self.base)
     }
-    /// `J(θ)` and its terms in `f64` (one primal rollout).
+
+    /// `J(θ)` and its terms in `f64`: the mean over the scenarios (in parallel).
     pub fn value(&self, theta: &[f64]) -> Result<Terms<f64>, OptError> {
-        self.rollout::<f64>(theta, None)
+        Ok(Terms::mean(&self.scenario_values(theta)?))
     }
 
-    /// [`Objective::value`] also returning the per-step trace; its first row is the settled
-    /// state at t = 0 (before the first MPTG step).
+    /// The terms of every scenario (one primal rollout each, in parallel).
+    pub fn scenario_values(&self, theta: &[f64]) -> Result<Vec<Terms<f64>>, OptError> {
+        self.members
+            .par_iter()
+            .map(|m| self.rollout_in::<f64>(m, theta, None))
+            .collect()
+    }
+
+    /// The first scenario's terms and per-step trace; its first row is the settled state at
+    /// t = 0 (before the first MPTG step).
     pub fn trace(&self, theta: &[f64]) -> Result<(Terms<f64>, Vec<TraceRow>), OptError> {
-        let mut rows = Vec::with_capacity(self.n_steps + 1);
-        let t = self.rollout::<f64>(theta, Some(&mut rows))?;
+        self.trace_scenario(0, theta)
+    }
+
+    /// [`Objective::trace`] of scenario `i`.
+    pub fn trace_scenario(
+        &self,
+        i: usize,
+        theta: &[f64],
+    ) -> Result<(Terms<f64>, Vec<TraceRow>), OptError> {
+        let m = self.members.get(i).ok_or_else(|| {
+            OptError::Model(format!(
+                "scenario {i} does not exist ({} scenarios)",
+                self.members.len()
+            ))
+        })?;
+        let mut rows = Vec::with_capacity(self.max_steps + 1);
+        let t = self.rollout_in::<f64>(m, theta, Some(&mut rows))?;
         Ok((t, rows))
     }
 
-    /// `J`, `∂J/∂θ` and `∂g_τ/∂θ` by forward-mode dual numbers, in chunks of
-    /// [`GRADIENT_CHUNK`] directions.
+    /// `J`, `∂J/∂θ` and `∂g_τ/∂θ` (means over the scenarios) by forward-mode dual numbers,
+    /// in chunks of [`GRADIENT_CHUNK`] directions.
     pub fn gradient(&self, theta: &[f64]) -> Result<Evaluation, OptError> {
         self.gradient_chunked::<GRADIENT_CHUNK>(theta)
     }
 
-    /// [`Objective::gradient`] with chunks of `C` directions (`⌈n/C⌉` dual rollouts).
+    /// [`Objective::gradient`] with chunks of `C` directions (`⌈n/C⌉` dual rollouts per
+    /// scenario; the scenarios in parallel).
     pub fn gradient_chunked<const C: usize>(&self, theta: &[f64]) -> Result<Evaluation, OptError> {
         self.settings.params.check_len(theta.len())?;
+        let per: Vec<Evaluation> = self
+            .members
+            .par_iter()
+            .map(|m| self.member_gradient::<C>(m, theta))
+            .collect::<Result<_, _>>()?;
+        let n = theta.len();
+        let k = per.len() as f64;
+        let mut grad_objective = vec![0.0; n];
+        let mut grad_torque_ratio = vec![0.0; n];
+        for e in &per {
+            for i in 0..n {
+                grad_objective[i] += e.grad_objective[i] / k;
+                grad_torque_ratio[i] += e.grad_torque_ratio[i] / k;
+            }
+        }
+        let terms: Vec<Terms<f64>> = per.iter().map(|e| e.terms).collect();
+        Ok(Evaluation {
+            terms: Terms::mean(&terms),
+            grad_objective,
+            grad_torque_ratio,
+        })
+    }
+
+    fn member_gradient<const C: usize>(
+        &self,
+        member: &Member,
+        theta: &[f64],
+    ) -> Result<Evaluation, OptError> {
         let n = theta.len();
         let mut grad_objective = vec![0.0; n];
         let mut grad_torque_ratio = vec![0.0; n];
@@ -322,7 +436,7 @@ impl Objective {
                     }
                 })
                 .collect();
-            let t = self.rollout::<DualSVec64<C>>(&th, None)?;
+            let t = self.rollout_in::<DualSVec64<C>>(member, &th, None)?;
             let go = t.objective.eps.unwrap_generic(Const::<C>, U1);
             let gt = t.torque_ratio.eps.unwrap_generic(Const::<C>, U1);
             for i in start..(start + C).min(n) {
@@ -338,44 +452,117 @@ impl Objective {
         })
     }
 
-    /// The rollout in scalar `S` (θ seeded by the caller); fills `trace` when given.
+    /// The nominal scenario's rollout in scalar `S` (θ seeded by the caller); fills `trace`
+    /// when given.
     pub fn rollout<S: Scalar>(
         &self,
         theta: &[S],
-        mut trace: Option<&mut Vec<TraceRow>>,
+        trace: Option<&mut Vec<TraceRow>>,
     ) -> Result<Terms<S>, OptError> {
-        let mptg = GenericMptg::new(self.settings.params, &self.base, theta, self.geometry)?;
-        let mut world =
-            World::new(self.model.cast::<S>(), self.sim.clone()).map_err(OptError::World)?;
-        // spawn (see `Objective::new`) and settle holding a_MPTG(0), all in S
-        let mut pose = vec![S::zero(); N_JOINTS];
-        mptg.joint_targets(0.0, &mut pose)?;
-        let mut q0 = vec![S::zero(); self.nq];
-        q0[6] = S::one();
-        q0[2] = S::of(self.settings.rollout.stand_clearance - self.foot_offset)
-            - mptg.spline().z.value(S::zero());
-        for (j, &iq) in self.idx_q.iter().enumerate() {
-            q0[iq] = pose[j];
+        self.rollout_in(&self.members[0], theta, trace)
+    }
+
+    /// Spawns the robot as the jump tasks do (`lunar_env::JumpEnv::reset`): at the origin in
+    /// the posture `pose` (with the scenario's joint offsets), trunk at the scenario's roll
+    /// and pitch, lowest foot sphere `stand_clearance` above the ground (found in `S`); then
+    /// settles holding that posture, adds the scenario's velocity kick and restarts the clock
+    /// at t = 0. Returns the held posture.
+    fn spawn_and_settle<S: Scalar>(
+        &self,
+        world: &mut World<S>,
+        scenario: &Scenario,
+        pose: &[S],
+    ) -> Result<Vec<S>, OptError> {
+        let held: Vec<S> = pose
+            .iter()
+            .zip(&scenario.joint_offsets)
+            .map(|(p, o)| *p + S::of(*o))
+            .collect();
+        let [roll, pitch] = scenario.roll_pitch;
+        let (cr, sr) = ((0.5 * roll).cos(), (0.5 * roll).sin());
+        let (cp, sp) = ((0.5 * pitch).cos(), (0.5 * pitch).sin());
+        let nq = self.model.nq;
+        let mut q = vec![S::zero(); nq];
+        // q_y(pitch) · q_x(roll) as (x, y, z, w), as the jump tasks spawn
+        for (k, c) in [cp * sr, sp * cr, -sp * sr, cp * cr]
+            .into_iter()
+            .enumerate()
+        {
+            q[3 + k] = S::of(c);
         }
-        let v0 = vec![S::zero(); self.nv];
-        world.set_state(&q0, &v0, 0.0).map_err(OptError::World)?;
+        q[2] = S::one();
+        for (j, &iq) in self.idx_q.iter().enumerate() {
+            q[iq] = held[j];
+        }
+        let v = vec![S::zero(); self.model.nv];
+        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
+        world.update_kinematics();
+        let mut lowest: Option<S> = None;
+        for f in world.feet() {
+            let p = &world.primitives()[f.primitive];
+            let x = &world.data().world_from_body[p.body];
+            let z = (x.rotation * p.points[0] + x.translation).z - p.radius;
+            if lowest.is_none_or(|l| z.val() < l.val()) {
+                lowest = Some(z);
+            }
+        }
+        let lowest = lowest.expect("feet checked in Objective::new");
+        q[2] += S::of(self.settings.rollout.stand_clearance) - lowest;
+        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
         for _ in 0..self.settle_steps {
-            world.step(&pose).map_err(|source| OptError::Sim {
+            world.step(&held).map_err(|source| OptError::Sim {
                 time: world.time() - self.settings.rollout.settle_time,
                 source,
             })?;
         }
-        world
-            .set_state(
-                &world.q().iter().copied().collect::<Vec<S>>(),
-                &world.v().iter().copied().collect::<Vec<S>>(),
-                0.0,
-            )
-            .map_err(OptError::World)?;
+        let q: Vec<S> = world.q().iter().copied().collect();
+        let mut v: Vec<S> = world.v().iter().copied().collect();
+        // v[0..3] is the trunk-frame linear velocity: rotate the world-frame kick into it
+        let r = rotation(q[3], q[4], q[5], q[6]);
+        for i in 0..3 {
+            for (k, row) in r.iter().enumerate() {
+                v[i] += row[i] * S::of(scenario.kick[k]);
+            }
+            v[3 + i] += S::of(scenario.kick[3 + i]);
+        }
+        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
+        Ok(held)
+    }
+
+    /// The rollout of scenario `member` in scalar `S`.
+    ///
+    /// The prior is read at the [`PriorClock`]'s time `τ`, advanced after every physics step
+    /// with `touching` = some foot's normal force above `rollout.contact_force`, as the jump
+    /// tasks run it. The clock runs on primal values; its derivative treats the touchdown
+    /// step as fixed (like every contact event) and carries `t_5` through the hold: while
+    /// holding, the prior is read at the `S`-valued `t_5`, so the held target is point 5
+    /// exactly, value and derivative; after a hold `τ = t_5 + m·dt` (mod T) and so
+    /// `∂τ/∂t_5 = 1`. The rollout ends after K clock cycles (or at `duration`, or the cut at
+    /// 2·K·T), or at a fall (more than `fall_contacts` non-foot contact points).
+    fn rollout_in<S: Scalar>(
+        &self,
+        member: &Member,
+        theta: &[S],
+        mut trace: Option<&mut Vec<TraceRow>>,
+    ) -> Result<Terms<S>, OptError> {
+        let set = self.settings.params;
+        let mptg = GenericMptg::new(set, &self.base, theta, self.geometry)?;
+        let primal: Vec<f64> = theta.iter().map(|x| x.val()).collect();
+        let points = set.apply(&self.base, &primal)?;
+        let r = &self.settings.rollout;
+        let mut clock = PriorClock::new(r.clock, &points);
+        let t5 = theta[PRE_LANDING_POINT];
+        let t5_shift = t5 - S::of(t5.val());
+        let mut world =
+            World::new(self.model.cast::<S>(), member.sim.clone()).map_err(OptError::World)?;
+        let mut pose = vec![S::zero(); N_JOINTS];
+        mptg.joint_targets(0.0, &mut pose)?;
+        let held = self.spawn_and_settle(&mut world, &member.scenario, &pose)?;
         if let Some(rows) = trace.as_deref_mut() {
             let q = world.q();
             rows.push(TraceRow {
                 t: 0.0,
+                tau: 0.0,
                 x: q[0].val(),
                 y: q[1].val(),
                 z: q[2].val(),
@@ -383,9 +570,10 @@ impl Objective {
                 foot_force: 0.0,
                 foot_forces: [0.0; 4],
                 non_foot_contacts: 0,
+                clearance: world.nonfoot_clearance(),
                 torque_ratio: 0.0,
-                thigh_target: pose[1].val(),
-                knee_target: pose[2].val(),
+                thigh_target: held[1].val(),
+                knee_target: held[2].val(),
             });
         }
         let act = world.actuation();
@@ -403,31 +591,44 @@ impl Objective {
             })
             .collect();
         let sm = &self.settings.smoothing;
+        let cl = &self.settings.clearance;
         let w = &self.settings.weights;
         let dt = self.sim.dt;
         let f0 = S::of(sm.contact_force_scale);
         let mut targets = vec![S::zero(); N_JOINTS];
         let (mut ahead, mut behind) = (targets.clone(), targets.clone());
-        let feedforward = self.settings.rollout.velocity_feedforward;
+        let mut residual = member.scenario.residual();
+        let mut u = [0.0; N_JOINTS];
         let mut apex_sum = S::zero();
         let mut cycles = 0usize;
         let mut apex = SoftMax::<S>::new(sm.apex_sharpness);
         let mut torque_max = SoftMax::<S>::new(sm.torque_sharpness);
+        let mut low_gap = SoftMax::<S>::new(cl.sharpness);
         let (mut att, mut excess, mut nonfoot) = (S::zero(), S::zero(), S::zero());
         let mut terminal = S::zero();
+        let mut held_once = false;
+        let mut fall_at: Option<f64> = None;
+        let mut steps = 0usize;
         let x0 = world.q()[0];
-        for k in 0..self.n_steps {
+        for k in 0..self.max_steps {
             let t = k as f64 * dt;
-            mptg.joint_targets(t, &mut targets)?;
-            if feedforward {
-                mptg.joint_targets(t + dt, &mut ahead)?;
-                mptg.joint_targets(t - dt, &mut behind)?;
+            let tau = S::of(clock.tau()) + if held_once { t5_shift } else { S::zero() };
+            mptg.joint_targets_at(tau, &mut targets)?;
+            if r.velocity_feedforward {
+                mptg.joint_targets_at(tau + S::of(dt), &mut ahead)?;
+                mptg.joint_targets_at(tau - S::of(dt), &mut behind)?;
                 for j in 0..N_JOINTS {
                     if kp[j].val() > 0.0 {
                         let qd = (ahead[j] - behind[j]) / S::of(2.0 * dt);
                         targets[j] += kd[j] / kp[j] * qd;
                     }
                 }
+            }
+            if k % self.hold_steps == 0 {
+                residual.next(&mut u);
+            }
+            for (tg, du) in targets.iter_mut().zip(&u) {
+                *tg += S::of(*du);
             }
             // commanded torques at the step's start state (what the PD law sees)
             let mut ratio_max = 0.0f64;
@@ -450,13 +651,20 @@ impl Objective {
             let info = world
                 .step(&targets)
                 .map_err(|source| OptError::Sim { time: t, source })?;
+            steps += 1;
             let q = world.q();
             apex.push(q[2]);
+            let gap = world.nonfoot_gap();
+            if gap.val().is_finite() {
+                low_gap.push(-gap);
+            }
             let tilt = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
             let mut f = S::zero();
             let mut per_foot = [0.0; 4];
+            let mut touching = false;
             for (i, foot) in world.feet().iter().enumerate() {
                 f += foot.normal_force;
+                touching |= foot.normal_force.val() > r.contact_force;
                 if i < per_foot.len() {
                     per_foot[i] = foot.normal_force.val();
                 }
@@ -472,6 +680,7 @@ impl Objective {
                 let rpy = lunar_sim::quat_to_rpy(qv[0], qv[1], qv[2], qv[3]);
                 rows.push(TraceRow {
                     t: t + dt,
+                    tau: clock.tau(),
                     x: q[0].val(),
                     y: q[1].val(),
                     z: q[2].val(),
@@ -479,12 +688,19 @@ impl Objective {
                     foot_force: f.val(),
                     foot_forces: per_foot,
                     non_foot_contacts: info.nontactile_contacts,
+                    clearance: gap.val(),
                     torque_ratio: ratio_max,
                     thigh_target: targets[1].val(),
                     knee_target: targets[2].val(),
                 });
             }
-            if (k + 1) % self.steps_per_cycle == 0 || k + 1 == self.n_steps {
+            let wrapped = clock.advance(dt, touching);
+            held_once |= clock.holding();
+            let fell = info.nontactile_contacts > r.fall_contacts;
+            let last = fell
+                || k + 1 == self.max_steps
+                || (r.duration.is_none() && clock.cycles() as usize >= r.cycles);
+            if wrapped || last {
                 let v = world.v();
                 let (sw, sv) = (
                     S::of(sm.terminal_angular_scale),
@@ -499,19 +715,41 @@ impl Objective {
                 cycles += 1;
                 apex = SoftMax::new(sm.apex_sharpness);
             }
+            if fell {
+                fall_at = Some(t + dt);
+            }
+            if last {
+                break;
+            }
         }
-        let n = S::of(self.n_steps as f64);
+        // progress through the horizon when the rollout stopped (1 without a fall)
+        let progress = match (fall_at, r.duration) {
+            (None, _) => 1.0,
+            (Some(tf), Some(d)) => tf / d,
+            (Some(_), None) => (clock.cycles() as f64 + clock.phase()) / r.cycles as f64,
+        };
+        let lost = (1.0 - progress).clamp(0.0, 1.0);
+        let n = S::of(steps as f64);
         let c = S::of(cycles as f64);
         let h = apex_sum / c;
         let d = (world.q()[0] - x0) / c;
         let a = att / n;
         let e = excess / n;
         let nc = nonfoot / (n * S::of(self.weight));
+        let clearance = -low_gap.value();
+        let deficit = (S::of(cl.goal) - clearance) / S::of(cl.goal);
+        let clearance_penalty = if deficit.val() > 0.0 {
+            deficit * deficit
+        } else {
+            S::zero()
+        };
         let objective = -S::of(w.apex) * h - S::of(w.distance) * d
             + S::of(w.attitude) * a
             + S::of(w.torque) * e
             + S::of(w.non_foot_contact) * nc
-            + S::of(w.terminal) * (terminal / c);
+            + S::of(w.terminal) * (terminal / c)
+            + S::of(cl.weight) * clearance_penalty
+            + S::of(w.fall * lost);
         Ok(Terms {
             objective,
             apex: h,
@@ -521,6 +759,8 @@ impl Objective {
             non_foot: nc,
             torque_ratio: torque_max.value(),
             terminal: terminal / c,
+            clearance,
+            fall: S::of(lost),
         })
     }
 }

@@ -150,7 +150,13 @@ impl<S: Scalar> GenericMptg<S> {
     /// (legs [`LEGS`], each hip, thigh, knee; hip 0), into `out` (length [`N_JOINTS`]).
     /// Errors if the foot leaves the leg's reach.
     pub fn joint_targets(&self, t: f64, out: &mut [S]) -> Result<(), OptError> {
-        let (thigh, knee) = self.spline.angles(&self.geometry, S::of(t))?;
+        self.joint_targets_at(S::of(t), out)
+    }
+
+    /// [`GenericMptg::joint_targets`] at an `S`-valued time (a time that depends on θ, such
+    /// as the touchdown clock's hold at `t_5`).
+    pub fn joint_targets_at(&self, t: S, out: &mut [S]) -> Result<(), OptError> {
+        let (thigh, knee) = self.spline.angles(&self.geometry, t)?;
         debug_assert_eq!(out.len(), N_JOINTS);
         for leg in 0..LEGS.len() {
             out[3 * leg] = S::zero();

@@ -73,6 +73,8 @@ pub struct IterationLog {
     pub violation: f64,
     /// Clarabel's status (`Solved`, …), or the reason a trial was rejected.
     pub status: String,
+    /// θ after the iteration (the last accepted one): a checkpoint.
+    pub theta: Vec<f64>,
 }
 
 /// Why the SCP stopped.
@@ -425,6 +427,7 @@ pub fn optimize_with(
             accepted: false,
             violation: viol,
             status: status_name.clone(),
+            theta: theta.clone(),
         };
         if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
             log.push(entry);
@@ -494,6 +497,7 @@ pub fn optimize_with(
         };
         entry.accepted = accepted;
         if accepted {
+            entry.theta.clone_from(&trial);
             theta = trial;
             eval = objective.gradient(&theta)?;
             gradients += 1;

@@ -17,6 +17,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use lunar_mptg::ClockMode;
+
 use crate::error::OptError;
 use crate::params::ParamSet;
 
@@ -70,6 +72,19 @@ pub struct RolloutSettings {
     /// Time (s) the robot settles holding `a_MPTG(0)` before the first cycle (part of the
     /// differentiated rollout: `a_MPTG(0)` depends on θ). Default 0.3 s (the jump tasks').
     pub settle_time: f64,
+    /// How the prior's clock runs ([`lunar_mptg::PriorClock`], as the jump tasks' `clock`):
+    /// `touchdown` (default, the jump tasks') holds at point 5 while airborne; `open_loop` is
+    /// the paper's time-indexed prior.
+    pub clock: ClockMode,
+    /// A foot touches the ground (for the clock) when its normal force exceeds this (N).
+    /// Default 0.5 N (the jump tasks' `stages.contact_force`).
+    pub contact_force: f64,
+    /// The rollout ends in a fall when more than this many non-foot contact points carry
+    /// force in one step (the jump tasks' `fall_contacts`). Default 1.
+    pub fall_contacts: usize,
+    /// Control period (s) over which a scenario's residual noise is held (the jump tasks'
+    /// `control_dt`). Default 0.02 s.
+    pub control_dt: f64,
 }
 
 impl Default for RolloutSettings {
@@ -80,6 +95,10 @@ impl Default for RolloutSettings {
             stand_clearance: 0.002,
             velocity_feedforward: false,
             settle_time: 0.3,
+            clock: ClockMode::Touchdown,
+            contact_force: 0.5,
+            fall_contacts: 1,
+            control_dt: 0.02,
         }
     }
 }
@@ -101,6 +120,9 @@ pub struct Weights {
     pub non_foot_contact: f64,
     /// Penalty on the end-of-cycle state error (eq. (4b)). Default 5.
     pub terminal: f64,
+    /// Penalty on the fraction of the horizon lost to a fall (the rollout stops at a fall, as
+    /// the jump tasks terminate; primal only: its derivative is zero). Default 5.
+    pub fall: f64,
 }
 
 impl Default for Weights {
@@ -112,6 +134,7 @@ impl Default for Weights {
             torque: 0.1,
             non_foot_contact: 100.0,
             terminal: 5.0,
+            fall: 5.0,
         }
     }
 }
@@ -147,6 +170,127 @@ impl Default for Smoothing {
     }
 }
 
+/// The clearance penalty `w_c·(max(0, g − h)/g)²` of eq. (1): `h` is the soft minimum over
+/// the rollout of the lowest non-foot probe's gap to the ground
+/// ([`lunar_sim::World::nonfoot_gap`]), `g` the goal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ClearanceSettings {
+    /// Goal `g` (m): no penalty while every non-foot probe stays this high. Default 0.03 m
+    /// (issue 9's margin).
+    pub goal: f64,
+    /// Weight `w_c`. Default 2: a probe touching the ground costs as much as 2 m of apex.
+    pub weight: f64,
+    /// Sharpness β_c (1/m) of the soft minimum; it lies at most `ln(n)/β_c` below the true
+    /// minimum over `n` steps. Default 3000 /m (≤ 3.2 mm for 15 000 steps).
+    pub sharpness: f64,
+}
+
+impl Default for ClearanceSettings {
+    fn default() -> Self {
+        Self {
+            goal: 0.03,
+            weight: 2.0,
+            sharpness: 3000.0,
+        }
+    }
+}
+
+/// The scenario set of the expected objective ([`crate::scenario`]): scenario `i` draws its
+/// perturbations from seed `seed + i` once, so every evaluation sees the same scenarios and
+/// noise sequences (common random numbers). Ranges are `[low, high]`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RobustSettings {
+    /// Optimise the mean over the scenarios (the CLI's `--robust`). Default false: one
+    /// nominal scenario.
+    pub enabled: bool,
+    /// Number of scenarios, the nominal one included if `include_nominal`. Default 8.
+    pub scenarios: usize,
+    /// Seed of scenario 0. Default 0.
+    pub seed: u64,
+    /// Scenario 0 is the unperturbed task. Default true.
+    pub include_nominal: bool,
+    /// Contact friction coefficient, uniform in this range. Default [0.6, 1.0].
+    pub friction: [f64; 2],
+    /// Factor on every PD gain `kp`, uniform. Default [0.85, 1.15].
+    pub kp_scale: [f64; 2],
+    /// Factor on the contact stiffness and damping, log-uniform. Default [0.5, 2].
+    pub stiffness_scale: [f64; 2],
+    /// Residual added to every joint target (rad, uniform ± this), redrawn every
+    /// `rollout.control_dt` (the trials' `residual_noise`). Default 0.01 rad.
+    pub residual_noise: f64,
+    /// Joint-angle offsets of the posture held while settling (rad, ± this). Default 0.01.
+    pub joint_noise: f64,
+    /// Roll and pitch of the trunk at spawn (rad, ± this). Default 0.01.
+    pub attitude_noise: f64,
+    /// Trunk linear velocity added at the start (m/s, ± this per world axis). Default 0.02.
+    pub linear_velocity_noise: f64,
+    /// Trunk angular velocity added at the start (rad/s, ± this per trunk axis). Default 0.05.
+    pub angular_velocity_noise: f64,
+}
+
+impl Default for RobustSettings {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            scenarios: 8,
+            seed: 0,
+            include_nominal: true,
+            friction: [0.6, 1.0],
+            kp_scale: [0.85, 1.15],
+            stiffness_scale: [0.5, 2.0],
+            residual_noise: 0.01,
+            joint_noise: 0.01,
+            attitude_noise: 0.01,
+            linear_velocity_noise: 0.02,
+            angular_velocity_noise: 0.05,
+        }
+    }
+}
+
+fn range(field: &'static str, r: [f64; 2], positive_only: bool) -> Result<(), OptError> {
+    for v in r {
+        check(
+            v.is_finite() && (if positive_only { v > 0.0 } else { v >= 0.0 }),
+            field,
+            v,
+            if positive_only {
+                "bounds must be finite and > 0"
+            } else {
+                "bounds must be finite and ≥ 0"
+            },
+        )?;
+    }
+    check(
+        r[0] <= r[1],
+        field,
+        r[0],
+        "low bound exceeds the high bound",
+    )
+}
+
+impl RobustSettings {
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), OptError> {
+        check(
+            self.scenarios >= 1,
+            "robust.scenarios",
+            self.scenarios as f64,
+            "must be ≥ 1",
+        )?;
+        range("robust.friction", self.friction, false)?;
+        range("robust.kp_scale", self.kp_scale, true)?;
+        range("robust.stiffness_scale", self.stiffness_scale, true)?;
+        non_negative("robust.residual_noise", self.residual_noise)?;
+        non_negative("robust.joint_noise", self.joint_noise)?;
+        non_negative("robust.attitude_noise", self.attitude_noise)?;
+        non_negative("robust.linear_velocity_noise", self.linear_velocity_noise)?;
+        non_negative("robust.angular_velocity_noise", self.angular_velocity_noise)?;
+        Ok(())
+    }
+}
+
 /// Everything that defines `J(θ)` (the simulator settings are passed separately).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
@@ -159,6 +303,10 @@ pub struct ObjectiveSettings {
     pub weights: Weights,
     /// Smoothing.
     pub smoothing: Smoothing,
+    /// The clearance penalty.
+    pub clearance: ClearanceSettings,
+    /// The scenario set.
+    pub robust: RobustSettings,
 }
 
 impl ObjectiveSettings {
@@ -176,6 +324,8 @@ impl ObjectiveSettings {
         }
         non_negative("rollout.stand_clearance", r.stand_clearance)?;
         non_negative("rollout.settle_time", r.settle_time)?;
+        non_negative("rollout.contact_force", r.contact_force)?;
+        positive("rollout.control_dt", r.control_dt)?;
         let w = &self.weights;
         non_negative("weights.apex", w.apex)?;
         non_negative("weights.distance", w.distance)?;
@@ -183,13 +333,18 @@ impl ObjectiveSettings {
         non_negative("weights.torque", w.torque)?;
         non_negative("weights.non_foot_contact", w.non_foot_contact)?;
         non_negative("weights.terminal", w.terminal)?;
+        non_negative("weights.fall", w.fall)?;
         let s = &self.smoothing;
         positive("smoothing.apex_sharpness", s.apex_sharpness)?;
         positive("smoothing.torque_sharpness", s.torque_sharpness)?;
         positive("smoothing.contact_force_scale", s.contact_force_scale)?;
         non_negative("smoothing.terminal_angular_scale", s.terminal_angular_scale)?;
         non_negative("smoothing.terminal_linear_scale", s.terminal_linear_scale)?;
-        Ok(())
+        let c = &self.clearance;
+        positive("clearance.goal", c.goal)?;
+        non_negative("clearance.weight", c.weight)?;
+        positive("clearance.sharpness", c.sharpness)?;
+        self.robust.validate()
     }
 }
 
@@ -366,6 +521,10 @@ pub struct OptimizeConfig {
     pub weights: Weights,
     /// Smoothing.
     pub smoothing: Smoothing,
+    /// The clearance penalty.
+    pub clearance: ClearanceSettings,
+    /// The scenario set.
+    pub robust: RobustSettings,
     /// SCP settings.
     pub scp: ScpSettings,
 }
@@ -400,6 +559,8 @@ impl OptimizeConfig {
             rollout: self.rollout.clone(),
             weights: self.weights.clone(),
             smoothing: self.smoothing.clone(),
+            clearance: self.clearance.clone(),
+            robust: self.robust.clone(),
         }
     }
 }

@@ -269,9 +269,20 @@ impl<T: Scalar> World<T> {
     /// deepest penetration of a 2.5 m drop), so the foot shadows it. Negative when a probe is
     /// below the surface; `+∞` without non-foot primitives.
     pub fn nonfoot_clearance(&self) -> f64 {
+        self.nonfoot_gap().val()
+    }
+
+    /// [`World::nonfoot_clearance`] in the scalar `T`: the probe with the smallest primal gap,
+    /// its height computed in `T` (so a dual scalar carries its derivative; the terrain height
+    /// below it is a constant). `+∞` without non-foot primitives.
+    pub fn nonfoot_gap(&self) -> T {
         let mut gap = f64::INFINITY;
+        let mut lowest: Option<(usize, usize, f64)> = None;
         let top = self.terrain.max_height();
-        for prim in self.primitives.iter().filter(|p| p.foot.is_none()) {
+        for (ip, prim) in self.primitives.iter().enumerate() {
+            if prim.foot.is_some() {
+                continue;
+            }
             let x = &self.data.world_from_body[prim.body];
             let rv = x.rotation.map(|e| e.val());
             let tv = x.translation.map(|e| e.val());
@@ -279,17 +290,29 @@ impl<T: Scalar> World<T> {
             if bc.z - prim.bound_radius - top >= gap {
                 continue;
             }
-            for p in &prim.points {
+            for (k, p) in prim.points.iter().enumerate() {
                 let pb = p.map(|e| e.val());
                 if self.shadowed_by_foot(prim.body, &pb) {
                     continue;
                 }
                 let pw = rv * pb + tv;
                 let ground = self.terrain.height_at(pw.x, pw.y).unwrap_or(0.0);
-                gap = gap.min(pw.z - prim.radius.val() - ground);
+                let g = pw.z - prim.radius.val() - ground;
+                if g < gap {
+                    gap = g;
+                    lowest = Some((ip, k, ground));
+                }
             }
         }
-        gap
+        match lowest {
+            None => T::of(f64::INFINITY),
+            Some((ip, k, ground)) => {
+                let prim = &self.primitives[ip];
+                let x = &self.data.world_from_body[prim.body];
+                let pw = x.rotation * prim.points[k] + x.translation;
+                pw.z - prim.radius - T::of(ground)
+            }
+        }
     }
 
     /// Whether the body-frame point `p` of body `body` lies inside one of its foot spheres.

@@ -3,6 +3,8 @@
 //!
 //! - `main_points.toml`: the refined main points (the `assets/mptg/` format, loadable by every
 //!   command that takes `--main-points`);
+//! - `checkpoint_main_points.toml`: the last accepted main points, rewritten after every
+//!   accepted SCP step (a run stopped early keeps its progress);
 //! - `iterations.csv`: one row per SCP iteration (J, merit, gradient norm, step, trust radius,
 //!   predicted/actual decrease, constraint violation, Clarabel status);
 //! - `metrics.json`: objective terms and open-loop jump metrics (3M-DRL Table 2: apex height,
@@ -10,8 +12,13 @@
 //! - `objective.png`, `trunk_height.png`, `foot_trajectory.png`: the plots.
 //!
 //! The rollout starts and runs as the plane task's episodes do (`lunar_env::JumpSettings`: jump
-//! PD gains, velocity feed-forward, settling on the MPTG initial posture, spawn clearance) unless the `--config` TOML sets
-//! `rollout.settle_time`, `rollout.stand_clearance` or `rollout.velocity_feedforward` itself.
+//! PD gains, velocity feed-forward, the prior's clock, the touch threshold, the fall rule, the
+//! control period, settling on the MPTG initial posture, spawn clearance) unless the
+//! `--config` TOML sets the `[rollout]` key itself (`settle_time`, `stand_clearance`,
+//! `velocity_feedforward`, `clock`, `contact_force`, `fall_contacts`, `control_dt`).
+//!
+//! `--robust` optimises the mean of `J` over the `[robust]` scenario set (`--scenarios N`);
+//! `metrics.json` then lists every scenario's terms before and after (`per_scenario`).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -58,6 +65,15 @@ pub struct OptimizeArgs {
     /// Robot URDF; default our bundled A1.
     #[arg(long)]
     pub urdf: Option<PathBuf>,
+    /// Optimise the expected objective over the `[robust]` scenario set (perturbed friction,
+    /// Kp, contact stiffness, residual and reset noise); sets `robust.enabled`, and `params =
+    /// "times_and_positions"` unless the config or `--params` chooses.
+    #[arg(long)]
+    pub robust: bool,
+    /// Scenarios of the robust objective (nominal included); overrides `robust.scenarios`.
+    /// Needs `--robust`.
+    #[arg(long)]
+    pub scenarios: Option<usize>,
 }
 
 fn terms_json(t: &Terms<f64>) -> Value {
@@ -70,6 +86,8 @@ fn terms_json(t: &Terms<f64>) -> Value {
         "non_foot": t.non_foot,
         "torque_ratio_soft_max": t.torque_ratio,
         "terminal": t.terminal,
+        "clearance_soft_min": t.clearance,
+        "fall_lost": t.fall,
     })
 }
 
@@ -166,6 +184,30 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     if !rollout_has("stand_clearance") {
         config.rollout.stand_clearance = js.spawn_clearance;
     }
+    if !rollout_has("clock") {
+        config.rollout.clock = js.clock;
+    }
+    if !rollout_has("contact_force") {
+        config.rollout.contact_force = js.stages.contact_force;
+    }
+    if !rollout_has("fall_contacts") {
+        config.rollout.fall_contacts = js.fall_contacts;
+    }
+    if !rollout_has("control_dt") {
+        config.rollout.control_dt = js.control_dt;
+    }
+    if args.scenarios.is_some() && !args.robust {
+        bail!("--scenarios needs --robust");
+    }
+    if args.robust {
+        config.robust.enabled = true;
+        if !raw.contains_key("params") && args.params.is_none() {
+            config.params = ParamSet::TimesAndPositions;
+        }
+    }
+    if let Some(n) = args.scenarios {
+        config.robust.scenarios = n;
+    }
     if let Some(p) = &args.params {
         config.params = match p.as_str() {
             "times" => ParamSet::Times,
@@ -192,16 +234,30 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     )?;
     common::create_dir(&args.out)?;
     eprintln!(
-        "optimize: {} parameters ({}), K = {} cycles ({} steps per rollout), ≤ {} iterations",
+        "optimize: {} parameters ({}), K = {} cycles (≤ {} steps per rollout), {} scenario(s), \
+         ≤ {} iterations",
         config.params.len(),
         config.params.name(),
         config.rollout.cycles,
         objective.n_steps(),
+        objective.scenarios().len(),
         config.scp.max_iterations
     );
+    let started = std::time::Instant::now();
+    let mut last_tick = started;
+    let checkpoint = args.out.join("checkpoint_main_points.toml");
     let result = optimize_with(&objective, &config.scp, |l| {
+        let now = std::time::Instant::now();
+        let secs = (now - last_tick).as_secs_f64();
+        last_tick = now;
+        if l.accepted
+            && let Ok(p) = config.params.apply(objective.base(), &l.theta)
+            && let Err(e) = std::fs::write(&checkpoint, p.to_toml_string())
+        {
+            eprintln!("warning: cannot write {}: {e}", checkpoint.display());
+        }
         eprintln!(
-            "  it {:>3}: J {:+.6} |∇J| {:.3e} Δ {:.4} step {:.4} pred {:.3e} ared {:.3e} {} [{}]",
+            "  it {:>3} ({secs:.1} s): J {:+.6} |∇J| {:.3e} Δ {:.4} step {:.4} pred {:.3e} ared {:.3e} {} [{}]",
             l.iteration,
             l.objective,
             l.grad_norm,
@@ -241,9 +297,41 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     write_log(&args.out.join("iterations.csv"), &result.log)?;
 
     // before/after open-loop evaluation over eval_cycles
+    let seconds = started.elapsed().as_secs_f64();
+    let per_scenario = if config.robust.enabled {
+        let after_robust = Objective::new(
+            model.clone(),
+            js.sim.clone(),
+            config.objective(),
+            refined.clone(),
+            geometry,
+        )?;
+        let b = objective.scenario_values(&objective.theta0())?;
+        let a = after_robust.scenario_values(&after_robust.theta0())?;
+        Value::Array(
+            b.iter()
+                .zip(&a)
+                .zip(objective.scenarios())
+                .map(|((b, a), s)| {
+                    json!({
+                        "friction": s.friction,
+                        "kp_scale": s.kp_scale,
+                        "stiffness_scale": s.stiffness_scale,
+                        "residual_noise": s.residual_noise,
+                        "before": terms_json(b),
+                        "after": terms_json(a),
+                    })
+                })
+                .collect(),
+        )
+    } else {
+        Value::Null
+    };
+    // the before/after evaluation runs the nominal task only
     let mut eval_cfg = config.objective();
     eval_cfg.rollout.cycles = args.eval_cycles;
     eval_cfg.rollout.duration = None;
+    eval_cfg.robust.enabled = false;
     let before_obj = Objective::new(
         model.clone(),
         js.sim.clone(),
@@ -257,8 +345,8 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     let spc = (points.period / js.sim.dt).round() as usize;
     let bm = jump_metrics(&btrace, &js);
     let am = jump_metrics(&atrace, &js);
-    let bo = lunar_opt::OpenLoopMetrics::from_trace(&btrace[1..], spc, js.sim.dt, btrace[0].x);
-    let ao = lunar_opt::OpenLoopMetrics::from_trace(&atrace[1..], spc, js.sim.dt, atrace[0].x);
+    let bo = lunar_opt::OpenLoopMetrics::from_trace(&btrace[1..], js.sim.dt, btrace[0].x);
+    let ao = lunar_opt::OpenLoopMetrics::from_trace(&atrace[1..], js.sim.dt, atrace[0].x);
     // constraint check of the returned main points (eq. (6) at d = 0)
     let t: Vec<f64> = refined.points.iter().map(|p| p.t).collect();
     let min_gap_found = t
@@ -294,6 +382,10 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         "accepted_steps": result.log.iter().filter(|l| l.accepted).count(),
         "rollouts": result.rollouts,
         "gradients": result.gradients,
+        "scenarios": objective.scenarios().len(),
+        "seconds": seconds,
+        "seconds_per_iteration": seconds / result.log.len().max(1) as f64,
+        "per_scenario": per_scenario,
         "objective": {"before": terms_json(&result.initial), "after": terms_json(&result.last)},
         "open_loop_objective": {"before": terms_json(&bt), "after": terms_json(&at)},
         "jump_metrics": {"before": bm, "after": am},
