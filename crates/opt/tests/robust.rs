@@ -137,9 +137,12 @@ fn common_random_numbers_make_two_evaluations_identical() {
     );
 }
 
+/// Spoils one field of the settings.
+type Spoil = fn(&mut ObjectiveSettings);
+
 #[test]
 fn bad_robust_settings_are_rejected_naming_the_field() {
-    let cases: [(&str, fn(&mut ObjectiveSettings)); 6] = [
+    let cases: [(&str, Spoil); 6] = [
         ("robust.scenarios", |s| s.robust.scenarios = 0),
         ("robust.friction", |s| s.robust.friction = [1.0, 0.6]),
         ("robust.kp_scale", |s| s.robust.kp_scale = [0.0, 1.1]),
