@@ -1,6 +1,6 @@
 //! End-to-end tests of `lunar-leap optimize`: a tiny run (two SCP iterations, two evaluation
 //! cycles) writes loadable main points, the iteration log, the metrics and the plots, and never
-//! ends worse than it started; bad input fails with exit 1 naming the culprit.
+//! ends with a higher merit than it started; bad input fails with exit 1 naming the culprit.
 
 mod common;
 
@@ -54,9 +54,21 @@ fn tiny_run_writes_every_output() {
     assert!(rows[0].contains("Solved"), "{csv}");
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
-    let before = m["objective"]["before"]["objective"].as_f64().unwrap();
-    let after = m["objective"]["after"]["objective"].as_f64().unwrap();
-    assert!(after <= before, "J went up: {before} → {after}");
+    // the SCP accepts a step only if the exact-penalty merit J + μ·max(0, g_τ − r̄) falls; J
+    // alone may rise when the start violates the torque constraint (the default prior does:
+    // soft maximum 1.65 > 1)
+    let scp = &m["config"]["scp"];
+    let (mu, rbar) = (
+        scp["constraint_penalty"].as_f64().unwrap(),
+        scp["torque_ratio_limit"].as_f64().unwrap(),
+    );
+    let merit = |side: &str| {
+        let t = &m["objective"][side];
+        t["objective"].as_f64().unwrap()
+            + mu * (t["torque_ratio_soft_max"].as_f64().unwrap() - rbar).max(0.0)
+    };
+    let (before, after) = (merit("before"), merit("after"));
+    assert!(after <= before, "the merit went up: {before} → {after}");
     for side in ["before", "after"] {
         assert!(m["jump_metrics"][side]["apex"]["mean"].is_number());
         assert!(m["jump_metrics"][side]["fell"].is_boolean());
@@ -212,4 +224,66 @@ fn scenarios_without_robust_is_refused() {
         "4",
     ]);
     assert_fails_naming(&r, "--scenarios needs --robust");
+}
+
+/// `--gradient adjoint` and `--gradient dual` see the same first gradient (its norm in
+/// `iterations.csv`, to 1e-8 relative) and record the mode in `metrics.json`.
+#[test]
+fn gradient_modes_agree() {
+    let mp = repo("assets/mptg/default.toml");
+    let grad_norm = |mode: &str| -> f64 {
+        let out = tmp(&format!("grad-{mode}"));
+        let r = run(&[
+            "optimize",
+            "--main-points",
+            mp.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--iterations",
+            "1",
+            "--cycles",
+            "1",
+            "--eval-cycles",
+            "1",
+            "--gradient",
+            mode,
+        ]);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let m: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap())
+                .unwrap();
+        assert_eq!(m["gradient_mode"], mode);
+        let csv = std::fs::read_to_string(out.join("iterations.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let col = header.iter().position(|h| *h == "grad_norm").unwrap();
+        csv.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .nth(col)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (a, d) = (grad_norm("adjoint"), grad_norm("dual"));
+    assert!(
+        (a - d).abs() <= 1e-8 * d.abs(),
+        "grad_norm adjoint {a} vs dual {d}"
+    );
+}
+
+#[test]
+fn unknown_gradient_mode_is_rejected_by_the_parser() {
+    let mp = repo("assets/mptg/default.toml");
+    let out = tmp("grad-bogus");
+    let r = run(&[
+        "optimize",
+        "--main-points",
+        mp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--gradient",
+        "backprop",
+    ]);
+    common::assert_exit_naming(&r, 2, "backprop");
 }

@@ -6,6 +6,7 @@ pub mod env;
 pub mod error;
 pub mod jump;
 pub mod metrics;
+pub mod mutate;
 pub mod pendulum;
 pub mod reward;
 pub mod settings;
@@ -19,6 +20,7 @@ pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};
 pub use metrics::{
     JumpMetrics, JumpRecord, JumpSummary, JumpTracker, PlatformCheckpoints, Stats, TrackSample,
 };
+pub use mutate::{TomlMutation, TomlMutationKind, mutate_toml, mutate_toml_with};
 pub use pendulum::Pendulum;
 pub use reward::{
     GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,
@@ -28,5 +30,6 @@ pub use settings::{ActionMode, JumpSettings, PlatformSettings, ResetSettings, Ta
 pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
 pub use state::{N_FEET, N_JOINTS, RobotState};
 pub use trials::{
-    Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials, time_for_jumps,
+    CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials,
+    time_for_jumps,
 };

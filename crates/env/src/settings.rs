@@ -1,9 +1,10 @@
 //! Settings of the jump tasks ([`JumpSettings`], TOML, `validate()`).
 //!
 //! Every field has a default; a TOML file only lists what it changes, at any depth: it is
-//! merged key by key onto [`JumpSettings::default`] (a `[sim.contact]` table with one key
-//! keeps every other simulator field at the jump task's value, not at
-//! `SimSettings::default()`); arrays are replaced whole. Unknown keys are rejected. Example
+//! merged key by key onto the defaults of the task it names ([`JumpSettings::for_task`]; the
+//! platform task has its own main points). A `[sim.contact]` table with one key keeps every
+//! other simulator field at the jump task's value, not at `SimSettings::default()`; arrays are
+//! replaced whole. Unknown keys are rejected. Example
 //! (the platform task, 0.8 m ahead, generic reward):
 //!
 //! ```toml
@@ -157,6 +158,11 @@ pub struct JumpSettings {
     pub control_dt: f64,
     /// Residual bound (rad): action 1 adds this much to the MPTG target. Default 0.3 rad.
     pub action_bound: f64,
+    /// The bound of each joint type, hip (ab/adduction), thigh, knee, as a multiple of
+    /// `action_bound` (each in [0, 1]; 0 freezes that joint type at the prior). Default
+    /// `[1, 1, 1]`. The prior tolerates per-step residuals on its thighs far better than on its
+    /// hips (example `residual_joints`).
+    pub action_bound_scale: [f64; 3],
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -183,7 +189,8 @@ pub struct JumpSettings {
     /// Reset noise and start phase.
     pub reset: ResetSettings,
     /// The MPTG main points (TOML table `[main_points]`, the format of `assets/mptg/`).
-    /// Default [`MainPoints::default_a1`].
+    /// Default [`MainPoints::default_a1`]; the platform task's default (see
+    /// [`JumpSettings::for_task`]) [`MainPoints::platform_a1`].
     pub main_points: MainPoints,
     /// Stage machine thresholds.
     pub stages: StageSettings,
@@ -226,6 +233,7 @@ impl Default for JumpSettings {
             task: Task::Plane,
             control_dt: 0.02,
             action_bound: 0.3,
+            action_bound_scale: [1.0; 3],
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -254,6 +262,43 @@ fn bad(key: &str, value: impl std::fmt::Display, reason: &str) -> EnvError {
     }
 }
 
+/// The 1-based line of `text` that assigns the key an "unknown field `key`" message names
+/// (the merged table has lost the positions of the user's text).
+fn key_line(text: &str, message: &str) -> Option<usize> {
+    let key = message.split("unknown field `").nth(1)?.split('`').next()?;
+    text.lines()
+        .position(|l| {
+            l.trim_start()
+                .strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        })
+        .map(|i| i + 1)
+}
+
+/// `text` as a TOML table; errors name `origin`.
+fn parse_table(text: &str, origin: &str) -> Result<toml::Table, EnvError> {
+    toml::from_str(text).map_err(|e| EnvError::Parse {
+        origin: origin.to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// A parse error of the merged table with the line of `text` that caused it.
+fn with_line(text: &str, e: EnvError) -> EnvError {
+    match e {
+        EnvError::Parse { origin, message } => {
+            let at = key_line(text, &message)
+                .map(|n| format!(" (at line {n})"))
+                .unwrap_or_default();
+            EnvError::Parse {
+                origin,
+                message: format!("{message}{at}"),
+            }
+        }
+        other => other,
+    }
+}
+
 /// Merges `top` onto `base` key by key: tables recursively, every other value (arrays too)
 /// replaced.
 pub fn merge_tables(base: &mut toml::Table, top: &toml::Table) {
@@ -274,33 +319,69 @@ pub(crate) fn substeps(control_dt: f64, dt: f64) -> Option<usize> {
 }
 
 impl JumpSettings {
-    /// The defaults for `task`.
+    /// The defaults for `task`: [`JumpSettings::default`] with the task's own main points
+    /// ([`MainPoints::default_a1`] for `plane`, [`MainPoints::platform_a1`] for `platform`,
+    /// a shorter, more vertical jump that lands in the platform's middle).
     pub fn for_task(task: Task) -> Self {
+        let main_points = match task {
+            Task::Plane => MainPoints::default_a1(),
+            Task::Platform => MainPoints::platform_a1(),
+        };
         Self {
             task,
+            main_points,
             ..Self::default()
         }
     }
 
-    /// Parses TOML, merged key by key onto the defaults (module doc), and validates;
-    /// `origin` names the source.
+    /// Parses TOML, merged key by key onto the defaults of the task it names
+    /// ([`JumpSettings::for_task`]; module doc), and validates; `origin` names the source.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, EnvError> {
-        let table: toml::Table = toml::from_str(text).map_err(|e| EnvError::Parse {
-            origin: origin.to_string(),
-            message: e.to_string(),
-        })?;
-        Self::from_toml_table(&table, origin)
+        let table = parse_table(text, origin)?;
+        Self::from_toml_table(&table, origin).map_err(|e| with_line(text, e))
     }
 
-    /// The settings a parsed TOML table describes, merged key by key onto the defaults
-    /// (module doc), validated; `origin` names the source (e.g. a training config's `[env]`).
+    /// [`JumpSettings::from_toml_str`] onto the defaults of `task` whatever the text names
+    /// (its `task` key, if any, is replaced by `task`).
+    pub fn from_toml_str_for(text: &str, task: Task, origin: &str) -> Result<Self, EnvError> {
+        let table = parse_table(text, origin)?;
+        Self::from_toml_table_for(&table, task, origin).map_err(|e| with_line(text, e))
+    }
+
+    /// The settings a parsed TOML table describes, merged key by key onto the defaults of the
+    /// task its `task` key names (`plane` without one; [`JumpSettings::for_task`], module doc),
+    /// validated; `origin` names the source (e.g. a training config's `[env]`).
     pub fn from_toml_table(table: &toml::Table, origin: &str) -> Result<Self, EnvError> {
+        let task = match table.get("task") {
+            Some(v) => v.clone().try_into::<Task>().map_err(|e| EnvError::Parse {
+                origin: origin.to_string(),
+                message: format!("invalid `task`: {e}"),
+            })?,
+            None => Task::default(),
+        };
+        Self::merged(Self::for_task(task), table, origin)
+    }
+
+    /// The table merged onto the defaults of `task` ([`JumpSettings::for_task`]), its `task`
+    /// key (if any) replaced by `task`, validated: one task's settings from a table shared by
+    /// several tasks (a training config's `[env]`).
+    pub fn from_toml_table_for(
+        table: &toml::Table,
+        task: Task,
+        origin: &str,
+    ) -> Result<Self, EnvError> {
+        let mut table = table.clone();
+        table.insert("task".into(), toml::Value::String(task.name().into()));
+        Self::merged(Self::for_task(task), &table, origin)
+    }
+
+    /// `table` merged key by key onto `base`, validated.
+    fn merged(base: Self, table: &toml::Table, origin: &str) -> Result<Self, EnvError> {
         let parse = |message: String| EnvError::Parse {
             origin: origin.to_string(),
             message,
         };
-        let mut merged =
-            toml::Table::try_from(Self::default()).map_err(|e| parse(e.to_string()))?;
+        let mut merged = toml::Table::try_from(base).map_err(|e| parse(e.to_string()))?;
         merge_tables(&mut merged, table);
         let s: Self = merged.try_into().map_err(|e| parse(e.to_string()))?;
         s.validate()?;
@@ -348,6 +429,17 @@ impl JumpSettings {
                 "action_bound",
                 self.action_bound,
                 "must be finite and >= 0 rad",
+            ));
+        }
+        if let Some(k) = self
+            .action_bound_scale
+            .iter()
+            .position(|x| !(x.is_finite() && (0.0..=1.0).contains(x)))
+        {
+            return Err(bad(
+                &format!("action_bound_scale[{k}]"),
+                self.action_bound_scale[k],
+                "must be in [0, 1] (hip, thigh, knee multiples of action_bound)",
             ));
         }
         if !fin_pos(self.time_limit) {

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::env::{Env, Transition};
 use crate::error::EnvError;
 use crate::jump::{ACT_DIM, JumpEnv, OBS_DIM};
-use crate::metrics::{JumpMetrics, Stats};
+use crate::metrics::{JumpMetrics, PlatformCheckpoints, Stats};
 use crate::settings::JumpSettings;
 
 /// What a trial changes from the task's settings.
@@ -60,13 +60,18 @@ impl Perturbation {
                 "must be finite and >= 0 rad",
             ));
         }
-        if self.residual_noise > settings.action_bound {
+        let tightest = settings
+            .action_bound_scale
+            .iter()
+            .filter(|&&k| k > 0.0)
+            .fold(f64::INFINITY, |m, &k| m.min(k * settings.action_bound));
+        if self.residual_noise > 0.0 && self.residual_noise > tightest {
             return Err(bad(
                 "residual_noise",
                 self.residual_noise,
                 &format!(
-                    "exceeds the task's action_bound {} rad: the residual would be clipped",
-                    settings.action_bound
+                    "exceeds the task's smallest joint bound {tightest} rad (action_bound × \
+                     action_bound_scale): the residual would be clipped"
                 ),
             ));
         }
@@ -120,6 +125,35 @@ pub struct TrialOutcome {
     pub min_clearance: f64,
     /// Episode duration (s).
     pub duration: f64,
+    /// The platform task's checkpoints (`None` on the plane).
+    #[serde(default)]
+    pub checkpoints: Option<PlatformCheckpoints>,
+}
+
+/// How many trials of the platform task passed each checkpoint (3M-DRL Table 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub struct CheckpointCounts {
+    /// Trials that landed on the platform.
+    pub landed_on_platform: usize,
+    /// Trials that jumped off it.
+    pub jumped_off: usize,
+    /// Trials that kept jumping on the ground after.
+    pub kept_jumping: usize,
+}
+
+impl CheckpointCounts {
+    /// The counts over `trials` (`None` if no trial has checkpoints, i.e. the plane).
+    pub fn of(trials: &[TrialOutcome]) -> Option<Self> {
+        let cs: Vec<&PlatformCheckpoints> = trials
+            .iter()
+            .filter_map(|t| t.checkpoints.as_ref())
+            .collect();
+        (!cs.is_empty()).then(|| Self {
+            landed_on_platform: cs.iter().filter(|c| c.landed_on_platform).count(),
+            jumped_off: cs.iter().filter(|c| c.jumped_off).count(),
+            kept_jumping: cs.iter().filter(|c| c.kept_jumping).count(),
+        })
+    }
 }
 
 /// The pooled report of [`run_trials`].
@@ -137,6 +171,9 @@ pub struct TrialsReport {
     pub distance: Stats,
     /// Smallest non-foot clearance over all trials (m).
     pub min_clearance_m: f64,
+    /// Platform task: trials that passed each checkpoint (`None` on the plane).
+    #[serde(default)]
+    pub checkpoints: Option<CheckpointCounts>,
     /// Mean episode return.
     #[serde(rename = "return")]
     pub mean_return: f64,
@@ -164,14 +201,16 @@ pub fn noisy_episode(
 ) -> Result<(JumpMetrics, f64), EnvError> {
     let mut obs = [0.0f32; OBS_DIM];
     env.reset(seed, &mut obs)?;
-    let bound = env.settings().action_bound;
+    let bounds: [f64; ACT_DIM] = std::array::from_fn(|j| env.joint_bound(j));
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
     let mut action = [0.0f32; ACT_DIM];
     let mut ret = 0.0;
     loop {
         if noise > 0.0 {
-            for a in action.iter_mut() {
-                *a = (rng.random_range(-noise..=noise) / bound) as f32;
+            for (a, b) in action.iter_mut().zip(bounds) {
+                let u = rng.random_range(-noise..=noise);
+                // a joint type frozen at the prior (bound 0) takes no residual
+                *a = if b > 0.0 { (u / b) as f32 } else { 0.0 };
             }
         }
         let tr = env.step(&action, &mut obs)?;
@@ -220,6 +259,7 @@ pub fn run_trials(
             ret,
             min_clearance: env.min_clearance(),
             duration: m.duration,
+            checkpoints: m.checkpoints,
         });
     }
     Ok(TrialsReport {
@@ -232,6 +272,7 @@ pub fn run_trials(
             .iter()
             .map(|o| o.min_clearance)
             .fold(f64::INFINITY, f64::min),
+        checkpoints: CheckpointCounts::of(&outcomes),
         mean_return: outcomes.iter().map(|o| o.ret).sum::<f64>() / trials as f64,
         perturbation: *perturbation,
         trials: outcomes,

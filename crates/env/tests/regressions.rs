@@ -32,9 +32,10 @@ fn sim_table_with_one_key_keeps_the_jump_task_values() {
     let s = JumpSettings::from_toml_str("[reward.scales]\nheight = 0.4\n", "<t>").unwrap();
     assert_eq!(s.reward.scales.height, 0.4);
     assert_eq!(s.reward.scales.velocity, d.reward.scales.velocity);
-    // Unknown keys at any depth are still rejected, by name.
+    // Unknown keys at any depth are still rejected, by name and line.
     let e = JumpSettings::from_toml_str("[sim.contact]\nfrction = 0.6\n", "<t>").unwrap_err();
     assert!(e.to_string().contains("frction"), "{e}");
+    assert!(e.to_string().contains("at line 2"), "{e}");
 }
 
 /// `JumpEnv::pd_torques` re-implemented `Actuation::compute` without its soft limits, damping

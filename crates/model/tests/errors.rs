@@ -124,6 +124,23 @@ fn cycle_without_root() {
     );
 }
 
+/// Regression (fuzzing): the cycle error names every joint on the loop, so the joint that
+/// closed it is named wherever the walk enters the loop.
+#[test]
+fn cycle_names_every_joint_on_the_loop() {
+    let e = err(&format!(
+        r#"<robot name="r"><link name="root">{GOOD_INERTIAL}</link>
+           <link name="a">{GOOD_INERTIAL}</link><link name="b">{GOOD_INERTIAL}</link><link name="c">{GOOD_INERTIAL}</link>
+           <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+           <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+           <joint name="ca" type="fixed"><parent link="c"/><child link="a"/></joint></robot>"#
+    ));
+    let msg = e.to_string();
+    for j in ["`ab`", "`bc`", "`ca`"] {
+        assert!(msg.contains(j), "{msg}");
+    }
+}
+
 #[test]
 fn cycle_beside_a_root() {
     let e = err(&format!(
@@ -183,16 +200,6 @@ fn no_links() {
 }
 
 #[test]
-fn zero_mass() {
-    let e = err(&arm_with_mass("0"));
-    assert!(
-        matches!(e, ModelError::InvalidMass { mass, .. } if mass == 0.0),
-        "{e:?}"
-    );
-    assert_names(&e, "`arm`");
-}
-
-#[test]
 fn negative_mass() {
     let e = err(&arm_with_mass("-2"));
     assert!(
@@ -212,7 +219,7 @@ fn non_finite_mass() {
 }
 
 #[test]
-fn inertia_not_positive_definite() {
+fn inertia_not_positive_semidefinite() {
     // Diagonal 1, ixy 2: eigenvalues −1, 1, 3.
     let e = err(&two_links(
         "fixed",
@@ -220,20 +227,10 @@ fn inertia_not_positive_definite() {
         r#"<inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>"#,
     ));
     assert!(
-        matches!(e, ModelError::InertiaNotPositiveDefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12),
+        matches!(e, ModelError::InertiaNotPositiveSemidefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12),
         "{e:?}"
     );
     assert_names(&e, "`arm`");
-    // A zero tensor with positive mass is not positive definite either.
-    let e = err(&two_links(
-        "fixed",
-        "",
-        r#"<inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>"#,
-    ));
-    assert!(
-        matches!(e, ModelError::InertiaNotPositiveDefinite { .. }),
-        "{e:?}"
-    );
 }
 
 #[test]
@@ -393,18 +390,34 @@ fn missing_mesh_is_a_warning() {
 fn mesh_resolved_against_urdf_directory() {
     let dir = tmp("lunar_model_mesh_case");
     std::fs::create_dir_all(dir.join("meshes")).unwrap();
-    std::fs::write(dir.join("meshes/part.stl"), "solid part\nendsolid part\n").unwrap();
+    let tetrahedron = [
+        [0.0, 0.0, 0.0],
+        [0.1, 0.0, 0.0],
+        [0.0, 0.1, 0.0],
+        [0.0, 0.0, 0.1],
+    ];
+    let mut stl = String::from("solid part\n");
+    for t in [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]] {
+        stl += "facet normal 0 0 0\nouter loop\n";
+        for i in t {
+            let [x, y, z] = tetrahedron[i];
+            stl += &format!("vertex {x} {y} {z}\n");
+        }
+        stl += "endloop\nendfacet\n";
+    }
+    stl += "endsolid part\n";
+    std::fs::write(dir.join("meshes/part.stl"), stl).unwrap();
     let link = format!(
         r#"{GOOD_INERTIAL}<collision><geometry><mesh filename="meshes/part.stl"/></geometry></collision>"#
     );
     std::fs::write(dir.join("robot.urdf"), two_links("fixed", "", &link)).unwrap();
     let loaded = Model::from_urdf_file(dir.join("robot.urdf"), BaseKind::Floating).unwrap();
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
-    let Shape::Mesh { path, scale } = &loaded.model.bodies[0].collisions[0].shape else {
-        panic!("expected a mesh");
+    let Shape::ConvexHull { path, points } = &loaded.model.bodies[0].collisions[0].shape else {
+        panic!("expected the mesh's convex hull");
     };
     assert_eq!(PathBuf::from(path), dir.join("meshes/part.stl"));
-    assert_eq!(scale.x, 1.0);
+    assert_eq!(points.len(), 4);
 }
 
 #[test]
@@ -424,18 +437,6 @@ fn missing_limit_is_a_warning() {
     assert_eq!(
         loaded.model.bodies[1].joint.axis(),
         Some(nalgebra::Vector3::x())
-    );
-}
-
-#[test]
-fn massless_movable_leaf_is_a_warning() {
-    let loaded = Model::from_urdf_str(
-        &two_links("continuous", r#"<axis xyz="0 1 0"/>"#, ""),
-        BaseKind::Fixed,
-    )
-    .unwrap();
-    assert!(
-        matches!(&loaded.warnings[..], [ModelWarning::MasslessSubtree { body, .. }] if body == "arm")
     );
 }
 

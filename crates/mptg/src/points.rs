@@ -14,6 +14,10 @@ pub const N_MAIN_POINTS: usize = 6;
 /// Largest spacing (s) of the spline samples checked by [`MainPoints::validate`].
 pub const VALIDATION_DT: f64 = 1e-3;
 
+/// Longest accepted period (s): a jump cycle is seconds long, and validation checks the path
+/// every [`VALIDATION_DT`], so an absurd period would mean billions of samples.
+pub const MAX_PERIOD: f64 = 60.0;
+
 /// Fewest spline samples checked by [`MainPoints::validate`] (per period).
 pub const MIN_VALIDATION_SAMPLES: usize = 1000;
 
@@ -59,21 +63,41 @@ pub struct MainPoints {
 
 impl MainPoints {
     /// The documented default lunar jump for the A1; identical to `assets/mptg/default.toml`
-    /// (see the comments there for the reasoning behind every number). Tuned so that MPTG
-    /// alone jumps open loop in `lunar-env`'s plane task (with its PD gains and velocity
-    /// feedforward): apex ≈ 0.95 m, ≈ 1.09 m per jump, 20 jumps without a fall.
+    /// (see the comments there for the reasoning behind every number). Shape-preserving
+    /// (`pchip`); tuned for robustness with `lunar-env`'s plane task (its PD gains, velocity
+    /// feedforward and touchdown clock): MPTG alone jumps ≈ 2.16 m high and ≈ 3.4 m per jump.
     pub fn default_a1() -> Self {
         let p = |t, x, z| MainPoint { t, x, z };
         Self {
-            period: 2.8909,
-            interpolant: Interpolant::Cubic,
+            period: 2.9585,
+            interpolant: Interpolant::Pchip,
             points: vec![
                 p(0.0000, 0.0000, -0.2500), // 1 initial posture (≈ nominal stand, z = −0.2486)
-                p(0.4994, -0.0025, -0.1820), // 2 squat (the spline's bottom comes earlier, deeper)
-                p(0.6365, -0.0583, -0.3452), // 3 bounce: extended, feet behind → forward push
-                p(0.8322, 0.0009, -0.2308), // 4 flight: back to mid-length soon after liftoff
-                p(1.6797, 0.0425, -0.3215), // 5 pre-landing: extended, feet ahead to brake
-                p(2.7471, 0.0000, -0.2500), // 6 back to the initial posture
+                p(0.5041, 0.0117, -0.2019), // 2 squat (the path's lowest point: no overshoot)
+                p(0.5857, -0.1324, -0.2968), // 3 bounce: extended, feet far behind → forward push
+                p(0.7629, -0.0009, -0.2203), // 4 flight: back to mid-length soon after liftoff
+                p(1.6773, 0.0533, -0.3227), // 5 pre-landing: extended, feet ahead (clock holds)
+                p(1.9759, 0.0004, -0.2061), // 6 landing crouch: absorbs the impact
+            ],
+        }
+    }
+
+    /// The platform task's main points for the A1; identical to `assets/mptg/platform.toml`
+    /// (see the comments there). [`MainPoints::default_a1`] with the push more vertical (feet
+    /// less far behind the hips at point 3): MPTG alone jumps ≈ 1.55 m high and ≈ 1.34 m per
+    /// jump, onto the middle of `lunar-env`'s 1 m platform 0.8 m ahead.
+    pub fn platform_a1() -> Self {
+        let p = |t, x, z| MainPoint { t, x, z };
+        Self {
+            period: 3.0044,
+            interpolant: Interpolant::Pchip,
+            points: vec![
+                p(0.0000, 0.0000, -0.2500),  // 1 initial posture (the default's)
+                p(0.5041, 0.0239, -0.1878),  // 2 squat
+                p(0.6039, -0.0883, -0.2945), // 3 bounce: feet less far behind → steeper push
+                p(0.7504, -0.0028, -0.2190), // 4 flight
+                p(1.6591, 0.0537, -0.3164),  // 5 pre-landing (the touchdown clock holds here)
+                p(1.9760, -0.0016, -0.2290), // 6 landing crouch
             ],
         }
     }
@@ -110,11 +134,11 @@ impl MainPoints {
         toml::to_string(self).expect("MainPoints always serialises")
     }
 
-    /// Structural checks, in this order: the period is finite and > 0; exactly
+    /// Structural checks, in this order: the period is finite, > 0 and ≤ [`MAX_PERIOD`]; exactly
     /// [`N_MAIN_POINTS`] points; every field finite; every time in `[0, T)`; times strictly
     /// increasing. Errors name the 1-based point.
     pub fn validate_structure(&self) -> Result<(), MptgError> {
-        if !(self.period.is_finite() && self.period > 0.0) {
+        if !(self.period.is_finite() && self.period > 0.0 && self.period <= MAX_PERIOD) {
             return Err(MptgError::BadPeriod {
                 period: self.period,
             });

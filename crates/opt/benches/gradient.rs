@@ -1,6 +1,7 @@
 //! Cost of one exact gradient of `J` (18 parameters: times, x, z) against one primal rollout,
 //! over a 1 s horizon of the default main points, and of the robust objective's gradient over
-//! a 4-scenario set (one robust SCP iteration is one such gradient plus one primal trial).
+//! a 4-scenario set, dual and adjoint (one robust SCP iteration is one such gradient plus one
+//! primal trial).
 //! `cargo bench -p lunar-opt --bench gradient`; the ratio is printed by
 //! `cargo run --release -p lunar-opt --example gradient_cost`.
 
@@ -65,6 +66,9 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("gradient_18", |b| {
         b.iter(|| robust.gradient(&th).expect("gradient"))
+    });
+    g.bench_function("adjoint_18", |b| {
+        b.iter(|| robust.gradient_adjoint(&th).expect("adjoint"))
     });
     g.finish();
 }

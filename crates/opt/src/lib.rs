@@ -10,9 +10,13 @@
 //!   prior built from `lunar_mptg`'s generic spline and IK;
 //! - [`settings`]: [`ObjectiveSettings`], [`ScpSettings`], the TOML [`OptimizeConfig`];
 //! - [`scenario`]: the seeded scenario set of the robust (expected) objective;
+//! - [`adjoint`]: the same gradient by a backward pass over the stored trajectory
+//!   ([`Objective::gradient_adjoint`]), its cost independent of the number of parameters;
 //! - [`metrics`]: per-cycle apex, distance and falls of an `f64` trace.
 
+pub mod adjoint;
 pub mod error;
+pub mod gradient_mode;
 pub mod metrics;
 pub mod objective;
 pub mod params;
@@ -21,6 +25,7 @@ pub mod scp;
 pub mod settings;
 
 pub use error::OptError;
+pub use gradient_mode::GradientMode;
 pub use metrics::{CycleMetrics, OpenLoopMetrics};
 pub use objective::{Evaluation, GRADIENT_CHUNK, Objective, Terms, TraceRow};
 pub use params::{GenericMptg, ParamSet};

@@ -46,6 +46,7 @@ use num_dual::DualSVec64;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::adjoint::{Tape, TapeStep, record};
 use crate::error::OptError;
 use crate::params::GenericMptg;
 use crate::scenario::{Scenario, scenarios};
@@ -161,23 +162,46 @@ pub struct Evaluation {
     pub grad_torque_ratio: Vec<f64>,
 }
 
+impl Evaluation {
+    /// The mean of the scenarios' evaluations `per` (not empty, equal lengths): the
+    /// expected objective's terms and gradients.
+    pub fn mean(per: &[Evaluation]) -> Evaluation {
+        let n = per.first().map_or(0, |e| e.grad_objective.len());
+        let k = per.len().max(1) as f64;
+        let mut grad_objective = vec![0.0; n];
+        let mut grad_torque_ratio = vec![0.0; n];
+        for e in per {
+            for i in 0..n {
+                grad_objective[i] += e.grad_objective[i] / k;
+                grad_torque_ratio[i] += e.grad_torque_ratio[i] / k;
+            }
+        }
+        let terms: Vec<Terms<f64>> = per.iter().map(|e| e.terms).collect();
+        Evaluation {
+            terms: Terms::mean(&terms),
+            grad_objective,
+            grad_torque_ratio,
+        }
+    }
+}
+
 /// Running log-sum-exp with a primal shift: `smax = m + ln(Σ exp(β(y − m)))/β`.
 #[derive(Clone, Copy, Debug)]
-struct SoftMax<S: Scalar> {
+pub(crate) struct SoftMax<S: Scalar> {
     beta: f64,
     shift: f64,
     sum: S,
 }
 
 impl<S: Scalar> SoftMax<S> {
-    fn new(beta: f64) -> Self {
+    pub(crate) fn new(beta: f64) -> Self {
         Self {
             beta,
             shift: f64::NEG_INFINITY,
             sum: S::zero(),
         }
     }
-    fn push(&mut self, y: S) {
+    pub(crate) fn push(&mut self, y: S) {
         let yv = y.val();
         if yv > self.shift {
             if self.shift.is_finite() {
@@ -187,7 +211,7 @@ impl<S: Scalar> SoftMax<S> {
         }
         self.sum += ((y - S::of(self.shift)) * S::of(self.beta)).exp();
     }
-    fn value(&self) -> S {
+    pub(crate) fn value(&self) -> S {
         if !self.shift.is_finite() {
             return S::zero();
         }
@@ -196,7 +220,7 @@ impl<S: Scalar> SoftMax<S> {
 }
 
 /// Rotation matrix (row-major) of a unit quaternion `(x, y, z, w)`.
-fn rotation<S: Scalar>(x: S, y: S, z: S, w: S) -> [[S; 3]; 3] {
+pub(crate) fn rotation<S: Scalar>(x: S, y: S, z: S, w: S) -> [[S; 3]; 3] {
     let (one, two) = (S::one(), S::of(2.0));
     [
         [
@@ -217,11 +241,24 @@ fn rotation<S: Scalar>(x: S, y: S, z: S, w: S) -> [[S; 3]; 3] {
     ]
 }
 
+/// Adds the scenario's velocity kick `[linear (world); angular (trunk)]` to the state's
+/// velocity `v`: `v[0..3]` is the trunk-frame linear velocity, so the world-frame kick is
+/// rotated into it by the trunk orientation of `q`.
+pub(crate) fn add_kick<S: Scalar>(q: &[S], v: &mut [S], kick: &[f64; 6]) {
+    let r = rotation(q[3], q[4], q[5], q[6]);
+    for i in 0..3 {
+        for (k, row) in r.iter().enumerate() {
+            v[i] += row[i] * S::of(kick[k]);
+        }
+        v[3 + i] += S::of(kick[3 + i]);
+    }
+}
+
 /// One member of the scenario set: the scenario and the simulator settings it implies.
 #[derive(Debug, Clone)]
-struct Member {
-    scenario: Scenario,
-    sim: SimSettings,
+pub(crate) struct Member {
+    pub(crate) scenario: Scenario,
+    pub(crate) sim: SimSettings,
 }
 
 /// The objective over a fixed model, simulator settings, scenario set and base main points:
@@ -229,15 +266,15 @@ struct Member {
 /// scenario unless `robust.enabled`).
 #[derive(Debug, Clone)]
 pub struct Objective {
-    model: Model<f64>,
-    sim: SimSettings,
-    settings: ObjectiveSettings,
-    base: MainPoints,
-    geometry: LegGeometry,
-    members: Vec<Member>,
-    idx_q: Vec<usize>,
-    settle_steps: usize,
-    weight: f64,
+    pub(crate) model: Model<f64>,
+    pub(crate) sim: SimSettings,
+    pub(crate) settings: ObjectiveSettings,
+    pub(crate) base: MainPoints,
+    pub(crate) geometry: LegGeometry,
+    pub(crate) members: Vec<Member>,
+    pub(crate) idx_q: Vec<usize>,
+    pub(crate) settle_steps: usize,
+    pub(crate) weight: f64,
     /// Physics steps after which the rollout ends (`duration`) or is cut (cycles mode).
     max_steps: usize,
     /// Steps per control period (the residual's hold).
@@ -354,7 +391,7 @@ impl Objective {
     pub fn scenario_values(&self, theta: &[f64]) -> Result<Vec<Terms<f64>>, OptError> {
         self.members
             .par_iter()
-            .map(|m| self.rollout_in::<f64>(m, theta, None))
+            .map(|m| self.rollout_in::<f64>(m, theta, None, None))
             .collect()
     }
 
@@ -377,7 +414,7 @@ impl Objective {
             ))
         })?;
         let mut rows = Vec::with_capacity(self.max_steps + 1);
-        let t = self.rollout_in::<f64>(m, theta, Some(&mut rows))?;
+        let t = self.rollout_in::<f64>(m, theta, Some(&mut rows), None)?;
         Ok((t, rows))
     }
 
@@ -396,22 +433,7 @@ impl Objective {
             .par_iter()
             .map(|m| self.member_gradient::<C>(m, theta))
             .collect::<Result<_, _>>()?;
-        let n = theta.len();
-        let k = per.len() as f64;
-        let mut grad_objective = vec![0.0; n];
-        let mut grad_torque_ratio = vec![0.0; n];
-        for e in &per {
-            for i in 0..n {
-                grad_objective[i] += e.grad_objective[i] / k;
-                grad_torque_ratio[i] += e.grad_torque_ratio[i] / k;
-            }
-        }
-        let terms: Vec<Terms<f64>> = per.iter().map(|e| e.terms).collect();
-        Ok(Evaluation {
-            terms: Terms::mean(&terms),
-            grad_objective,
-            grad_torque_ratio,
-        })
+        Ok(Evaluation::mean(&per))
     }
 
     fn member_gradient<const C: usize>(
@@ -436,7 +458,7 @@ impl Objective {
                     }
                 })
                 .collect();
-            let t = self.rollout_in::<DualSVec64<C>>(member, &th, None)?;
+            let t = self.rollout_in::<DualSVec64<C>>(member, &th, None, None)?;
             let go = t.objective.eps.unwrap_generic(Const::<C>, U1);
             let gt = t.torque_ratio.eps.unwrap_generic(Const::<C>, U1);
             for i in start..(start + C).min(n) {
@@ -459,25 +481,62 @@ impl Objective {
         theta: &[S],
         trace: Option<&mut Vec<TraceRow>>,
     ) -> Result<Terms<S>, OptError> {
-        self.rollout_in(&self.members[0], theta, trace)
+        self.rollout_in(&self.members[0], theta, trace, None)
     }
 
     /// Spawns the robot as the jump tasks do (`lunar_env::JumpEnv::reset`): at the origin in
     /// the posture `pose` (with the scenario's joint offsets), trunk at the scenario's roll
     /// and pitch, lowest foot sphere `stand_clearance` above the ground (found in `S`); then
     /// settles holding that posture, adds the scenario's velocity kick and restarts the clock
-    /// at t = 0. Returns the held posture.
+    /// at t = 0. Returns the held posture. Records the states on `tape` (state 0 the spawn,
+    /// `settle_steps` the kicked settled state).
     fn spawn_and_settle<S: Scalar>(
         &self,
         world: &mut World<S>,
         scenario: &Scenario,
         pose: &[S],
+        tape: &mut Option<&mut Tape>,
     ) -> Result<Vec<S>, OptError> {
-        let held: Vec<S> = pose
-            .iter()
+        let held = Self::held_posture(scenario, pose);
+        let (q, v) = self.spawn_state(world, scenario, &held)?;
+        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
+        let ss = self.settle_steps;
+        if ss > 0 {
+            record(tape, 0, world);
+        }
+        for s in 0..ss {
+            world.step(&held).map_err(|source| OptError::Sim {
+                time: world.time() - self.settings.rollout.settle_time,
+                source,
+            })?;
+            if s + 1 < ss {
+                record(tape, s + 1, world);
+            }
+        }
+        let q: Vec<S> = world.q().iter().copied().collect();
+        let mut v: Vec<S> = world.v().iter().copied().collect();
+        add_kick(&q, &mut v, &scenario.kick);
+        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
+        record(tape, ss, world);
+        Ok(held)
+    }
+
+    /// The posture held while settling: `pose` plus the scenario's joint offsets.
+    pub(crate) fn held_posture<S: Scalar>(scenario: &Scenario, pose: &[S]) -> Vec<S> {
+        pose.iter()
             .zip(&scenario.joint_offsets)
             .map(|(p, o)| *p + S::of(*o))
-            .collect();
+            .collect()
+    }
+
+    /// The spawn state `(q, v = 0)` of [`Objective::spawn_and_settle`] for the posture
+    /// `held` (in `S`: the spawn height depends on θ through the posture).
+    pub(crate) fn spawn_state<S: Scalar>(
+        &self,
+        world: &mut World<S>,
+        scenario: &Scenario,
+        held: &[S],
+    ) -> Result<(Vec<S>, Vec<S>), OptError> {
         let [roll, pitch] = scenario.roll_pitch;
         let (cr, sr) = ((0.5 * roll).cos(), (0.5 * roll).sin());
         let (cp, sp) = ((0.5 * pitch).cos(), (0.5 * pitch).sin());
@@ -496,7 +555,7 @@ impl Objective {
         }
         let v = vec![S::zero(); self.model.nv];
         world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
-        world.update_kinematics();
+        world.update_kinematics().map_err(OptError::World)?;
         let mut lowest: Option<S> = None;
         for f in world.feet() {
             let p = &world.primitives()[f.primitive];
@@ -508,25 +567,7 @@ impl Objective {
         }
         let lowest = lowest.expect("feet checked in Objective::new");
         q[2] += S::of(self.settings.rollout.stand_clearance) - lowest;
-        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
-        for _ in 0..self.settle_steps {
-            world.step(&held).map_err(|source| OptError::Sim {
-                time: world.time() - self.settings.rollout.settle_time,
-                source,
-            })?;
-        }
-        let q: Vec<S> = world.q().iter().copied().collect();
-        let mut v: Vec<S> = world.v().iter().copied().collect();
-        // v[0..3] is the trunk-frame linear velocity: rotate the world-frame kick into it
-        let r = rotation(q[3], q[4], q[5], q[6]);
-        for i in 0..3 {
-            for (k, row) in r.iter().enumerate() {
-                v[i] += row[i] * S::of(scenario.kick[k]);
-            }
-            v[3 + i] += S::of(scenario.kick[3 + i]);
-        }
-        world.set_state(&q, &v, 0.0).map_err(OptError::World)?;
-        Ok(held)
+        Ok((q, v))
     }
 
     /// The rollout of scenario `member` in scalar `S`.
@@ -538,12 +579,14 @@ impl Objective {
     /// holding, the prior is read at the `S`-valued `t_5`, so the held target is point 5
     /// exactly, value and derivative; after a hold `τ = t_5 + m·dt` (mod T) and so
     /// `∂τ/∂t_5 = 1`. The rollout ends after K clock cycles (or at `duration`, or the cut at
-    /// 2·K·T), or at a fall (more than `fall_contacts` non-foot contact points).
-    fn rollout_in<S: Scalar>(
+    /// 2·K·T), or at a fall (more than `fall_contacts` non-foot contact points). `tape`
+    /// records what the adjoint's backward pass needs ([`crate::adjoint`]).
+    pub(crate) fn rollout_in<S: Scalar>(
         &self,
         member: &Member,
         theta: &[S],
         mut trace: Option<&mut Vec<TraceRow>>,
+        mut tape: Option<&mut Tape>,
     ) -> Result<Terms<S>, OptError> {
         let set = self.settings.params;
         let mptg = GenericMptg::new(set, &self.base, theta, self.geometry)?;
@@ -557,7 +600,10 @@ impl Objective {
             World::new(self.model.cast::<S>(), member.sim.clone()).map_err(OptError::World)?;
         let mut pose = vec![S::zero(); N_JOINTS];
         mptg.joint_targets(0.0, &mut pose)?;
-        let held = self.spawn_and_settle(&mut world, &member.scenario, &pose)?;
+        let held = self.spawn_and_settle(&mut world, &member.scenario, &pose, &mut tape)?;
+        if let Some(tp) = tape.as_deref_mut() {
+            tp.held = std::array::from_fn(|j| held[j].val());
+        }
         if let Some(rows) = trace.as_deref_mut() {
             let q = world.q();
             rows.push(TraceRow {
@@ -630,6 +676,14 @@ impl Objective {
             for (tg, du) in targets.iter_mut().zip(&u) {
                 *tg += S::of(*du);
             }
+            if let Some(tp) = tape.as_deref_mut() {
+                tp.steps.push(TapeStep {
+                    targets: std::array::from_fn(|j| targets[j].val()),
+                    tau: clock.tau(),
+                    shifted: held_once,
+                    ..TapeStep::default()
+                });
+            }
             // commanded torques at the step's start state (what the PD law sees)
             let mut ratio_max = 0.0f64;
             {
@@ -675,6 +729,7 @@ impl Objective {
                 g += c.normal_force;
             }
             nonfoot += g;
+            record(&mut tape, self.settle_steps + k + 1, &world);
             if let Some(rows) = trace.as_deref_mut() {
                 let qv: Vec<f64> = (3..7).map(|i| q[i].val()).collect();
                 let rpy = lunar_sim::quat_to_rpy(qv[0], qv[1], qv[2], qv[3]);
@@ -712,8 +767,17 @@ impl Objective {
                 }
                 terminal += e;
                 apex_sum += apex.value();
+                if let Some(tp) = tape.as_deref_mut() {
+                    tp.apex.push(apex.value().val());
+                }
                 cycles += 1;
                 apex = SoftMax::new(sm.apex_sharpness);
+            }
+            if let Some(step) = tape.as_deref_mut().and_then(|tp| tp.steps.last_mut()) {
+                step.foot = f.val();
+                step.tilt = tilt.val();
+                step.gap = gap.val();
+                step.cycle_end = wrapped || last;
             }
             if fell {
                 fall_at = Some(t + dt);
@@ -743,6 +807,11 @@ impl Objective {
         } else {
             S::zero()
         };
+        if let Some(tp) = tape {
+            tp.torque_smax = torque_max.value().val();
+            tp.clearance = clearance.val();
+            tp.deficit = deficit.val();
+        }
         let objective = -S::of(w.apex) * h - S::of(w.distance) * d
             + S::of(w.attitude) * a
             + S::of(w.torque) * e

@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 use lunar_mptg::ClockMode;
 
 use crate::error::OptError;
+use crate::gradient_mode::GradientMode;
 use crate::params::ParamSet;
 
 fn check(ok: bool, field: &'static str, value: f64, reason: &str) -> Result<(), OptError> {
@@ -85,6 +86,10 @@ pub struct RolloutSettings {
     /// Control period (s) over which a scenario's residual noise is held (the jump tasks'
     /// `control_dt`). Default 0.02 s.
     pub control_dt: f64,
+    /// Adjoint gradient ([`crate::Objective::gradient_adjoint`]) memory: keep every `L`-th
+    /// state and re-simulate each segment once in the backward pass (`0` or `1`, the default,
+    /// keep every state: `8·(nq + nv)` bytes per step, 4.3 MB for the default A1 rollout).
+    pub adjoint_checkpoint: usize,
 }
 
 impl Default for RolloutSettings {
@@ -99,6 +104,7 @@ impl Default for RolloutSettings {
             contact_force: 0.5,
             fall_contacts: 1,
             control_dt: 0.02,
+            adjoint_checkpoint: 0,
         }
     }
 }
@@ -399,6 +405,12 @@ pub struct ScpSettings {
     pub proximal_weight: f64,
     /// Clarabel's iteration limit per subproblem. Default 200.
     pub solver_max_iterations: u32,
+    /// How `∂J/∂θ` and `∂g_τ/∂θ` are computed. Default `adjoint`, the fastest at K = 5: 7.7× /
+    /// 7.5× a primal rollout for 6 / 18 parameters against 12.1× / 34.7× for `dual` and 12.8× /
+    /// 36.0× for `fd` (`examples/gradient_cost.rs`, `results/gradient_cost.md`).
+    pub gradient: GradientMode,
+    /// Central-difference step (θ units: s, m) of `gradient = "fd"`. Default 1e-7.
+    pub fd_step: f64,
 }
 
 impl Default for ScpSettings {
@@ -423,6 +435,8 @@ impl Default for ScpSettings {
             constraint_penalty: 10.0,
             proximal_weight: 1.0,
             solver_max_iterations: 200,
+            gradient: GradientMode::Adjoint,
+            fd_step: 1e-7,
         }
     }
 }
@@ -484,6 +498,7 @@ impl ScpSettings {
         )?;
         positive("scp.constraint_penalty", self.constraint_penalty)?;
         non_negative("scp.proximal_weight", self.proximal_weight)?;
+        positive("scp.fd_step", self.fd_step)?;
         check(
             self.solver_max_iterations >= 1,
             "scp.solver_max_iterations",

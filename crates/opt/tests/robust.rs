@@ -26,6 +26,15 @@ fn points() -> MainPoints {
     p
 }
 
+/// The paper's cubic gait (the default main points when the robust objective was written;
+/// `tests/fixtures/gaits/paper_0.95m.toml`): its first flight lands within 3.1 s, the
+/// current default's 2.2 m jump does not.
+fn paper_points() -> MainPoints {
+    let mut p = MainPoints::from_toml_file(root("tests/fixtures/gaits/paper_0.95m.toml")).unwrap();
+    p.points[0].t = 0.02;
+    p
+}
+
 /// Three scenarios (nominal + two perturbed, with residual and reset noise) over `duration`.
 fn robust(duration: f64, params: ParamSet, scenarios: usize) -> ObjectiveSettings {
     let mut s = ObjectiveSettings {
@@ -188,7 +197,14 @@ fn touchdown_hold_is_point_5_and_its_gradient_matches_central_differences() {
     s.rollout.duration = Some(3.1);
     s.rollout.settle_time = 0.2;
     s.rollout.clock = ClockMode::Touchdown;
-    let obj = objective(s);
+    let obj = Objective::new(
+        model(),
+        SimSettings::default(),
+        s,
+        paper_points(),
+        LegGeometry::a1(),
+    )
+    .unwrap();
     let th = obj.theta0();
     let (_, trace) = obj.trace(&th).unwrap();
     let t5 = th[4];
@@ -198,7 +214,7 @@ fn touchdown_hold_is_point_5_and_its_gradient_matches_central_differences() {
         trace.last().unwrap().tau > t5 + 0.1,
         "the clock ran on after touchdown"
     );
-    let p5 = Mptg::new(points(), LegGeometry::a1())
+    let p5 = Mptg::new(paper_points(), LegGeometry::a1())
         .unwrap()
         .joint_targets(t5);
     // rows record the target applied during the step whose end they describe: skip the first

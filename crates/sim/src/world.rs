@@ -64,24 +64,25 @@ pub struct Energy<T: Scalar> {
 /// The simulated world.
 #[derive(Debug)]
 pub struct World<T: Scalar> {
-    model: Model<T>,
-    data: Data<T>,
+    pub(crate) model: Model<T>,
+    pub(crate) data: Data<T>,
     terrain: Terrain,
-    settings: SimSettings,
-    actuation: Actuation<T>,
-    primitives: Vec<Primitive<T>>,
+    pub(crate) settings: SimSettings,
+    pub(crate) actuation: Actuation<T>,
+    pub(crate) primitives: Vec<Primitive<T>>,
     feet: Vec<FootState<T>>,
-    contacts: Vec<Contact<T>>,
+    pub(crate) contacts: Vec<Contact<T>>,
     q: DVector<T>,
     v: DVector<T>,
     steps: u64,
     // scratch
     q_next: DVector<T>,
-    v_next: DVector<T>,
-    tau: DVector<T>,
-    k_diag: DVector<T>,
-    d_diag: DVector<T>,
-    rhs: DVector<T>,
+    pub(crate) v_next: DVector<T>,
+    pub(crate) tau: DVector<T>,
+    pub(crate) k_diag: DVector<T>,
+    pub(crate) d_diag: DVector<T>,
+    /// Implicit integrator: the solved acceleration `x` after a step (nv).
+    pub(crate) rhs: DVector<T>,
     mat: DMatrix<T>,
     /// Parent of each velocity coordinate in the kinematic tree (nv; `usize::MAX` at a root):
     /// the branch-induced sparsity pattern of the mass matrix (Featherstone 2008, §6.5).
@@ -148,6 +149,11 @@ impl<T: Scalar> World<T> {
                             (radius.val().powi(2) + h.val().powi(2)).sqrt(),
                         )
                     }
+                    Shape::ConvexHull { points, .. } => (
+                        points.iter().map(|p| at(*p)).collect(),
+                        T::zero(),
+                        points.iter().map(|p| p.norm().val()).fold(0.0, f64::max),
+                    ),
                     Shape::Mesh { .. } => continue,
                 };
                 let is_foot = matches!(col.shape, Shape::Sphere { .. })
@@ -276,6 +282,68 @@ impl<T: Scalar> World<T> {
     /// its height computed in `T` (so a dual scalar carries its derivative; the terrain height
     /// below it is a constant). `+∞` without non-foot primitives.
     pub fn nonfoot_gap(&self) -> T {
+        match self.lowest_nonfoot_probe() {
+            None => T::of(f64::INFINITY),
+            Some((ip, k, ground)) => {
+                let prim = &self.primitives[ip];
+                let x = &self.data.world_from_body[prim.body];
+                let pw = x.rotation * prim.points[k] + x.translation;
+                pw.z - prim.radius - T::of(ground)
+            }
+        }
+    }
+
+    /// `∂(nonfoot_gap)/∂q` (nv) in tangent coordinates (`q ⊕ δ`, free-flyer twist
+    /// `[linear; angular]` in the base frame) into `out`, of the same probe and at the same
+    /// placements as [`World::nonfoot_gap`], which it returns. Zero and `+∞` without non-foot
+    /// primitives; errors if `out` is not nv long (nothing written).
+    pub fn nonfoot_gap_gradient(&self, out: &mut [T]) -> Result<T, SimError> {
+        if out.len() != self.model.nv {
+            return Err(SimError::Dimension {
+                what: "nonfoot_gap_gradient out",
+                expected: self.model.nv,
+                got: out.len(),
+            });
+        }
+        out.fill(T::zero());
+        let Some((ip, k, ground)) = self.lowest_nonfoot_probe() else {
+            return Ok(T::of(f64::INFINITY));
+        };
+        let prim = &self.primitives[ip];
+        let x = &self.data.world_from_body[prim.body];
+        let p = x.rotation * prim.points[k] + x.translation;
+        // column j: z of the world-frame motion subspace S_j moved to the probe
+        let mut put = |col: usize, s: &lunar_dynamics::Motion<T>| {
+            out[col] = s.linear.z + s.angular.x * p.y - s.angular.y * p.x;
+        };
+        let mut j = Some(prim.body);
+        while let Some(b) = j {
+            let body = &self.model.bodies[b];
+            let om = &self.data.world_from_body[b];
+            match self.data.joints[b] {
+                lunar_dynamics::joint::JointKind::Free => {
+                    for a in 0..6 {
+                        let mut e = Vector3::zeros();
+                        e[a % 3] = T::one();
+                        let m = if a < 3 {
+                            lunar_dynamics::Motion::new(Vector3::zeros(), e)
+                        } else {
+                            lunar_dynamics::Motion::new(e, Vector3::zeros())
+                        };
+                        put(body.idx_v + a, &om.act_motion(&m));
+                    }
+                }
+                lunar_dynamics::joint::JointKind::Fixed => {}
+                jk => put(body.idx_v, &om.act_motion(&jk.motion(T::one()))),
+            }
+            j = body.parent;
+        }
+        Ok(p.z - prim.radius - T::of(ground))
+    }
+
+    /// The non-foot probe of [`World::nonfoot_clearance`]: (primitive, point, terrain height
+    /// below it), `None` without non-foot primitives.
+    fn lowest_nonfoot_probe(&self) -> Option<(usize, usize, f64)> {
         let mut gap = f64::INFINITY;
         let mut lowest: Option<(usize, usize, f64)> = None;
         let top = self.terrain.max_height();
@@ -304,15 +372,7 @@ impl<T: Scalar> World<T> {
                 }
             }
         }
-        match lowest {
-            None => T::of(f64::INFINITY),
-            Some((ip, k, ground)) => {
-                let prim = &self.primitives[ip];
-                let x = &self.data.world_from_body[prim.body];
-                let pw = x.rotation * prim.points[k] + x.translation;
-                pw.z - prim.radius - T::of(ground)
-            }
-        }
+        lowest
     }
 
     /// Whether the body-frame point `p` of body `body` lies inside one of its foot spheres.
@@ -392,27 +452,30 @@ impl<T: Scalar> World<T> {
     }
 
     /// Recomputes `data` placements and velocities at the current state (after a step `data`
-    /// holds the step's start state).
-    pub fn update_kinematics(&mut self) {
+    /// holds the step's start state). The world sizes every buffer from its model, so the
+    /// error ([`SimError::Dynamics`]) would be a bug of the world.
+    pub fn update_kinematics(&mut self) -> Result<(), SimError> {
         lunar_dynamics::forward_kinematics(
             &self.model,
             &mut self.data,
             self.q.as_slice(),
             self.v.as_slice(),
-        );
+        )?;
+        Ok(())
     }
 
-    /// Kinetic and gravitational potential energy of the current state.
-    pub fn energy(&mut self) -> Energy<T> {
+    /// Kinetic and gravitational potential energy of the current state (errors as
+    /// [`World::update_kinematics`]).
+    pub fn energy(&mut self) -> Result<Energy<T>, SimError> {
         let kinetic = lunar_dynamics::kinetic_energy(
             &self.model,
             &mut self.data,
             self.q.as_slice(),
             self.v.as_slice(),
-        );
+        )?;
         let potential =
-            lunar_dynamics::potential_energy(&self.model, &mut self.data, self.q.as_slice());
-        Energy { kinetic, potential }
+            lunar_dynamics::potential_energy(&self.model, &mut self.data, self.q.as_slice())?;
+        Ok(Energy { kinetic, potential })
     }
 
     /// Advances one step with PD position targets `targets` (one per actuated joint, rad).
@@ -451,7 +514,7 @@ impl<T: Scalar> World<T> {
         let dt = T::of(self.settings.dt);
         let (model, data) = (&self.model, &mut self.data);
         let (q, v) = (self.q.as_slice(), self.v.as_slice());
-        lunar_dynamics::forward_kinematics(model, data, q, v);
+        lunar_dynamics::forward_kinematics(model, data, q, v)?;
         let info = detect(
             &self.terrain,
             &self.settings,
@@ -486,15 +549,15 @@ impl<T: Scalar> World<T> {
                     f.linear += lin;
                     f.angular += ang;
                 }
-                let qdd = lunar_dynamics::aba(model, data, q, v, self.tau.as_slice(), &self.fext);
+                let qdd = lunar_dynamics::aba(model, data, q, v, self.tau.as_slice(), &self.fext)?;
                 for i in 0..self.v_next.len() {
                     self.v_next[i] = v[i] + dt * qdd[i];
                 }
             }
             Integrator::ImplicitDamping => {
-                lunar_dynamics::crba(model, data, q);
+                lunar_dynamics::crba(model, data, q)?;
                 self.mat.copy_from(&data.mass_matrix);
-                lunar_dynamics::nonlinear_effects(model, data, q, v);
+                lunar_dynamics::nonlinear_effects(model, data, q, v)?;
                 let dt2 = dt * dt;
                 for i in 0..self.rhs.len() {
                     self.rhs[i] = self.tau[i] - data.nle[i] - dt * self.k_diag[i] * v[i];
@@ -525,7 +588,7 @@ impl<T: Scalar> World<T> {
             self.v_next.as_slice(),
             dt,
             self.q_next.as_mut_slice(),
-        );
+        )?;
         if let Some(index) = first_non_finite(self.v_next.as_slice()) {
             return Err(SimError::NonFinite {
                 what: "next v",

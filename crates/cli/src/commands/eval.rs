@@ -13,11 +13,14 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use lunar_env::{Env, JumpEnv, JumpMetrics, JumpSummary, Pendulum, Task, time_for_jumps};
-use lunar_rl::train::EVAL_SEED_BASE;
-use lunar_rl::{Policy, load_policy};
+use lunar_env::{
+    Env, JumpEnv, JumpMetrics, JumpRecord, JumpSummary, Pendulum, Task, time_for_jumps,
+};
+use lunar_rl::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE};
+use lunar_rl::{Policy, load_policy, load_policy_from, run_episode};
 use serde::Serialize;
 
+use crate::commands::rollout::{Row, joint_amplitude as amplitude, stage_plots};
 use crate::plot::{Series, line_plot};
 
 /// `lunar-leap eval` arguments.
@@ -40,6 +43,13 @@ pub struct EvalArgs {
     /// Skip the PNG plots.
     #[arg(long)]
     pub no_plots: bool,
+    /// Evaluate the run's best evaluation policy (`policy_best.safetensors`, kept by
+    /// `keep_best`) instead of its last one.
+    #[arg(long)]
+    pub best: bool,
+    /// Write metrics.json and the plots here (created) instead of the run directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 /// Evaluation of one task.
@@ -54,12 +64,29 @@ pub struct TaskReport {
     /// Jump tasks: the trained policy's figures.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub jump: Option<JumpSummary>,
+    /// Jump tasks: the apex height of every jump of the trained policy, episode by episode
+    /// (m, above the surface left): what a violin plot of Table 2 is drawn from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jump_heights: Option<Vec<f64>>,
+    /// Jump tasks: the touchdown-to-touchdown distance of every jump, in the same order (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jump_distances: Option<Vec<f64>>,
     /// Jump tasks: the MPTG prior alone (zero residual) on the same episodes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mptg_only: Option<JumpSummary>,
     /// Jump tasks: return of the MPTG prior alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mptg_only_mean_return: Option<f64>,
+    /// Jump tasks: RMS of the learned residual over every step and joint of every episode (rad).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub residual_rms_rad: Option<f64>,
+    /// Jump tasks: the largest |residual| of any step and joint (rad).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub residual_max_rad: Option<f64>,
+    /// Jump tasks: the prior's amplitude, half the peak-to-peak joint angle under MPTG alone
+    /// in the first episode, averaged over the 12 joints (rad).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prior_amplitude_rad: Option<f64>,
 }
 
 /// What `eval` prints and writes to metrics.json.
@@ -106,7 +133,9 @@ impl Actor<'_> {
     }
 }
 
-/// One episode; `stop` ends it early (after a step); `record` sees the env after each step.
+/// One episode through the learner's episode loop (`lunar_rl::run_episode`, the one
+/// training's evaluations use); `stop` ends it early (after a step); `record` sees the env
+/// after the reset and after each step.
 fn episode<E: Env>(
     env: &mut E,
     actor: &mut Actor,
@@ -114,23 +143,17 @@ fn episode<E: Env>(
     mut stop: impl FnMut(&E) -> bool,
     mut record: impl FnMut(&E),
 ) -> Result<f64> {
-    let mut obs = vec![0.0f32; env.obs_dim()];
-    let mut next = vec![0.0f32; env.obs_dim()];
-    let mut action = vec![0.0f32; env.act_dim()];
-    env.reset(seed, &mut obs)?;
-    record(env);
-    let mut ret = 0.0;
-    for _ in 0..10_000_000u64 {
-        actor.act(&obs, &mut action);
-        let t = env.step(&action, &mut next)?;
-        ret += t.reward;
-        std::mem::swap(&mut obs, &mut next);
-        record(env);
-        if t.terminated || t.truncated || stop(env) {
-            break;
-        }
-    }
-    Ok(ret)
+    let end = run_episode(
+        env,
+        seed,
+        EVAL_MAX_STEPS,
+        &mut |obs, action| actor.act(obs, action),
+        &mut |e: &E, view| {
+            record(e);
+            view.is_some() && stop(e)
+        },
+    )?;
+    Ok(end.ret)
 }
 
 fn check_sizes(env: &dyn Env, policy: &Policy) -> Result<()> {
@@ -163,6 +186,19 @@ fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
     if n == 0 { 0.0 } else { s / n as f64 }
 }
 
+/// `f` of every jump of the episodes `ms`, episode by episode.
+fn per_jump(ms: &[JumpMetrics], f: fn(&JumpRecord) -> f64) -> Vec<f64> {
+    ms.iter().flat_map(|m| m.jumps.iter().map(f)).collect()
+}
+
+/// A jump task's evaluation and the first episode's control steps (learned, MPTG alone).
+struct JumpEval {
+    report: TaskReport,
+    rows: Vec<Row>,
+    base_rows: Vec<Row>,
+    cycle: f64,
+}
+
 /// Evaluate a jump task: the policy and the MPTG prior alone, `episodes` × up to `jumps` jumps.
 fn eval_jump(
     policy: &mut Policy,
@@ -170,7 +206,7 @@ fn eval_jump(
     task: Task,
     args: &EvalArgs,
     trace: &mut Vec<Sample>,
-) -> Result<TaskReport> {
+) -> Result<JumpEval> {
     let mut settings = crate::commands::train::jump_settings(&policy.config, task)?;
     let probe = JumpEnv::new(settings.clone())?;
     check_sizes(&probe, policy)?;
@@ -178,22 +214,36 @@ fn eval_jump(
     settings.time_limit = settings
         .time_limit
         .max(time_for_jumps(args.jumps, probe.mptg().period()));
+    let bound = settings.action_bound;
+    let cycle = settings.main_points.period;
     let mut env = JumpEnv::new(settings)?;
     let jumps = args.jumps;
+    // (sum of squares, count, max |a|) of the actions, in the actor's [−1, 1] units
+    let mut size = (0.0f64, 0usize, 0.0f64);
     let mut run = |actor: &mut Actor,
-                   trace: Option<&mut Vec<Sample>>|
+                   trace: Option<&mut Vec<Sample>>,
+                   rows: &mut Vec<Row>,
+                   size: &mut (f64, usize, f64)|
      -> Result<(Vec<f64>, Vec<JumpMetrics>)> {
         let mut returns = Vec::new();
         let mut metrics = Vec::new();
         let mut trace = trace;
         for i in 0..args.episodes {
             let mut local = Vec::new();
-            let r = episode(
+            let mut measured = |obs: &[f32], action: &mut [f32]| {
+                actor.act(obs, action);
+                for &a in action.iter() {
+                    size.0 += (a as f64).powi(2);
+                    size.1 += 1;
+                    size.2 = size.2.max((a as f64).abs());
+                }
+            };
+            let end = run_episode(
                 &mut env,
-                actor,
                 args.seed + i,
-                |e: &JumpEnv| e.tracker().jumps().len() >= jumps,
-                |e: &JumpEnv| {
+                EVAL_MAX_STEPS,
+                &mut measured,
+                &mut |e: &JumpEnv, view| {
                     if i == 0 {
                         let s = e.state();
                         local.push(Sample {
@@ -201,7 +251,11 @@ fn eval_jump(
                             pos: vec![s.pos[0], s.pos[2]],
                             tau: s.tau.to_vec(),
                         });
+                        if let Some(v) = view {
+                            rows.push(Row::of(e, v.transition.reward));
+                        }
                     }
+                    view.is_some() && e.tracker().jumps().len() >= jumps
                 },
             )?;
             if i == 0
@@ -209,20 +263,38 @@ fn eval_jump(
             {
                 *t = local;
             }
-            returns.push(r);
+            returns.push(end.ret);
             metrics.push(env.metrics());
         }
         Ok((returns, metrics))
     };
-    let (returns, metrics) = run(&mut Actor::Policy(policy, k), Some(trace))?;
-    let (base_returns, base_metrics) = run(&mut Actor::Zero, None)?;
-    Ok(TaskReport {
+    let (mut rows, mut base_rows) = (Vec::new(), Vec::new());
+    let (returns, metrics) = run(
+        &mut Actor::Policy(policy, k),
+        Some(trace),
+        &mut rows,
+        &mut size,
+    )?;
+    let mut zero = (0.0, 0, 0.0);
+    let (base_returns, base_metrics) = run(&mut Actor::Zero, None, &mut base_rows, &mut zero)?;
+    let report = TaskReport {
         name: task.name().to_string(),
         mean_return: mean(returns.iter().copied()),
         returns,
-        jump: Some(JumpSummary::of(&metrics)),
-        mptg_only: Some(JumpSummary::of(&base_metrics)),
+        jump: Some(JumpSummary::completing(&metrics, args.jumps)),
+        jump_heights: Some(per_jump(&metrics, |j| j.apex_height)),
+        jump_distances: Some(per_jump(&metrics, |j| j.distance)),
+        mptg_only: Some(JumpSummary::completing(&base_metrics, args.jumps)),
         mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
+        residual_rms_rad: Some(bound * (size.0 / size.1.max(1) as f64).sqrt()),
+        residual_max_rad: Some(bound * size.2),
+        prior_amplitude_rad: Some(amplitude(&base_rows)),
+    };
+    Ok(JumpEval {
+        report,
+        rows,
+        base_rows,
+        cycle,
     })
 }
 
@@ -270,13 +342,18 @@ fn eval_pendulum(
         mean_return: mean(returns.iter().copied()),
         returns,
         jump: None,
+        jump_heights: None,
+        jump_distances: None,
         mptg_only: None,
         mptg_only_mean_return: None,
+        residual_rms_rad: None,
+        residual_max_rad: None,
+        prior_amplitude_rad: None,
     })
 }
 
 /// (step, value) rows of `key` per task from a run's log.csv.
-fn read_log(path: &Path, key: &str) -> Result<Vec<Vec<(f64, f64)>>> {
+pub(crate) fn read_log(path: &Path, key: &str) -> Result<Vec<Vec<(f64, f64)>>> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read the training log {}", path.display()))?;
     let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
@@ -302,18 +379,31 @@ fn read_log(path: &Path, key: &str) -> Result<Vec<Vec<(f64, f64)>>> {
 
 /// Run `lunar-leap eval`.
 pub fn run(args: EvalArgs) -> Result<()> {
+    let report = evaluate_run(&args)?;
+    println!("{}", serde_json::to_string_pretty(&report)?);
+    Ok(())
+}
+
+/// Evaluate `args.run`, write metrics.json and the plots (into `--out`, default the run
+/// directory) and return the report. Everything is computed before anything is written.
+pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     if args.episodes == 0 {
         bail!("--episodes must be > 0");
     }
     if args.jumps == 0 {
         bail!("--jumps must be > 0");
     }
-    let mut policy =
-        load_policy(&args.run).with_context(|| format!("run {}", args.run.display()))?;
+    let mut policy = if args.best {
+        let path = args.run.join(lunar_rl::BEST_POLICY_FILE);
+        load_policy_from(&path).with_context(|| format!("best policy {}", path.display()))?
+    } else {
+        load_policy(&args.run).with_context(|| format!("run {}", args.run.display()))?
+    };
     let task = policy.config.task.clone();
     let algo = format!("{:?}", policy.config.algo).to_lowercase();
     let mut traces = Vec::new();
     let mut tasks = Vec::new();
+    let mut stage_rows = Vec::new();
     let jump_tasks: &[Task] = match task.as_str() {
         "pendulum" => &[],
         "plane" => &[Task::Plane],
@@ -330,12 +420,14 @@ pub fn run(args: EvalArgs) -> Result<()> {
     }
     if jump_tasks.is_empty() {
         let mut trace = Vec::new();
-        tasks.push(eval_pendulum(&mut policy, &args, &mut trace)?);
+        tasks.push(eval_pendulum(&mut policy, args, &mut trace)?);
         traces.push(("pendulum".to_string(), trace));
     } else {
         for (k, &t) in jump_tasks.iter().enumerate() {
             let mut trace = Vec::new();
-            tasks.push(eval_jump(&mut policy, k, t, &args, &mut trace)?);
+            let e = eval_jump(&mut policy, k, t, args, &mut trace)?;
+            tasks.push(e.report);
+            stage_rows.push((t, e.rows, e.base_rows, e.cycle));
             traces.push((t.name().to_string(), trace));
         }
     }
@@ -355,17 +447,38 @@ pub fn run(args: EvalArgs) -> Result<()> {
     let json = serde_json::to_string_pretty(&report)?;
     // Training curve data, read before anything is written.
     let log = args.run.join(lunar_rl::train::LOG_FILE);
-    let episode_returns = read_log(&log, "charts/episode_return")?;
-    let eval_returns = read_log(&log, "charts/eval_return")?;
+    let (episode_returns, eval_returns) = if args.no_plots {
+        (Vec::new(), Vec::new())
+    } else {
+        (
+            read_log(&log, "charts/episode_return")?,
+            read_log(&log, "charts/eval_return")?,
+        )
+    };
 
-    std::fs::write(args.run.join("metrics.json"), format!("{json}\n"))
-        .with_context(|| format!("cannot write metrics.json in {}", args.run.display()))?;
+    let out = args.out.clone().unwrap_or_else(|| args.run.clone());
+    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    std::fs::write(out.join("metrics.json"), format!("{json}\n"))
+        .with_context(|| format!("cannot write metrics.json in {}", out.display()))?;
     if !args.no_plots {
-        write_plots(&args.run, &traces, &episode_returns, &eval_returns)?;
+        write_plots(&out, &traces, &episode_returns, &eval_returns)?;
+        for (t, rows, base, cycle) in &stage_rows {
+            stage_plots(
+                &out,
+                &format!("{}_", t.name()),
+                "learned residual",
+                rows,
+                Some(("MPTG alone", base)),
+                *t,
+                TORQUE_CYCLES * cycle,
+            )?;
+        }
     }
-    println!("{json}");
-    Ok(())
+    Ok(report)
 }
+
+/// The torque figures show this many MPTG cycles (the paper's Figs. 8 and 11: two).
+const TORQUE_CYCLES: f64 = 2.0;
 
 fn write_plots(
     run: &Path,

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
-use lunar_model::{BaseKind, JointType, LUNAR_GRAVITY, Model, Shape};
+use lunar_model::{BaseKind, JointType, LUNAR_GRAVITY, LoadOptions, Model, Shape};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -21,9 +21,28 @@ pub enum ModelCommand {
         /// Floating or fixed base.
         #[arg(long, value_enum, default_value_t = Base::Floating)]
         base: Base,
+        /// Directory `package://` collision-mesh URIs resolve against (`root/rest`, or
+        /// `root/rest-without-the-package-name`).
+        #[arg(long)]
+        package_root: Option<PathBuf>,
     },
     /// Mass matrix, nonlinear effects, ABA accelerations and energy at a state {q, v, tau}.
     Dynamics {
+        /// The URDF file.
+        urdf: PathBuf,
+        /// JSON file with `q` (nq), `v` (nv) and `tau` (nv); our coordinate order.
+        #[arg(long)]
+        state: PathBuf,
+        /// Floating or fixed base.
+        #[arg(long, value_enum, default_value_t = Base::Floating)]
+        base: Base,
+        /// Gravity magnitude along −z (m/s²); default lunar.
+        #[arg(long, default_value_t = LUNAR_GRAVITY, allow_negative_numbers = true)]
+        gravity: f64,
+    },
+    /// Analytic ABA derivatives ∂q̈/∂q, ∂q̈/∂v, ∂q̈/∂τ at a state {q, v, tau} (JSON; nv×nv, rows
+    /// = q̈ in our coordinate order, ∂/∂q columns in the free-flyer tangent space).
+    Derivatives {
         /// The URDF file.
         urdf: PathBuf,
         /// JSON file with `q` (nq), `v` (nv) and `tau` (nv); our coordinate order.
@@ -59,19 +78,31 @@ impl From<Base> for BaseKind {
 /// Run one `model` subcommand.
 pub fn run(cmd: ModelCommand) -> Result<()> {
     match cmd {
-        ModelCommand::Inspect { urdf, json, base } => inspect(&urdf, json, base.into()),
+        ModelCommand::Inspect {
+            urdf,
+            json,
+            base,
+            package_root,
+        } => inspect(&urdf, json, base.into(), package_root),
         ModelCommand::Dynamics {
             urdf,
             state,
             base,
             gravity,
         } => dynamics(&urdf, &state, base.into(), gravity),
+        ModelCommand::Derivatives {
+            urdf,
+            state,
+            base,
+            gravity,
+        } => derivatives(&urdf, &state, base.into(), gravity),
     }
 }
 
 /// Load a URDF, printing its warnings to stderr.
-pub fn load(urdf: &Path, base: BaseKind) -> Result<Model<f64>> {
-    let loaded = Model::from_urdf_file(urdf, base)
+pub fn load(urdf: &Path, base: BaseKind, package_root: Option<PathBuf>) -> Result<Model<f64>> {
+    let options = LoadOptions { package_root };
+    let loaded = Model::from_urdf_file_with(urdf, base, &options)
         .with_context(|| format!("cannot load URDF {}", urdf.display()))?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
@@ -135,7 +166,10 @@ fn describe_shape(s: &Shape<f64>) -> String {
         }
         Shape::Cylinder { radius, length } => format!("cylinder r={radius} l={length}"),
         Shape::Capsule { radius, length } => format!("capsule r={radius} l={length}"),
-        Shape::Mesh { path, .. } => format!("mesh {path}"),
+        Shape::ConvexHull { path, points } => {
+            format!("convex hull of {path} ({} vertices)", points.len())
+        }
+        Shape::Mesh { path, .. } => format!("mesh {path} (not loaded)"),
     }
 }
 
@@ -192,8 +226,8 @@ fn inspect_json(model: &Model<f64>) -> InspectJson {
     }
 }
 
-fn inspect(urdf: &Path, json: bool, base: BaseKind) -> Result<()> {
-    let model = load(urdf, base)?;
+fn inspect(urdf: &Path, json: bool, base: BaseKind, package_root: Option<PathBuf>) -> Result<()> {
+    let model = load(urdf, base, package_root)?;
     let info = inspect_json(&model);
     if json {
         println!("{}", serde_json::to_string_pretty(&info)?);
@@ -269,11 +303,17 @@ struct DynamicsJson {
     energy: EnergyJson,
 }
 
-fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+/// The model with gravity `(0, 0, −gravity)` and a checked state read from `state`.
+fn model_and_state(
+    urdf: &Path,
+    state: &Path,
+    base: BaseKind,
+    gravity: f64,
+) -> Result<(Model<f64>, State)> {
     if !gravity.is_finite() {
         bail!("--gravity must be finite, got {gravity}");
     }
-    let model = load(urdf, base)?.with_gravity(Vector3::new(0.0, 0.0, -gravity));
+    let model = load(urdf, base, None)?.with_gravity(Vector3::new(0.0, 0.0, -gravity));
     let text = std::fs::read_to_string(state)
         .with_context(|| format!("cannot read state file {}", state.display()))?;
     let text = text
@@ -289,13 +329,17 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
     };
     lunar_dynamics::check_state(&model, &s.q, &s.v, &s.tau)
         .with_context(|| format!("bad state in {}", state.display()))?;
+    Ok((model, s))
+}
 
+fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+    let (model, s) = model_and_state(urdf, state, base, gravity)?;
     let mut data = lunar_dynamics::Data::new(&model);
-    let m = lunar_dynamics::crba(&model, &mut data, &s.q).clone();
-    let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
-    let qdd = lunar_dynamics::aba(&model, &mut data, &s.q, &s.v, &s.tau, &[]).clone();
-    let kinetic = lunar_dynamics::kinetic_energy(&model, &mut data, &s.q, &s.v);
-    let potential = lunar_dynamics::potential_energy(&model, &mut data, &s.q);
+    let m = lunar_dynamics::crba(&model, &mut data, &s.q)?.clone();
+    let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v)?.clone();
+    let qdd = lunar_dynamics::aba(&model, &mut data, &s.q, &s.v, &s.tau, &[])?.clone();
+    let kinetic = lunar_dynamics::kinetic_energy(&model, &mut data, &s.q, &s.v)?;
+    let potential = lunar_dynamics::potential_energy(&model, &mut data, &s.q)?;
     let out = DynamicsJson {
         joint_names: model.joint_names.clone(),
         mass_matrix: (0..model.nv)
@@ -308,6 +352,38 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
             potential,
             total: kinetic + potential,
         },
+    };
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
+
+#[derive(Debug, Serialize)]
+struct DerivativesJson {
+    joint_names: Vec<String>,
+    qdd_aba: Vec<f64>,
+    daba_dq: Vec<Vec<f64>>,
+    daba_dv: Vec<Vec<f64>>,
+    daba_dtau: Vec<Vec<f64>>,
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
+}
+
+fn derivatives(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
+    let (model, s) = model_and_state(urdf, state, base, gravity)?;
+    let mut data = lunar_dynamics::Data::new(&model);
+    let mut dd = lunar_dynamics::DerivativesData::new(&model);
+    lunar_dynamics::aba_derivatives(&model, &mut data, &mut dd, &s.q, &s.v, &s.tau)
+        .context("invalid state for the ABA derivatives")?;
+    let out = DerivativesJson {
+        joint_names: model.joint_names.clone(),
+        qdd_aba: dd.qdd.iter().copied().collect(),
+        daba_dq: rows(&dd.daba_dq),
+        daba_dv: rows(&dd.daba_dv),
+        daba_dtau: rows(&dd.minv),
     };
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())

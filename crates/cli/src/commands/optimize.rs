@@ -1,5 +1,6 @@
 //! `lunar-leap optimize`: refine the MPTG main points of the open-loop prior by SCP with
-//! Clarabel on exact dual-number gradients (crate `lunar-opt`), and write
+//! Clarabel on exact gradients (crate `lunar-opt`; `--gradient adjoint` by default, `dual` or
+//! `fd`), and write
 //!
 //! - `main_points.toml`: the refined main points (the `assets/mptg/` format, loadable by every
 //!   command that takes `--main-points`);
@@ -28,7 +29,8 @@ use clap::Args;
 use lunar_env::{JumpMetrics, JumpSettings, JumpTracker, Task, TrackSample};
 use lunar_mptg::{LegGeometry, MainPoints, Mptg};
 use lunar_opt::{
-    IterationLog, Objective, OptimizeConfig, ParamSet, Terms, TraceRow, scp::optimize_with,
+    GradientMode, IterationLog, Objective, OptimizeConfig, ParamSet, Terms, TraceRow,
+    scp::optimize_with,
 };
 use serde_json::{Value, json};
 
@@ -74,6 +76,32 @@ pub struct OptimizeArgs {
     /// Needs `--robust`.
     #[arg(long)]
     pub scenarios: Option<usize>,
+    /// How the SCP differentiates the objective: `adjoint` (default: backward pass over the
+    /// stored trajectory, the fastest), `dual` (forward-mode dual numbers) or `fd` (central
+    /// differences); overrides `scp.gradient`.
+    #[arg(long, value_enum)]
+    pub gradient: Option<GradientArg>,
+}
+
+/// `--gradient` values.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum GradientArg {
+    /// Adjoint (reverse) mode.
+    Adjoint,
+    /// Forward-mode dual numbers.
+    Dual,
+    /// Central finite differences.
+    Fd,
+}
+
+impl From<GradientArg> for GradientMode {
+    fn from(g: GradientArg) -> Self {
+        match g {
+            GradientArg::Adjoint => GradientMode::Adjoint,
+            GradientArg::Dual => GradientMode::Dual,
+            GradientArg::Fd => GradientMode::Fd,
+        }
+    }
 }
 
 fn terms_json(t: &Terms<f64>) -> Value {
@@ -221,6 +249,9 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     if let Some(k) = args.cycles {
         config.rollout.cycles = k;
     }
+    if let Some(g) = args.gradient {
+        config.scp.gradient = g.into();
+    }
     config.objective().validate()?;
     config.scp.validate()?;
     config.scp.check_feasible(points.period)?;
@@ -235,13 +266,14 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     common::create_dir(&args.out)?;
     eprintln!(
         "optimize: {} parameters ({}), K = {} cycles (≤ {} steps per rollout), {} scenario(s), \
-         ≤ {} iterations",
+         ≤ {} iterations, {} gradient",
         config.params.len(),
         config.params.name(),
         config.rollout.cycles,
         objective.n_steps(),
         objective.scenarios().len(),
-        config.scp.max_iterations
+        config.scp.max_iterations,
+        config.scp.gradient.name()
     );
     let started = std::time::Instant::now();
     let mut last_tick = started;
@@ -386,6 +418,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         "seconds": seconds,
         "seconds_per_iteration": seconds / result.log.len().max(1) as f64,
         "per_scenario": per_scenario,
+        "gradient_mode": config.scp.gradient.name(),
         "objective": {"before": terms_json(&result.initial), "after": terms_json(&result.last)},
         "open_loop_objective": {"before": terms_json(&bt), "after": terms_json(&at)},
         "jump_metrics": {"before": bm, "after": am},

@@ -65,7 +65,8 @@ pub struct RolloutArgs {
     /// Output directory (created).
     #[arg(long)]
     pub out: PathBuf,
-    /// Task settings (TOML, `lunar_env::JumpSettings`); default: the task's defaults.
+    /// Task settings (TOML, `lunar_env::JumpSettings`) merged onto the task's defaults
+    /// (`JumpSettings::for_task`; `--task` decides the task); default: the task's defaults.
     #[arg(long)]
     pub settings: Option<PathBuf>,
     /// Main points (TOML) replacing the settings' ones.
@@ -95,7 +96,7 @@ pub struct RolloutArgs {
 }
 
 /// One logged control step.
-struct Row {
+pub(crate) struct Row {
     t: f64,
     stage: Stage,
     pos: [f64; 3],
@@ -107,6 +108,24 @@ struct Row {
     reward: f64,
 }
 
+impl Row {
+    /// The control step `env` has just taken, with its reward.
+    pub(crate) fn of(env: &JumpEnv, reward: f64) -> Self {
+        let s = env.state();
+        Row {
+            t: s.t,
+            stage: env.stage(),
+            pos: s.pos,
+            rpy: s.rpy,
+            vel: s.lin_vel,
+            forces: s.foot_forces,
+            q: s.q,
+            tau: s.tau,
+            reward,
+        }
+    }
+}
+
 /// Run `rollout`.
 pub fn run(args: RolloutArgs) -> Result<()> {
     let task = match args.task {
@@ -115,9 +134,9 @@ pub fn run(args: RolloutArgs) -> Result<()> {
     };
     let mut settings = match &args.settings {
         Some(p) => {
-            let mut s = JumpSettings::from_toml_file(p)?;
-            s.task = task;
-            s
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("cannot read {}", p.display()))?;
+            JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
         }
         None => JumpSettings::for_task(task),
     };
@@ -151,19 +170,8 @@ pub fn run(args: RolloutArgs) -> Result<()> {
         args.residual_noise,
         args.jumps,
         |env, tr| {
-            let s = env.state();
             terms.add(env.stage(), env.info());
-            rows.push(Row {
-                t: s.t,
-                stage: env.stage(),
-                pos: s.pos,
-                rpy: s.rpy,
-                vel: s.lin_vel,
-                forces: s.foot_forces,
-                q: s.q,
-                tau: s.tau,
-                reward: tr.reward,
-            });
+            rows.push(Row::of(env, tr.reward));
         },
     )?;
     let trials = run_trials(&settings, &perturbation, args.trials, args.jumps, args.seed)?;
@@ -174,6 +182,7 @@ pub fn run(args: RolloutArgs) -> Result<()> {
         "n": trials.n,
         "survived": trials.survived,
         "jumps_required": trials.jumps_required,
+        "checkpoints": trials.checkpoints,
         "apex": trials.apex,
         "distance": trials.distance,
         "perturbation": trials.perturbation,
@@ -231,6 +240,15 @@ pub fn run(args: RolloutArgs) -> Result<()> {
             "trials: {}/{} survived {} jumps; {pooled}; mean return {:.1}",
             trials.survived, trials.n, args.jumps, trials.mean_return
         );
+        if let Some(c) = trials.checkpoints {
+            println!(
+                "trials: landed on the platform {}/{n}, jumped off {}/{n}, kept jumping {}/{n}",
+                c.landed_on_platform,
+                c.jumped_off,
+                c.kept_jumping,
+                n = trials.n
+            );
+        }
     }
     println!(
         "min non-foot clearance {:.1} mm",
@@ -306,6 +324,23 @@ fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// Half the peak-to-peak angle of each joint over `rows`, averaged over the 12 joints (rad).
+pub(crate) fn joint_amplitude(rows: &[Row]) -> f64 {
+    if rows.is_empty() {
+        return 0.0;
+    }
+    let mut sum = 0.0;
+    for j in 0..12 {
+        let (lo, hi) = rows
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                (lo.min(r.q[j]), hi.max(r.q[j]))
+            });
+        sum += 0.5 * (hi - lo);
+    }
+    sum / 12.0
+}
+
 /// Stage bands: one per maximal run of control steps in the same stage.
 fn bands(rows: &[Row]) -> Vec<Band> {
     let mut out: Vec<Band> = Vec::new();
@@ -325,18 +360,45 @@ fn bands(rows: &[Row]) -> Vec<Band> {
 }
 
 fn plots(out: &Path, rows: &[Row], task: Task, window: f64) -> Result<()> {
+    stage_plots(out, "", "MPTG alone", rows, None, task, window)
+}
+
+/// The trunk's x–z path (`{prefix}path_xz.png`, with `baseline`'s path beside when given)
+/// and each leg's joint torques over the first `window` seconds with the stages as bands
+/// (`{prefix}torques_<leg>.png`): the paper's Figs. 7/8 (plane) and 10/11 (platform).
+pub(crate) fn stage_plots(
+    out: &Path,
+    prefix: &str,
+    label: &str,
+    rows: &[Row],
+    baseline: Option<(&str, &[Row])>,
+    task: Task,
+    window: f64,
+) -> Result<()> {
+    let path = |rows: &[Row]| rows.iter().map(|r| (r.pos[0], r.pos[2])).collect();
+    let mut series = vec![Series {
+        label: format!("trunk origin, {label}"),
+        points: path(rows),
+    }];
+    if let Some((l, b)) = baseline {
+        series.push(Series {
+            label: format!("trunk origin, {l}"),
+            points: path(b),
+        });
+    }
+    let (fig_path, fig_tau) = match task {
+        Task::Plane => ("Fig. 7", "Fig. 8"),
+        Task::Platform => ("Fig. 10", "Fig. 11"),
+    };
     line_plot(
-        &out.join("path_xz.png"),
+        &out.join(format!("{prefix}path_xz.png")),
         &format!(
-            "Trunk path, {} task, MPTG alone (cf. 3M-DRL Fig. 7)",
+            "Trunk path, {} task, {label} (cf. 3M-DRL {fig_path})",
             task.name()
         ),
         "x (m)",
         "z (m)",
-        &[Series {
-            label: "trunk origin".into(),
-            points: rows.iter().map(|r| (r.pos[0], r.pos[2])).collect(),
-        }],
+        &series,
         &[],
     )?;
     let shown: &[Row] = if window > 0.0 {
@@ -356,9 +418,9 @@ fn plots(out: &Path, rows: &[Row], task: Task, window: f64) -> Result<()> {
             })
             .collect();
         line_plot(
-            &out.join(format!("torques_{name}.png")),
+            &out.join(format!("{prefix}torques_{name}.png")),
             &format!(
-                "{name} joint torques; bands: takeoff, flight, landing, recovery (cf. Fig. 8)"
+                "{name} joint torques, {label}; bands: takeoff, flight, landing, recovery (cf. {fig_tau})"
             ),
             "t (s)",
             "torque (N·m)",

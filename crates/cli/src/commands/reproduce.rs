@@ -1,0 +1,259 @@
+//! `lunar-leap reproduce`: the project's headline in one command. Evaluates the committed
+//! 3M-DRL runs (`results/3m-drl/seed0..2`: config, `policy.safetensors`, logs) on both tasks
+//! over `--episodes` episodes on seeds the runs never saw (`--seed`, default 1000), each next to
+//! MPTG alone on the same episodes, and prints / writes the paper's Table 2 (plane: jump height
+//! and distance over 20 consecutive jumps, falls) and Table 3 (platform: landed on it, jumped
+//! off, kept jumping) beside the paper's own numbers (`--table`, default
+//! `results/3m-drl/table.md`). Each run's `metrics.json` and figures (trunk paths, torques with
+//! stage bands, training curve) go to its directory, or under `--out`. With `--train` the
+//! seeds are first trained from scratch (`assets/train/3m-drl.toml`, into `runs/3m-drl/seedK`,
+//! resumed when interrupted) and those runs are evaluated instead.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use lunar_env::JumpSummary;
+
+use crate::commands::eval::{EvalArgs, Report, evaluate_run, read_log};
+use crate::commands::train::{TrainArgs, run as train_run};
+use crate::plot::{Series, line_plot};
+
+/// The paper's Table 2 row of 3M-DRL: mean ± std of jump height and distance (m), 20 jumps.
+const PAPER_PLANE: (f64, f64, f64, f64) = (2.0012, 0.0575, 2.7421, 0.0705);
+
+/// `reproduce` arguments.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Run directories to evaluate (one per seed).
+    #[arg(long, num_args = 1.., default_values = ["results/3m-drl/seed0", "results/3m-drl/seed1", "results/3m-drl/seed2"])]
+    pub runs: Vec<PathBuf>,
+    /// Evaluation episodes per task and run.
+    #[arg(long, default_value_t = 10)]
+    pub episodes: u64,
+    /// Seed of the first evaluation episode (S, S+1, …).
+    #[arg(long, default_value_t = 1000)]
+    pub seed: u64,
+    /// Jumps per episode.
+    #[arg(long, default_value_t = 20)]
+    pub jumps: usize,
+    /// Evaluate each run's last policy instead of its kept best (`policy_best.safetensors`).
+    #[arg(long)]
+    pub last: bool,
+    /// Where the tables go.
+    #[arg(long, default_value = "results/3m-drl/table.md")]
+    pub table: PathBuf,
+    /// Write each run's metrics and figures under this directory (one subdirectory per run)
+    /// instead of into the run directories.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Train the seeds from scratch first (into runs/3m-drl/seedK; resumes an interrupted one).
+    #[arg(long)]
+    pub train: bool,
+    /// The training config of `--train`.
+    #[arg(long, default_value = "assets/train/3m-drl.toml")]
+    pub config: PathBuf,
+    /// Skip the PNG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// Run `reproduce`.
+pub fn run(args: ReproduceArgs) -> Result<()> {
+    if args.runs.is_empty() {
+        bail!("--runs needs at least one run directory");
+    }
+    let runs: Vec<PathBuf> = if args.train {
+        (0..args.runs.len())
+            .map(|k| PathBuf::from(format!("runs/3m-drl/seed{k}")))
+            .collect()
+    } else {
+        args.runs.clone()
+    };
+    if args.train {
+        for (k, dir) in runs.iter().enumerate() {
+            let resume = dir.join(lunar_rl::train::CHECKPOINT_FILE).exists();
+            train_run(TrainArgs {
+                config: Some(args.config.clone()),
+                task: None,
+                algo: None,
+                seed: Some(k as u64),
+                steps: None,
+                out: Some(dir.clone()),
+                resume,
+                quiet: false,
+                main_points: None,
+            })
+            .with_context(|| format!("training seed {k}"))?;
+        }
+    }
+    let mut reports = Vec::new();
+    for dir in &runs {
+        let name = run_name(dir);
+        let eval = EvalArgs {
+            run: dir.clone(),
+            episodes: args.episodes,
+            seed: args.seed,
+            jumps: args.jumps,
+            no_plots: args.no_plots,
+            best: !args.last && dir.join(lunar_rl::BEST_POLICY_FILE).exists(),
+            out: args.out.as_ref().map(|o| o.join(&name)),
+        };
+        let report =
+            evaluate_run(&eval).with_context(|| format!("evaluating {}", dir.display()))?;
+        eprintln!(
+            "evaluated {} ({} steps)",
+            dir.display(),
+            report.trained_steps
+        );
+        reports.push((name, eval.best, report));
+    }
+    if !args.no_plots {
+        curves(&runs, &args)?;
+    }
+    let table = tables(&reports, &args);
+    if let Some(parent) = args.table.parent() {
+        std::fs::create_dir_all(parent).ok();
+    }
+    std::fs::write(&args.table, &table)
+        .with_context(|| format!("cannot write {}", args.table.display()))?;
+    print!("{table}");
+    println!("(written to {})", args.table.display());
+    Ok(())
+}
+
+/// The training curves of every run (deterministic evaluation return per task against the
+/// environment step; the paper's Fig. 16) in `training_curves.png` beside the table.
+fn curves(runs: &[PathBuf], args: &ReproduceArgs) -> Result<()> {
+    let mut series = Vec::new();
+    for dir in runs {
+        let name = run_name(dir);
+        let evals = read_log(&dir.join(lunar_rl::train::LOG_FILE), "charts/eval_return")?;
+        for (k, pts) in evals.into_iter().enumerate() {
+            series.push(Series {
+                label: format!("{name} {}", ["plane", "platform"].get(k).unwrap_or(&"task")),
+                points: pts,
+            });
+        }
+    }
+    let dir = args.table.parent().unwrap_or(std::path::Path::new("."));
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    line_plot(
+        &dir.join("training_curves.png"),
+        "3M-DRL training curves: deterministic evaluation return (cf. Fig. 16)",
+        "environment step (both tasks together)",
+        "evaluation return",
+        &series,
+        &[],
+    )
+}
+
+/// A run's short name: its directory's last component.
+fn run_name(dir: &std::path::Path) -> String {
+    dir.file_name()
+        .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into())
+}
+
+/// The table's run column: name, trained steps, and whether it is the kept best policy.
+fn run_label(name: &str, r: &Report, best: bool) -> String {
+    let kept = if best { ", best" } else { "" };
+    format!("{name} ({} steps{kept})", r.trained_steps)
+}
+
+fn task<'a>(r: &'a Report, name: &str) -> Option<&'a crate::commands::eval::TaskReport> {
+    r.tasks.iter().find(|t| t.name == name)
+}
+
+fn pm(mean: Option<f64>, std: Option<f64>) -> String {
+    match (mean, std) {
+        (Some(m), Some(s)) => format!("{m:.3} ± {s:.3}"),
+        _ => "no jump".into(),
+    }
+}
+
+fn plane_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary, extra: &str) {
+    let _ = writeln!(
+        out,
+        "| {policy} | {run} | {}/{} | {:.1} | {} | {} | {extra} |",
+        j.episodes - j.falls,
+        j.episodes,
+        j.mean_jumps,
+        pm(j.mean_jump_height, j.jump_height_std),
+        pm(j.mean_jump_distance, j.jump_distance_std),
+    );
+}
+
+fn platform_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary) {
+    let c = |x: Option<usize>| x.map_or("–".into(), |n| format!("{n}/{}", j.episodes));
+    let _ = writeln!(
+        out,
+        "| {policy} | {run} | {} | {} | {} | {}/{} |",
+        c(j.landed_on_platform),
+        c(j.jumped_off),
+        c(j.kept_jumping),
+        j.falls,
+        j.episodes
+    );
+}
+
+/// Tables 2 and 3 as Markdown.
+fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
+    let mut s = String::new();
+    let seeds = format!(
+        "{} episodes per run on seeds {}–{} (never seen in training), up to {} jumps each",
+        args.episodes,
+        args.seed,
+        args.seed + args.episodes - 1,
+        args.jumps
+    );
+    let _ = writeln!(
+        s,
+        "# 3M-DRL: the paper's Tables 2 and 3, reproduced\n\nWritten by `lunar-leap reproduce` \
+         ({seeds}). \"3M-DRL (ours)\" is each run's {} policy; \"MPTG alone\" is the prior with a \
+         zero residual on the same episodes.\n",
+        if args.last {
+            "last"
+        } else {
+            "kept best (or last)"
+        }
+    );
+    let _ = writeln!(
+        s,
+        "## Table 2 — plane\n\n| policy | run | episodes without a fall | jumps per episode | jump height (m) | jump distance (m) | residual RMS / max (rad) |\n|---|---|---|---|---|---|---|"
+    );
+    let (h, hs, d, ds) = PAPER_PLANE;
+    let _ = writeln!(
+        s,
+        "| 3M-DRL (paper) | one run | – | 20 | {h:.4} ± {hs:.4} | {d:.4} ± {ds:.4} | – |"
+    );
+    for (name, best, r) in reports {
+        if let Some(t) = task(r, "plane")
+            && let (Some(j), Some(b)) = (&t.jump, &t.mptg_only)
+        {
+            let extra = format!(
+                "{:.4} / {:.4} (prior amplitude {:.3})",
+                t.residual_rms_rad.unwrap_or(0.0),
+                t.residual_max_rad.unwrap_or(0.0),
+                t.prior_amplitude_rad.unwrap_or(0.0)
+            );
+            let label = run_label(name, r, *best);
+            plane_row(&mut s, "3M-DRL (ours)", &label, j, &extra);
+            plane_row(&mut s, "MPTG alone", name, b, "0");
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\n## Table 3 — platform (1 m box, near edge 0.8 m ahead)\n\n| policy | run | landed on the platform | jumped off | kept jumping | falls |\n|---|---|---|---|---|---|\n| 3M-DRL (paper) | one run | ✓ | ✓ | ✓ | – |"
+    );
+    for (name, best, r) in reports {
+        if let Some(t) = task(r, "platform")
+            && let (Some(j), Some(b)) = (&t.jump, &t.mptg_only)
+        {
+            let label = run_label(name, r, *best);
+            platform_row(&mut s, "3M-DRL (ours)", &label, j);
+            platform_row(&mut s, "MPTG alone", name, b);
+        }
+    }
+    s
+}
