@@ -265,7 +265,7 @@ impl Trainer {
         {
             let actor_on = self.step > self.config.actor_starts;
             for _ in 0..self.config.updates_per_step {
-                let update_actor = actor_on && self.updates % self.config.actor_every == 0;
+                let update_actor = actor_on && self.updates.is_multiple_of(self.config.actor_every);
                 self.buffers[b].sample(&mut self.update_rng, &mut self.batch);
                 let losses = self.agents[t].update(&self.batch, &mut self.update_rng, update_actor);
                 for (s, (_, v)) in self.loss_sums.iter_mut().zip(losses) {
