@@ -9,6 +9,7 @@
 //! - [`params`]: θ (6 times, or 18 = times, x, z) and [`GenericMptg`], the scalar-generic
 //!   prior built from `lunar_mptg`'s generic spline and IK;
 //! - [`settings`]: [`ObjectiveSettings`], [`ScpSettings`], the TOML [`OptimizeConfig`];
+//! - [`scenario`]: the seeded scenario set of the robust (expected) objective;
 //! - [`adjoint`]: the same gradient by a backward pass over the stored trajectory
 //!   ([`Objective::gradient_adjoint`]), its cost independent of the number of parameters;
 //! - [`metrics`]: per-cycle apex, distance and falls of an `f64` trace.
@@ -19,6 +20,7 @@ pub mod gradient_mode;
 pub mod metrics;
 pub mod objective;
 pub mod params;
+pub mod scenario;
 pub mod scp;
 pub mod settings;
 
@@ -27,7 +29,9 @@ pub use gradient_mode::GradientMode;
 pub use metrics::{CycleMetrics, OpenLoopMetrics};
 pub use objective::{Evaluation, GRADIENT_CHUNK, Objective, Terms, TraceRow};
 pub use params::{GenericMptg, ParamSet};
+pub use scenario::{Scenario, scenarios};
 pub use scp::{IterationLog, ScpResult, Termination, optimize};
 pub use settings::{
-    ObjectiveSettings, OptimizeConfig, RolloutSettings, ScpSettings, Smoothing, Weights,
+    ClearanceSettings, ObjectiveSettings, OptimizeConfig, RobustSettings, RolloutSettings,
+    ScpSettings, Smoothing, Weights,
 };

@@ -275,9 +275,82 @@ impl<T: Scalar> World<T> {
     /// deepest penetration of a 2.5 m drop), so the foot shadows it. Negative when a probe is
     /// below the surface; `+∞` without non-foot primitives.
     pub fn nonfoot_clearance(&self) -> f64 {
+        self.nonfoot_gap().val()
+    }
+
+    /// [`World::nonfoot_clearance`] in the scalar `T`: the probe with the smallest primal gap,
+    /// its height computed in `T` (so a dual scalar carries its derivative; the terrain height
+    /// below it is a constant). `+∞` without non-foot primitives.
+    pub fn nonfoot_gap(&self) -> T {
+        match self.lowest_nonfoot_probe() {
+            None => T::of(f64::INFINITY),
+            Some((ip, k, ground)) => {
+                let prim = &self.primitives[ip];
+                let x = &self.data.world_from_body[prim.body];
+                let pw = x.rotation * prim.points[k] + x.translation;
+                pw.z - prim.radius - T::of(ground)
+            }
+        }
+    }
+
+    /// `∂(nonfoot_gap)/∂q` (nv) in tangent coordinates (`q ⊕ δ`, free-flyer twist
+    /// `[linear; angular]` in the base frame) into `out`, of the same probe and at the same
+    /// placements as [`World::nonfoot_gap`], which it returns. Zero and `+∞` without non-foot
+    /// primitives; errors if `out` is not nv long (nothing written).
+    pub fn nonfoot_gap_gradient(&self, out: &mut [T]) -> Result<T, SimError> {
+        if out.len() != self.model.nv {
+            return Err(SimError::Dimension {
+                what: "nonfoot_gap_gradient out",
+                expected: self.model.nv,
+                got: out.len(),
+            });
+        }
+        out.fill(T::zero());
+        let Some((ip, k, ground)) = self.lowest_nonfoot_probe() else {
+            return Ok(T::of(f64::INFINITY));
+        };
+        let prim = &self.primitives[ip];
+        let x = &self.data.world_from_body[prim.body];
+        let p = x.rotation * prim.points[k] + x.translation;
+        // column j: z of the world-frame motion subspace S_j moved to the probe
+        let mut put = |col: usize, s: &lunar_dynamics::Motion<T>| {
+            out[col] = s.linear.z + s.angular.x * p.y - s.angular.y * p.x;
+        };
+        let mut j = Some(prim.body);
+        while let Some(b) = j {
+            let body = &self.model.bodies[b];
+            let om = &self.data.world_from_body[b];
+            match self.data.joints[b] {
+                lunar_dynamics::joint::JointKind::Free => {
+                    for a in 0..6 {
+                        let mut e = Vector3::zeros();
+                        e[a % 3] = T::one();
+                        let m = if a < 3 {
+                            lunar_dynamics::Motion::new(Vector3::zeros(), e)
+                        } else {
+                            lunar_dynamics::Motion::new(e, Vector3::zeros())
+                        };
+                        put(body.idx_v + a, &om.act_motion(&m));
+                    }
+                }
+                lunar_dynamics::joint::JointKind::Fixed => {}
+                jk => put(body.idx_v, &om.act_motion(&jk.motion(T::one()))),
+            }
+            j = body.parent;
+        }
+        Ok(p.z - prim.radius - T::of(ground))
+    }
+
+    /// The non-foot probe of [`World::nonfoot_clearance`]: (primitive, point, terrain height
+    /// below it), `None` without non-foot primitives.
+    fn lowest_nonfoot_probe(&self) -> Option<(usize, usize, f64)> {
         let mut gap = f64::INFINITY;
+        let mut lowest: Option<(usize, usize, f64)> = None;
         let top = self.terrain.max_height();
-        for prim in self.primitives.iter().filter(|p| p.foot.is_none()) {
+        for (ip, prim) in self.primitives.iter().enumerate() {
+            if prim.foot.is_some() {
+                continue;
+            }
             let x = &self.data.world_from_body[prim.body];
             let rv = x.rotation.map(|e| e.val());
             let tv = x.translation.map(|e| e.val());
@@ -285,17 +358,21 @@ impl<T: Scalar> World<T> {
             if bc.z - prim.bound_radius - top >= gap {
                 continue;
             }
-            for p in &prim.points {
+            for (k, p) in prim.points.iter().enumerate() {
                 let pb = p.map(|e| e.val());
                 if self.shadowed_by_foot(prim.body, &pb) {
                     continue;
                 }
                 let pw = rv * pb + tv;
                 let ground = self.terrain.height_at(pw.x, pw.y).unwrap_or(0.0);
-                gap = gap.min(pw.z - prim.radius.val() - ground);
+                let g = pw.z - prim.radius.val() - ground;
+                if g < gap {
+                    gap = g;
+                    lowest = Some((ip, k, ground));
+                }
             }
         }
-        gap
+        lowest
     }
 
     /// Whether the body-frame point `p` of body `body` lies inside one of its foot spheres.
