@@ -39,8 +39,8 @@ def _share(e, key):
     return c["count"] / c["episodes"]
 
 
-def _fmt(x, digits=3):
-    return "no jump" if x is None else f"{x:.{digits}f}"
+def _fmt(x, unit="m", digits=3):
+    return "no jump" if x is None else f"{x:.{digits}f} {unit}"
 
 
 def _best(c, summary, labels):
@@ -61,7 +61,7 @@ def _best(c, summary, labels):
             continue
         oh, od = _mean(e, "mean_jump_height"), _mean(e, "mean_jump_distance")
         above = oh is None or (h > oh and d > od)
-        note = f"{labels[other]}: {_fmt(oh)} m, {_fmt(od)} m"
+        note = f"{labels[other]}: {_fmt(oh)}, {_fmt(od)}"
         notes.append(note + ("" if above else " (not below)"))
         if not above:
             verdict = FAILS
@@ -101,7 +101,7 @@ def _lower(c, summary, labels):
             labels[v] for v, e in ((c["variant"], me), (c["than"], ref)) if e is None
         )
     h, rh = _mean(me, "mean_jump_height"), _mean(ref, "mean_jump_height")
-    note = f"{labels[c['variant']]}: {_fmt(h)} m; {labels[c['than']]}: {_fmt(rh)} m"
+    note = f"{labels[c['variant']]}: {_fmt(h)}; {labels[c['than']]}: {_fmt(rh)}"
     if rh is None:
         return FAILS, note + f" ({labels[c['than']]} did not jump)"
     limit = c["below"] * rh
@@ -140,10 +140,23 @@ def evaluate(plan, summary):
     return out
 
 
-def markdown(plan, verdicts):
+def markdown(plan, verdicts, missing=None):
+    """claims.md; `missing` ({variant: {task: [seeds]}}) names the runs not evaluated yet."""
     lines = ["# The paper's claims, checked", ""]
     if plan.get("smoke"):
         lines += ["**SMOKE RUN: these verdicts mean nothing.**", ""]
+    gaps = [
+        f"{v} {t} (seeds {', '.join(map(str, s))})"
+        for v, per in (missing or {}).items()
+        for t, s in per.items()
+        if s
+    ]
+    if gaps:
+        lines += [
+            "**Provisional: decided on the runs evaluated so far; not yet evaluated: "
+            + "; ".join(gaps) + ".**",
+            "",
+        ]
     if not verdicts:
         return "\n".join(lines + ["The spec lists no claims.", ""])
     lines += [

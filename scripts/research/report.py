@@ -73,7 +73,7 @@ def report(runs_dir, out):
     write(os.path.join(out, "table3.md"), tables.table3(plan, summary, eval_args))
     write(os.path.join(out, "summary.json"), json.dumps(summary, indent=1) + "\n")
     verdicts = claims.evaluate(plan, summary)
-    write(os.path.join(out, "claims.md"), claims.markdown(plan, verdicts))
+    write(os.path.join(out, "claims.md"), claims.markdown(plan, verdicts, missing))
     study = study_record(plan, missing, study_data.load_sweeps(runs_dir))
     study["claims"] = verdicts
     import figures  # matplotlib only here: the tables need nothing beyond the standard library

@@ -379,6 +379,11 @@ class ClaimsTest(unittest.TestCase):
         plan = {**self.plan, "claims": [cp]}
         md = claims_mod.markdown(plan, claims_mod.evaluate(plan, self.summary))
         self.assertIn("| t | **undecided** |", md)
+        self.assertNotIn("Provisional", md)
+        md = claims_mod.markdown(
+            plan, claims_mod.evaluate(plan, self.summary), {"low": {"platform": [0, 1, 2]}}
+        )
+        self.assertIn("not yet evaluated: low platform (seeds 0, 1, 2)", md)
 
 
 def cli(argv, **kw):
