@@ -13,7 +13,9 @@ Reads DIR/plan.json and each evaluated run's metrics.json and log.csv; writes in
 * study.json: the plan (smoke or not, seeds, runs missing) and the sweeps' wall-clock;
 * training_curves.png (Fig. 16) and violins.png (Fig. 17);
 * paths/<variant>-<task>-seed<k>.png (Figs. 13, 15): the trunk path eval drew in the run
-  directory of each variant's lowest evaluated seed, when eval drew one.
+  directory of each variant's lowest evaluated seed, when eval drew one;
+* snapshots/<variant>-<task>-seed<k>.png (Figs. 6, 9, 12, 14): `lunar-leap render` of the same
+  run (snapshots.py; --no-snapshots skips them, --bin names the binary).
 A smoke study's tables and figures say so in their titles. Runs not yet evaluated are left out
 and named. Needs numpy and matplotlib (scripts/research/requirements.txt).
 """
@@ -27,10 +29,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import claims  # noqa: E402
+import snapshots  # noqa: E402
 import study_data  # noqa: E402
 import tables  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+DEFAULT_BIN = os.path.join(ROOT, "target", "release", "lunar-leap")
 
 
 def first_eval_args(records):
@@ -63,7 +67,7 @@ def write(path, text):
         f.write(text)
 
 
-def report(runs_dir, out):
+def report(runs_dir, out, binary=DEFAULT_BIN, snapshots_on=True):
     plan = study_data.load_plan(runs_dir)
     records, missing = study_data.collect(runs_dir, plan)
     summary = tables.summarize(plan, records, missing)
@@ -81,6 +85,10 @@ def report(runs_dir, out):
     figures.training_curves(plan, records, os.path.join(out, "training_curves.png"))
     figures.violins(plan, records, os.path.join(out, "violins.png"))
     study["trunk_paths"] = figures.trunk_paths(plan, records, os.path.join(out, "paths"))
+    if snapshots_on:
+        study["snapshots"] = snapshots.snapshots(
+            plan, records, os.path.join(out, "snapshots"), binary
+        )
     write(os.path.join(out, "study.json"), json.dumps(study, indent=1) + "\n")
     return study
 
@@ -89,16 +97,19 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--runs", required=True, help="study directory (ablations.py --out)")
     p.add_argument("--out", default=os.path.join(ROOT, "results", "ablations"))
+    p.add_argument("--bin", default=DEFAULT_BIN, help="the lunar-leap binary (for render)")
+    p.add_argument("--no-snapshots", action="store_true", help="skip the render strips")
     args = p.parse_args(argv)
     try:
-        study = report(args.runs, args.out)
-    except study_data.StudyError as e:
+        study = report(args.runs, args.out, args.bin, not args.no_snapshots)
+    except (study_data.StudyError, RuntimeError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     n = sum(len(seeds) for per in study["missing"].values() for seeds in per.values())
     print(
         f"wrote {args.out}: table2.md, table3.md, claims.md, summary.json, study.json, "
-        f"training_curves.png, violins.png, {len(study['trunk_paths'])} trunk paths"
+        f"training_curves.png, violins.png, {len(study['trunk_paths'])} trunk paths, "
+        f"{len(study.get('snapshots', {}))} snapshot strips"
         + (f" ({n} task runs not evaluated yet)" if n else "")
     )
     return 0

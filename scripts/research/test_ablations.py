@@ -572,6 +572,12 @@ class SmokeTest(unittest.TestCase):
             paths = json.load(f)["trunk_paths"]
         # eval draws a path per task of every run: one figure per variant and task
         self.assertEqual(len(paths), 2 * len(self.spec.variants), paths)
+        with open(os.path.join(out, "study.json")) as f:
+            strips = json.load(f)["snapshots"]
+        # render of every variant and task, at its default moments or spread up to a fall
+        self.assertEqual(len(strips), 2 * len(self.spec.variants), strips)
+        self.assertTrue(set(strips.values()) <= {"default", "spread"}, strips)
+        paths = paths + [f"../snapshots/{s}" for s in strips]
         for png in ["training_curves.png", "violins.png"] + [f"paths/{p}" for p in paths]:
             with open(os.path.join(out, png), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)

@@ -15,7 +15,7 @@
 //! (halfway from apex to touchdown) and the touchdown; see
 //! [`crate::render::times::default_moments`].
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
@@ -32,6 +32,9 @@ use crate::render::strip::{Scene, Snapshot, StripStyle, draw_strip};
 use crate::render::times::{
     CROWD_GAP, DEFAULT_JUMPS, Ending, Moment, default_moments, drop_crowded, parse_times, pick,
 };
+
+/// Path components of a run directory kept in a strip's title and its JSON `policy`.
+const TITLE_PATH_PARTS: usize = 3;
 
 /// `--policy` values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -160,11 +163,22 @@ fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)>
     let settings = crate::commands::train::jump_settings(&policy.config, task)?;
     let label = format!(
         "{} ({} policy, {} steps)",
-        run.display(),
+        short_path(run),
         if args.best { "best" } else { "last" },
         policy.trained_steps
     );
     Ok((settings, Actor::Run(Box::new(policy), k), label))
+}
+
+/// At most the last [`TITLE_PATH_PARTS`] components of `path`, so that a title fits its strip
+/// (`…/` marks the cut).
+fn short_path(path: &Path) -> String {
+    let parts: Vec<_> = path.components().collect();
+    if parts.len() <= TITLE_PATH_PARTS {
+        return path.display().to_string();
+    }
+    let tail: PathBuf = parts[parts.len() - TITLE_PATH_PARTS..].iter().collect();
+    format!("…/{}", tail.display())
 }
 
 /// Runs the episode, recording every frame until `stop` (after a step) or its end.
@@ -361,4 +375,25 @@ pub fn run(args: RenderArgs) -> Result<()> {
     };
     println!("{}", serde_json::to_string_pretty(&report)?);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A long run path cut the strip's title at both ends (`…experiments/paper/…` off the
+    /// image): the title keeps the path's last components.
+    #[test]
+    fn long_run_paths_are_cut_to_their_last_components_in_the_title() {
+        assert_eq!(
+            short_path(Path::new("results/3m-drl/seed1")),
+            "results/3m-drl/seed1"
+        );
+        assert_eq!(
+            short_path(Path::new(
+                "/work/main/runs/experiments/paper/no-mptg/both/seed0"
+            )),
+            "…/no-mptg/both/seed0"
+        );
+    }
 }
