@@ -138,9 +138,6 @@ pub struct JumpEnv {
     fell: bool,
     reward_total: f64,
     power: f64,
-    /// The residual bound's phase multiplier of the current control step (1 in flight,
-    /// `stance_bound_scale` in stance), latched at the step's start.
-    step_bound_scale: f64,
     /// The residual the last control step added to the prior (rad, (12)).
     residual: [f64; N_JOINTS],
 }
@@ -238,7 +235,6 @@ impl JumpEnv {
             fell: false,
             reward_total: 0.0,
             power: 0.0,
-            step_bound_scale: 1.0,
             residual: [0.0; N_JOINTS],
             settings,
         })
@@ -345,11 +341,6 @@ impl JumpEnv {
         } else {
             1.0
         }
-    }
-
-    /// Joint `j`'s residual (rad) in the current control step for action `a` (clipped).
-    fn step_residual(&self, j: usize, a: f32) -> f64 {
-        self.type_bound(j) * self.step_bound_scale * a.clamp(-1.0, 1.0) as f64
     }
 
     /// The PD targets at prior time `t`: the prior plus this step's residual, or (no-MPTG) the
@@ -637,9 +628,10 @@ impl Env for JumpEnv {
         let dt = self.settings.sim.dt;
         let (mut power, mut peak, mut nontactile) = (0.0, 0.0_f64, 0);
         let mut done_sub = 0;
-        self.step_bound_scale = self.phase_bound_scale();
         if self.settings.action_mode == ActionMode::Residual {
-            self.residual = std::array::from_fn(|j| self.step_residual(j, action[j]));
+            // the bounds of this step, from the contacts at its start, held over its substeps
+            self.residual =
+                std::array::from_fn(|j| self.joint_bound(j) * action[j].clamp(-1.0, 1.0) as f64);
         }
         for _ in 0..self.substeps {
             let targets = self.targets_at(self.clock.tau(), action);
