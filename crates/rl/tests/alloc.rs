@@ -8,8 +8,13 @@ use std::alloc::System;
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
-/// One test only: the counters are process-wide, another test's thread would show up.
-#[test]
+/// No harness (see Cargo.toml): the process has this one thread, so every allocation counted
+/// is the code's own.
+fn main() {
+    gradient_step_allocates_nothing();
+    println!("test gradient_step_allocates_nothing ... ok");
+}
+
 fn gradient_step_allocates_nothing() {
     // control: the counter does see an allocation
     let region = Region::new(GLOBAL);

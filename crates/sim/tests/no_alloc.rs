@@ -11,8 +11,13 @@ use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
-/// One test only: the counters are process-wide.
-#[test]
+/// No harness (see Cargo.toml): the process has this one thread, so every allocation counted
+/// is the code's own.
+fn main() {
+    step_allocates_nothing();
+    println!("test step_allocates_nothing ... ok");
+}
+
 fn step_allocates_nothing() {
     // control: the counter does see an allocation
     let region = Region::new(GLOBAL);
