@@ -54,6 +54,20 @@ impl Agent {
             Agent::V2(a) => a.act(obs, rng, deterministic, action),
         }
     }
+    /// Add `value` to the output bias of every critic (v1: Q0, Q1, V, target V; v2: Q0, Q1
+    /// and their targets): see `TrainConfig::critic_init_return`.
+    pub fn offset_critics(&mut self, value: f32) {
+        let nets: Vec<&mut Mlp> = match self {
+            Agent::V1(a) => vec![&mut a.q0, &mut a.q1, &mut a.v, &mut a.v_target],
+            Agent::V2(a) => vec![&mut a.q0, &mut a.q1, &mut a.q0_target, &mut a.q1_target],
+        };
+        for net in nets {
+            let last = net.num_layers() - 1;
+            for b in net.layer_mut(last).1 {
+                *b += value;
+            }
+        }
+    }
     /// One gradient step (the actor's too when `update_actor`).
     pub fn update(&mut self, batch: &Batch, rng: &mut Rng, update_actor: bool) -> Losses {
         match self {

@@ -23,6 +23,7 @@
 //! log_std_max = 2.0
 //! reward_scale = 1.0
 //! action_penalty = 0.0   # learning reward r − this · mean(a²), a in the actor's [−1, 1] units
+//! critic_init_return = false  # critics start at the warm-up data's mean discounted return
 //! warmup_action_scale = 1.0  # uniform warm-up actions in [−s, s]; 0 = zero actions
 //! actor_output_scale = 1.0   # actor output layer init ×this
 //! # actor_init_log_std = -2.0 # initial log σ bias (default: PyTorch init)
@@ -142,6 +143,13 @@ pub struct TrainConfig {
     /// the action in the actor's [−1, 1] units: a penalty on the residual's size. Logged
     /// returns stay the environment's. 0 (default): none.
     pub action_penalty: f64,
+    /// At the first gradient step, add reward_scale · r̄ / (1 − γ) to the output bias of every
+    /// critic (v1: Q0, Q1, V and target V; v2: Q0, Q1 and their targets), with r̄ the mean
+    /// learning reward of the agent's task in its buffer: the critics start at the warm-up
+    /// data's average discounted return instead of near 0 (logged as `losses/critic_init`).
+    /// Default false: PyTorch's init. Why: on the jump tasks a zero-started critic still
+    /// underestimated the prior's returns by 64–115 at 40k steps (γ 0.99).
+    pub critic_init_return: bool,
     /// Before `learning_starts`, actions are uniform in [−s, s] with s = this (1: the whole
     /// action box; 0: zero actions, i.e. the MPTG prior alone on the jump tasks).
     pub warmup_action_scale: f64,
@@ -193,6 +201,7 @@ impl Default for TrainConfig {
             log_std_max: 2.0,
             reward_scale: 1.0,
             action_penalty: 0.0,
+            critic_init_return: false,
             warmup_action_scale: 1.0,
             actor_output_scale: 1.0,
             actor_init_log_std: None,

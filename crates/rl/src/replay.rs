@@ -135,6 +135,19 @@ impl ReplayBuffer {
         self.len = (self.len + 1).min(self.capacity);
     }
 
+    /// Mean reward of the stored transitions of `task` (every task's when None); None when
+    /// there are none.
+    pub fn mean_reward(&self, task: Option<u32>) -> Option<f64> {
+        let (mut sum, mut n) = (0.0f64, 0usize);
+        for i in 0..self.len {
+            if task.is_none_or(|t| self.task[i] == t) {
+                sum += self.rew[i] as f64;
+                n += 1;
+            }
+        }
+        (n > 0).then(|| sum / n as f64)
+    }
+
     /// Task id stored in slot `i`.
     pub fn task_at(&self, i: usize) -> u32 {
         self.task[i]

@@ -201,6 +201,21 @@ impl Trainer {
         }
     }
 
+    /// `critic_init_return`: each agent's critics start at reward_scale · r̄ / (1 − γ), r̄ the
+    /// mean learning reward of its task in its buffer (of the whole buffer if it has none).
+    fn offset_critics(&mut self) {
+        for k in 0..self.agents.len() {
+            let buf = &self.buffers[self.buffer_index(k)];
+            let mean = buf
+                .mean_reward(Some(k as u32))
+                .or_else(|| buf.mean_reward(None))
+                .unwrap_or(0.0);
+            let value = self.config.reward_scale * mean / (1.0 - self.config.gamma);
+            self.agents[k].offset_critics(value as f32);
+            self.log_row(k, "losses/critic_init", value);
+        }
+    }
+
     fn log_row(&mut self, task: usize, key: &str, value: f64) {
         let _ = writeln!(self.log, "{},{},{},{}", self.step, task, key, value);
     }
@@ -263,6 +278,9 @@ impl Trainer {
         if self.step > self.config.learning_starts
             && self.buffers[b].len() >= self.config.batch_size
         {
+            if self.updates == 0 && self.config.critic_init_return {
+                self.offset_critics();
+            }
             let actor_on = self.step > self.config.actor_starts;
             for _ in 0..self.config.updates_per_step {
                 let update_actor = actor_on && self.updates.is_multiple_of(self.config.actor_every);

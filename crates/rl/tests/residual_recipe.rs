@@ -218,3 +218,45 @@ fn training_logs_q_minus_mc_at_each_evaluation() {
     assert_eq!(rows, 2, "{log}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Mean min-Q of the agent over the first `n` stored transitions.
+fn mean_q(tr: &Trainer, n: usize) -> f64 {
+    let b = &tr.buffers[0];
+    let (o, a) = (b.obs_dim(), b.act_dim());
+    let mut batch = lunar_rl::Batch::new(o, a, n);
+    b.sample(&mut Rng::new(7), &mut batch);
+    let q = tr.agents[0].q_min(&batch.obs, &batch.act, n);
+    q.iter().map(|&x| x as f64).sum::<f64>() / n as f64
+}
+
+#[test]
+fn critic_init_return_starts_the_critics_at_the_mean_discounted_return() {
+    for algo in [Algo::V1, Algo::V2] {
+        let mut runs = Vec::new();
+        for init in [false, true] {
+            let cfg = TrainConfig {
+                critic_init_return: init,
+                reward_scale: 2.0,
+                ..small(algo)
+            };
+            let mut tr = Trainer::new(&cfg, &PendulumTasks::single()).unwrap();
+            while tr.updates == 0 {
+                tr.step_once().unwrap();
+            }
+            let mean_r = tr.buffers[0].mean_reward(None).unwrap();
+            runs.push((mean_q(&tr, 256), 2.0 * mean_r / (1.0 - cfg.gamma)));
+        }
+        let ((q_plain, g), (q_init, g_init)) = (runs[0], runs[1]);
+        // Pendulum's rewards are negative: the discounted return is far from 0
+        assert!(
+            g < -50.0 && (g - g_init).abs() < 1e-9 * g.abs(),
+            "{g} {g_init}"
+        );
+        // one gradient step after the offset, the critic sits at the return; without it, near 0
+        assert!(
+            (q_init - g).abs() < 0.05 * g.abs(),
+            "{algo:?}: {q_init} vs {g}"
+        );
+        assert!(q_plain.abs() < 0.05 * g.abs(), "{algo:?}: {q_plain} vs {g}");
+    }
+}
