@@ -26,6 +26,7 @@ sys.path.insert(0, HERE)
 
 import claims as claims_mod  # noqa: E402
 import experiment_spec  # noqa: E402
+import headroom  # noqa: E402
 import interval  # noqa: E402
 import run_state  # noqa: E402
 import study_data  # noqa: E402
@@ -581,6 +582,38 @@ class SmokeTest(unittest.TestCase):
         for png in ["training_curves.png", "violins.png"] + [f"paths/{p}" for p in paths]:
             with open(os.path.join(out, png), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
+
+
+class HeadroomTableTest(unittest.TestCase):
+    """headroom.py's table: the gain, the effort and their difference from a row's JSON."""
+
+    def test_row_from_json(self):
+        with tempfile.TemporaryDirectory() as d:
+            row = {
+                "task": "plane",
+                "bound": 0.05,
+                "stance_bound_scale": 0.2,
+                "eval_return_prior": 1500.0,
+                "eval_return_searched": 1550.0,
+                "eval_effort_searched": 300.0,
+                "paired_difference": 50.0,
+                "paired_half_width_95": 5.0,
+                "prior": "prior: return 1500.0, effort 0.0 (Σ mean a²), falls 0/20, apex 2.159 m",
+                "searched": "searched: return 1550.0, effort 300.0 (Σ mean a²), falls 1/20, apex 2.1 m",
+            }
+            with open(os.path.join(d, "plane_f0.05_s0.2.json"), "w") as f:
+                json.dump(row, f)
+            headroom.table(d)
+            with open(os.path.join(d, "README.md")) as f:
+                text = f.read()
+        self.assertIn(
+            "| plane | default | ±0.05 | ±0.01 | 1500.0 | 1550.0 | +50.0 ± 5.0 | 300 | -250.0 | "
+            "falls 1/20, apex 2.1 m |",
+            text,
+        )
+        self.assertIn("The default prior alone on the same unseen plane episodes: return 1500.0", text)
+        # rows without a JSON are left out, not invented
+        self.assertEqual(text.count("| plane |"), 1)
 
 
 if __name__ == "__main__":
