@@ -3,8 +3,12 @@
 //! knees) or to all, `trials` trials × `jumps` jumps (seeds 0…):
 //!
 //! ```sh
-//! cargo run --release -p lunar-env --example residual_joints -- [noise] [trials] [jumps]
+//! cargo run --release -p lunar-env --example residual_joints -- [noise] [trials] [jumps] [splay]
 //! ```
+//!
+//! `splay` (rad, default 0): a constant hip ab/adduction offset added to every step's residual,
+//! outward (right legs −, left legs +), so the feet stand wider than the prior's; it goes
+//! through the task's action path like the noise (their sum must stay within the bound).
 
 use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, time_for_jumps};
 use rand::{Rng, SeedableRng};
@@ -15,11 +19,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let noise: f64 = args.get(1).map_or(Ok(0.01), |s| s.parse())?;
     let trials: u64 = args.get(2).map_or(Ok(20), |s| s.parse())?;
     let jumps: usize = args.get(3).map_or(Ok(20), |s| s.parse())?;
+    let splay: f64 = args.get(4).map_or(Ok(0.0), |s| s.parse())?;
     let mut s = JumpSettings::default();
     s.time_limit = s
         .time_limit
         .max(time_for_jumps(jumps, s.main_points.period));
     let bound = s.action_bound;
+    let hip_bound = bound * s.action_bound_scale[0] * s.stance_bound_scale;
+    if splay.abs() + noise > hip_bound.min(bound) {
+        return Err(format!(
+            "splay {splay} + noise {noise} rad exceeds the task's hip bound {hip_bound} rad"
+        )
+        .into());
+    }
     let mut env = JumpEnv::new(s)?;
     // joint order per leg: hip (ab/adduction), thigh, knee
     for (name, group) in [
@@ -37,11 +49,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             loop {
                 for (j, a) in action.iter_mut().enumerate() {
                     let on = group.is_none_or(|g| j % 3 == g);
-                    *a = if on {
-                        (rng.random_range(-noise..=noise) / bound) as f32
+                    let u = if on {
+                        rng.random_range(-noise..=noise)
                     } else {
                         0.0
                     };
+                    // legs FR, FL, RR, RL: even legs are right ones
+                    let outward = match (j % 3, (j / 3) % 2) {
+                        (0, 0) => -splay,
+                        (0, _) => splay,
+                        _ => 0.0,
+                    };
+                    *a = ((u + outward) / bound) as f32;
                 }
                 let tr = env.step(&action, &mut obs)?;
                 if tr.terminated || tr.truncated || env.tracker().jumps().len() >= jumps {
@@ -53,7 +72,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 survived += 1;
             }
         }
-        println!("±{noise} rad on {name}: {survived}/{trials} trials survive {jumps} jumps");
+        println!(
+            "±{noise} rad on {name} (splay {splay} rad): {survived}/{trials} trials survive {jumps} jumps"
+        );
     }
     Ok(())
 }

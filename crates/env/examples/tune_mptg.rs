@@ -11,7 +11,9 @@
 //! maximising
 //! [`score`] over [`SCENARIOS`] (each alone, 8 jumps, their own seeds); candidates are kept
 //! valid by `MainPoints::validate`. It prints every improvement and the best set as TOML.
-//! `score` prints one set's per-scenario outcome. The acceptance figures are measured on other
+//! `score` prints one set's per-scenario outcome. Environment: `APEX_FLOOR` / `APEX_CAP` (m)
+//! move the apex window, `TUNE_JUMPS` the jumps per episode (default 8), `SEARCH_SPLAY=1`
+//! also searches `hip_splay` (from the start's). The acceptance figures are measured on other
 //! seeds and 20 jumps by `examples/robustness_table.rs`.
 //!
 //! The platform task's main points (`MainPoints::platform_a1`):
@@ -40,8 +42,10 @@ use rayon::prelude::*;
 
 /// Smallest time (s) from the last main point to the end of the period.
 const MIN_KNOT_GAP: f64 = 0.15;
-/// Jumps per scenario episode.
+/// Jumps per scenario episode (unless the environment variable `TUNE_JUMPS` sets another).
 const JUMPS: usize = 8;
+/// Largest step (rad) of a `hip_splay` mutation (searched only with `SEARCH_SPLAY=1`).
+const SPLAY_STEP: f64 = 0.02;
 /// Clearance (m) beyond which the score gives no more credit.
 const CLEARANCE_GOAL: f64 = 0.03;
 /// Apex (m) beyond which the score falls gently: a higher jump lands harder and longer after
@@ -111,13 +115,23 @@ fn scenarios() -> Vec<(Perturbation, usize)> {
 /// The apex window `(floor, cap)` (m): [`APEX_FLOOR`], [`APEX_CAP`] unless the environment
 /// variables `APEX_FLOOR` / `APEX_CAP` set others (to search a higher jump).
 fn apex_window() -> (f64, f64) {
-    let var = |k: &str, d: f64| {
-        std::env::var(k)
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(d)
-    };
-    (var("APEX_FLOOR", APEX_FLOOR), var("APEX_CAP", APEX_CAP))
+    (
+        env_or("APEX_FLOOR", APEX_FLOOR),
+        env_or("APEX_CAP", APEX_CAP),
+    )
+}
+
+/// The environment variable `key` parsed, else `default`.
+fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
+    std::env::var(key)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// Jumps per scenario episode: [`JUMPS`] or `TUNE_JUMPS`.
+fn jumps() -> usize {
+    env_or("TUNE_JUMPS", JUMPS)
 }
 
 /// Per trial: the fraction of the jumps done before a fall, +1 without a fall, +1 at full
@@ -129,8 +143,9 @@ fn score(reports: &[TrialsReport]) -> f64 {
     for r in reports {
         for t in &r.trials {
             let clear = (t.min_clearance / CLEARANCE_GOAL).clamp(-1.0, 1.0);
-            total +=
-                t.jumps.min(JUMPS) as f64 / JUMPS as f64 + if t.fell { 0.0 } else { 1.0 } + clear;
+            total += t.jumps.min(jumps()) as f64 / jumps() as f64
+                + if t.fell { 0.0 } else { 1.0 }
+                + clear;
             n += 1.0;
         }
         if r.apex.n > 0 {
@@ -151,7 +166,7 @@ fn evaluate(settings: &JumpSettings, points: &MainPoints) -> Option<(f64, Vec<Tr
     let reports: Option<Vec<TrialsReport>> = scenarios()
         .into_par_iter()
         .enumerate()
-        .map(|(k, (p, n))| run_trials(&s, &p, n, JUMPS, 1000 + 100 * k as u64).ok())
+        .map(|(k, (p, n))| run_trials(&s, &p, n, jumps(), 1000 + 100 * k as u64).ok())
         .collect();
     let reports = reports?;
     Some((score(&reports), reports))
@@ -377,6 +392,10 @@ fn mutate(best: &MainPoints, rng: &mut ChaCha8Rng) -> MainPoints {
         if rng.random::<f64>() < 0.3 {
             c.points[i].z += scale * rng.random_range(-0.015..0.015);
         }
+    }
+    if env_or("SEARCH_SPLAY", 0) == 1 && rng.random::<f64>() < 0.3 {
+        c.hip_splay += scale * rng.random_range(-SPLAY_STEP..SPLAY_STEP);
+        c.hip_splay = (c.hip_splay * 1e4).round() / 1e4;
     }
     for p in c.points.iter_mut() {
         p.t = (p.t * 1e4).round() / 1e4;

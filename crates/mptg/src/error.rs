@@ -167,6 +167,18 @@ pub enum MptgError {
         /// Upper limit (rad).
         upper: f64,
     },
+    /// `hip_splay` is not finite, or `±hip_splay` leaves the hip joint's limits.
+    #[error(
+        "hip_splay = {value} rad: both legs' hips (±hip_splay) must be finite and within [{lower}, {upper}] rad"
+    )]
+    BadHipSplay {
+        /// The rejected splay (rad).
+        value: f64,
+        /// Lower hip limit (rad; −∞ when the value is not finite).
+        lower: f64,
+        /// Upper hip limit (rad).
+        upper: f64,
+    },
     /// The model does not have the two-link sagittal leg this crate assumes.
     #[error("leg `{leg}`: {message}")]
     Geometry {

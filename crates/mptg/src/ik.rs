@@ -69,6 +69,8 @@ pub struct LegGeometry {
     pub thigh_limits: (f64, f64),
     /// Knee-joint limits `(lower, upper)` (rad).
     pub knee_limits: (f64, f64),
+    /// Hip (ab/adduction) joint limits `(lower, upper)` (rad): bound `MainPoints::hip_splay`.
+    pub hip_limits: (f64, f64),
 }
 
 impl Default for LegGeometry {
@@ -80,8 +82,8 @@ impl Default for LegGeometry {
 
 impl LegGeometry {
     /// The A1 of `assets/a1/a1.urdf` (pybullet_data): thigh and calf 0.2 m, thigh limits
-    /// `[−1.0471975512, 4.18879020479]`, calf (knee) limits `[−2.69653369433, −0.916297857297]`
-    /// rad, digit for digit as in the URDF (so that `from_model` on it compares equal).
+    /// `[−1.0471975512, 4.18879020479]`, calf (knee) limits `[−2.69653369433, −0.916297857297]`,
+    /// hip limits `[−0.802851455917, 0.802851455917]` rad, digit for digit as in the URDF (so that `from_model` on it compares equal).
     // The URDF's literals (≈ −π/3, 4π/3), kept bit-identical to the file rather than exact π.
     #[allow(clippy::approx_constant)]
     pub fn a1() -> Self {
@@ -90,13 +92,14 @@ impl LegGeometry {
             l_calf: 0.2,
             thigh_limits: (-1.0471975512, 4.18879020479),
             knee_limits: (-2.69653369433, -0.916297857297),
+            hip_limits: (-0.802851455917, 0.802851455917),
         }
     }
 
     /// Reads one leg from a model: the knee offset is the translation of `<leg>_lower_joint`'s
     /// placement in the thigh body, the foot offset that of frame `<leg>_toe` in the calf body;
-    /// the lengths are their norms and the limits those of `<leg>_upper_joint` and
-    /// `<leg>_lower_joint`.
+    /// the lengths are their norms and the limits those of `<leg>_upper_joint`,
+    /// `<leg>_lower_joint` and the thigh's parent joint `<leg>_hip_joint`.
     ///
     /// Checks the assumptions of the planar IK: both joints revolute about +y, the knee frame
     /// not rotated relative to the thigh, and both offsets along −z (horizontal components
@@ -162,6 +165,12 @@ impl LegGeometry {
                 Ok(v.norm())
             }
         };
+        let hip_name = format!("{leg}_hip_joint");
+        let hip = thigh
+            .parent
+            .map(|i| &model.bodies[i])
+            .filter(|b| b.joint_name == hip_name)
+            .ok_or_else(|| err(format!("the thigh's parent joint is not `{hip_name}`")))?;
         let l_thigh = along_minus_z(&knee.parent_from_joint.translation, "knee")?;
         let l_calf = along_minus_z(&toe.body_from_frame.translation, "foot")?;
         Ok(Self {
@@ -169,6 +178,7 @@ impl LegGeometry {
             l_calf,
             thigh_limits: (thigh.limits.lower, thigh.limits.upper),
             knee_limits: (knee.limits.lower, knee.limits.upper),
+            hip_limits: (hip.limits.lower, hip.limits.upper),
         })
     }
 

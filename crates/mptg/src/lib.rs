@@ -28,7 +28,7 @@ pub mod spline;
 pub use clock::{ClockMode, PRE_LANDING_POINT, PriorClock};
 pub use error::{Culprit, LegJoint, MptgError};
 pub use ik::{LegGeometry, REACH_MARGIN};
-pub use mptg::{LEGS, Mptg, N_JOINTS, Sample};
+pub use mptg::{LEGS, Mptg, N_JOINTS, Sample, hip_target};
 pub use points::{
     MAX_PERIOD, MIN_VALIDATION_SAMPLES, MainPoint, MainPoints, N_MAIN_POINTS, VALIDATION_DT,
 };

@@ -12,6 +12,18 @@ pub const N_JOINTS: usize = 12;
 /// Leg order of [`Mptg::joint_targets`] (the URDF and `Model::joint_names` order).
 pub const LEGS: [&str; 4] = ["FR", "FL", "RR", "RL"];
 
+/// The hip ab/adduction target (rad) of leg `leg` (index into [`LEGS`]) for a splay `splay`
+/// ([`MainPoints::hip_splay`]): outward, so −splay on the right legs (FR, RR: a positive
+/// angle about the hip's +x axis swings the foot to +y, the robot's left) and +splay on the
+/// left ones.
+pub fn hip_target(leg: usize, splay: f64) -> f64 {
+    if LEGS[leg].ends_with('R') {
+        -splay
+    } else {
+        splay
+    }
+}
+
 /// One sample of the generated trajectory.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
@@ -111,12 +123,14 @@ impl Mptg {
     }
 
     /// The cyclic prior `a_MPTG(t)` (3M-DRL Algorithm 1 output) for the A1 in the model's joint
-    /// order: legs [`LEGS`] = FR, FL, RR, RL, each `(hip, thigh, knee)`; hip roll 0 and all four
-    /// legs alike (a synchronous "pronk" jump, as in the paper).
+    /// order: legs [`LEGS`] = FR, FL, RR, RL, each `(hip, thigh, knee)`; the hips at
+    /// [`hip_target`] (0 by default, as in the paper) and all four legs alike (a synchronous
+    /// "pronk" jump).
     pub fn joint_targets(&self, t: f64) -> [f64; N_JOINTS] {
         let (thigh, knee) = self.leg_angles(t);
         let mut q = [0.0; N_JOINTS];
         for leg in 0..LEGS.len() {
+            q[3 * leg] = hip_target(leg, self.points.hip_splay);
             q[3 * leg + 1] = thigh;
             q[3 * leg + 2] = knee;
         }

@@ -59,6 +59,16 @@ pub struct MainPoints {
     /// The main points in time order (TOML key `point`).
     #[serde(rename = "point", default)]
     pub points: Vec<MainPoint>,
+    /// Hip ab/adduction target (rad), outward on every leg (right legs −, left legs +: the
+    /// legs stay alike up to the left/right mirror): the feet stand wider than the hips. The
+    /// `(x, z)` of the points are then in the splayed thigh frame. 0 (the paper's, and the
+    /// default when the key is absent): the legs in the sagittal planes of the hips.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub hip_splay: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 impl MainPoints {
@@ -79,6 +89,7 @@ impl MainPoints {
                 p(1.6773, 0.0533, -0.3227), // 5 pre-landing: extended, feet ahead (clock holds)
                 p(1.9759, 0.0004, -0.2061), // 6 landing crouch: absorbs the impact
             ],
+            hip_splay: 0.0,
         }
     }
 
@@ -99,6 +110,7 @@ impl MainPoints {
                 p(1.6591, 0.0537, -0.3164),  // 5 pre-landing (the touchdown clock holds here)
                 p(1.9760, -0.0016, -0.2290), // 6 landing crouch
             ],
+            hip_splay: 0.0,
         }
     }
 
@@ -136,7 +148,7 @@ impl MainPoints {
 
     /// Structural checks, in this order: the period is finite, > 0 and ≤ [`MAX_PERIOD`]; exactly
     /// [`N_MAIN_POINTS`] points; every field finite; every time in `[0, T)`; times strictly
-    /// increasing. Errors name the 1-based point.
+    /// increasing; `hip_splay` finite. Errors name the 1-based point or the key.
     pub fn validate_structure(&self) -> Result<(), MptgError> {
         if !(self.period.is_finite() && self.period > 0.0 && self.period <= MAX_PERIOD) {
             return Err(MptgError::BadPeriod {
@@ -178,10 +190,18 @@ impl MainPoints {
                 });
             }
         }
+        if !self.hip_splay.is_finite() {
+            return Err(MptgError::BadHipSplay {
+                value: self.hip_splay,
+                lower: f64::NEG_INFINITY,
+                upper: f64::INFINITY,
+            });
+        }
         Ok(())
     }
 
-    /// Full validation against a leg: [`MainPoints::validate_structure`], then every main
+    /// Full validation against a leg: [`MainPoints::validate_structure`], then `±hip_splay`
+    /// within the hip limits, then every main
     /// point within reach ([`LegGeometry::reach_with_margin`]) and within the joint limits, then
     /// every spline sample on a grid of spacing ≤ [`VALIDATION_DT`] (at least
     /// [`MIN_VALIDATION_SAMPLES`] per period, starting at t = 0) within reach and limits. The
@@ -196,6 +216,15 @@ impl MainPoints {
         geometry: &LegGeometry,
     ) -> Result<FootSpline<f64>, MptgError> {
         self.validate_structure()?;
+        let (lower, upper) = geometry.hip_limits;
+        if !(lower..=upper).contains(&self.hip_splay) || !(lower..=upper).contains(&-self.hip_splay)
+        {
+            return Err(MptgError::BadHipSplay {
+                value: self.hip_splay,
+                lower,
+                upper,
+            });
+        }
         for (i, p) in self.points.iter().enumerate() {
             check_pose(
                 geometry,

@@ -182,7 +182,7 @@ fn one_leg(knee_xyz: Vector3<f64>, toe_xyz: Vector3<f64>, knee_axis: Vector3<f64
             revolute(Vector3::x()),
             Vector3::new(0.183, -0.047, 0.0),
             7,
-            (-0.80285, 0.80285),
+            (-0.802851455917, 0.802851455917),
         ),
         body(
             "FR_upper",

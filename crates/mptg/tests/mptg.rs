@@ -158,3 +158,48 @@ fn dual_derivative_wrt_coordinate_and_period() {
         xv.eps
     );
 }
+
+/// `hip_splay` puts the hips at −splay on the right legs and +splay on the left (outward), the
+/// sagittal joints unchanged; it round-trips through TOML, and an absent key is the paper's 0.
+#[test]
+fn hip_splay_sets_mirrored_outward_hips() {
+    let base = MainPoints::default_a1();
+    assert_eq!(base.hip_splay, 0.0);
+    assert!(!base.to_toml_string().contains("hip_splay"));
+    let text = format!("hip_splay = 0.12\n{}", base.to_toml_string());
+    let splayed = MainPoints::from_toml_str(&text).unwrap();
+    assert_eq!(splayed.hip_splay, 0.12);
+    assert_eq!(
+        MainPoints::from_toml_str(&splayed.to_toml_string()).unwrap(),
+        splayed
+    );
+    let plain = Mptg::new(base, LegGeometry::a1()).unwrap();
+    let wide = Mptg::new(splayed, LegGeometry::a1()).unwrap();
+    for t in [0.0, 0.55, 1.2] {
+        let (a, b) = (plain.joint_targets(t), wide.joint_targets(t));
+        // legs FR, FL, RR, RL
+        assert_eq!([b[0], b[3], b[6], b[9]], [-0.12, 0.12, -0.12, 0.12]);
+        assert_eq!([a[0], a[3], a[6], a[9]], [0.0; 4]);
+        for j in (0..N_JOINTS).filter(|j| j % 3 != 0) {
+            assert_eq!(a[j], b[j], "joint {j} at t = {t}");
+        }
+    }
+}
+
+/// A splay beyond the hip limits (±0.8029 rad on the A1), or not finite, is rejected by name.
+#[test]
+fn hip_splay_outside_the_hip_limits_is_rejected() {
+    for bad in [0.9, -0.81, f64::NAN] {
+        let p = MainPoints {
+            hip_splay: bad,
+            ..MainPoints::default_a1()
+        };
+        let err = Mptg::new(p, LegGeometry::a1()).unwrap_err().to_string();
+        assert!(err.contains("hip_splay"), "{err}");
+    }
+    let ok = MainPoints {
+        hip_splay: -0.8,
+        ..MainPoints::default_a1()
+    };
+    assert!(Mptg::new(ok, LegGeometry::a1()).is_ok());
+}

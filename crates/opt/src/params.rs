@@ -8,7 +8,9 @@
 //! `∂a_MPTG(t)/∂θ`.
 
 use lunar_model::Scalar;
-use lunar_mptg::{FootSpline, LEGS, LegGeometry, MainPoint, MainPoints, N_JOINTS, N_MAIN_POINTS};
+use lunar_mptg::{
+    FootSpline, LEGS, LegGeometry, MainPoint, MainPoints, N_JOINTS, N_MAIN_POINTS, hip_target,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::error::OptError;
@@ -77,6 +79,7 @@ impl ParamSet {
             period: base.period,
             interpolant: base.interpolant,
             points,
+            hip_splay: base.hip_splay,
         })
     }
 
@@ -109,6 +112,8 @@ impl ParamSet {
 pub struct GenericMptg<S: Scalar> {
     spline: FootSpline<S>,
     geometry: LegGeometry,
+    /// `base.hip_splay` (rad; not a parameter).
+    hip_splay: f64,
 }
 
 impl<S: Scalar> GenericMptg<S> {
@@ -138,7 +143,11 @@ impl<S: Scalar> GenericMptg<S> {
         };
         let spline =
             FootSpline::with_interpolant(base.interpolant, S::of(base.period), &t, &x, &z)?;
-        Ok(Self { spline, geometry })
+        Ok(Self {
+            spline,
+            geometry,
+            hip_splay: base.hip_splay,
+        })
     }
 
     /// The foot spline.
@@ -147,7 +156,8 @@ impl<S: Scalar> GenericMptg<S> {
     }
 
     /// Joint targets at time `t` (s, wrapped into the period) in the model's joint order
-    /// (legs [`LEGS`], each hip, thigh, knee; hip 0), into `out` (length [`N_JOINTS`]).
+    /// (legs [`LEGS`], each hip, thigh, knee; the hips at [`hip_target`]), into `out` (length
+    /// [`N_JOINTS`]).
     /// Errors if the foot leaves the leg's reach.
     pub fn joint_targets(&self, t: f64, out: &mut [S]) -> Result<(), OptError> {
         self.joint_targets_at(S::of(t), out)
@@ -159,7 +169,7 @@ impl<S: Scalar> GenericMptg<S> {
         let (thigh, knee) = self.spline.angles(&self.geometry, t)?;
         debug_assert_eq!(out.len(), N_JOINTS);
         for leg in 0..LEGS.len() {
-            out[3 * leg] = S::zero();
+            out[3 * leg] = S::of(hip_target(leg, self.hip_splay));
             out[3 * leg + 1] = thigh;
             out[3 * leg + 2] = knee;
         }
@@ -188,10 +198,14 @@ mod tests {
         assert!(err.contains("needs 6"), "{err}");
     }
 
-    /// In f64 the generic prior is the MPTG's own (`Mptg::joint_targets`), to 1e-12 rad.
+    /// In f64 the generic prior is the MPTG's own (`Mptg::joint_targets`), to 1e-12 rad, hips
+    /// included (a splayed set).
     #[test]
     fn generic_prior_equals_the_mptg() {
-        let p = MainPoints::default_a1();
+        let p = MainPoints {
+            hip_splay: 0.15,
+            ..MainPoints::default_a1()
+        };
         let m = Mptg::new(p.clone(), LegGeometry::a1()).unwrap();
         let set = ParamSet::TimesAndPositions;
         let g = GenericMptg::<f64>::new(set, &p, &set.theta(&p), LegGeometry::a1()).unwrap();

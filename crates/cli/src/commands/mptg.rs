@@ -14,8 +14,9 @@ use crate::plot::{Series, line_plot};
 /// `mptg` subcommands.
 #[derive(Debug, Subcommand)]
 pub enum MptgCommand {
-    /// Sample the trajectory of a main-point file: `mptg.csv` (t, x, z, thigh, knee),
-    /// `foot_path.png` (x–z in the thigh-joint frame) and `joint_angles.png`.
+    /// Sample the trajectory of a main-point file: `mptg.csv` (t, x, z, thigh, knee; the hips
+    /// hold `hip_splay`, printed), `foot_path.png` (x–z in the thigh-joint frame) and
+    /// `joint_angles.png`.
     Show {
         /// Main points (TOML, the format of assets/mptg/default.toml).
         points: PathBuf,
@@ -84,7 +85,10 @@ fn show(path: &Path, out: &Path, n: usize) -> Result<()> {
     )?;
     line_plot(
         &out.join("joint_angles.png"),
-        "MPTG joint targets (all legs, hip 0)",
+        &format!(
+            "MPTG joint targets (all legs, hips ±{} rad)",
+            mptg.points().hip_splay
+        ),
         "t (s)",
         "angle (rad)",
         &[
@@ -105,10 +109,12 @@ fn show(path: &Path, out: &Path, n: usize) -> Result<()> {
             (a.min(s.z), b.max(s.z))
         });
     println!(
-        "mptg: T = {} s, {} samples (Δt = {:.4} s), foot z in [{zmin:.4}, {zmax:.4}] m → {}",
+        "mptg: T = {} s, {} samples (Δt = {:.4} s), foot z in [{zmin:.4}, {zmax:.4}] m, hips \
+         {} rad outward (right −, left +) → {}",
         mptg.period(),
         n,
         mptg.period() / n as f64,
+        mptg.points().hip_splay,
         out.display()
     );
     Ok(())
