@@ -329,6 +329,19 @@ fn plane_task_trains_and_evaluates_with_jump_metrics() {
             "{k} missing from the baseline: {t}"
         );
     }
+    // episodes end at 2 jumps (or a fall) within the limit 2 (2 + 1) T; the prior's 2 jumps
+    // take more than one period
+    let period = lunar_mptg::MainPoints::default_a1().period;
+    let secs = |k: &str| t[k].as_f64().unwrap_or_else(|| panic!("{k} missing: {t}"));
+    let (policy, prior) = (secs("mean_episode_s"), secs("mptg_only_mean_episode_s"));
+    assert!(
+        policy > 0.0 && policy <= 6.0 * period + 1e-9,
+        "{policy}: {t}"
+    );
+    assert!(
+        prior > period && prior <= 6.0 * period + 1e-9,
+        "{prior}: {t}"
+    );
     // the per-jump lists are the jumps the summary pools: same count, same mean
     let jumps = t["jump"]["jumps"].as_u64().unwrap() as usize;
     for (list, mean) in [

@@ -80,6 +80,13 @@ pub struct TaskReport {
     /// Jump tasks: return of the MPTG prior alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mptg_only_mean_return: Option<f64>,
+    /// Jump tasks: mean episode duration of the trained policy (s, episode time at its end):
+    /// an episode ends at `--jumps` jumps, so a slower gait gets more steps of reward.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mean_episode_s: Option<f64>,
+    /// Jump tasks: the same for the MPTG prior alone (s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mptg_only_mean_episode_s: Option<f64>,
     /// Jump tasks: RMS of the residual the steps applied, over every step and joint of every
     /// episode (rad); absent in the no-MPTG ablation (its action is the target itself).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -241,9 +248,10 @@ fn eval_jump(
                    trace: Option<&mut Vec<Sample>>,
                    rows: &mut Vec<Row>,
                    size: &mut (f64, usize, f64)|
-     -> Result<(Vec<f64>, Vec<JumpMetrics>)> {
+     -> Result<(Vec<f64>, Vec<JumpMetrics>, Vec<f64>)> {
         let mut returns = Vec::new();
         let mut metrics = Vec::new();
+        let mut seconds = Vec::new();
         let mut trace = trace;
         for i in 0..args.episodes {
             let mut local = Vec::new();
@@ -281,18 +289,20 @@ fn eval_jump(
             }
             returns.push(end.ret);
             metrics.push(env.metrics());
+            seconds.push(env.time());
         }
-        Ok((returns, metrics))
+        Ok((returns, metrics, seconds))
     };
     let (mut rows, mut base_rows) = (Vec::new(), Vec::new());
-    let (returns, metrics) = run(
+    let (returns, metrics, seconds) = run(
         &mut Actor::Policy(policy, k),
         Some(trace),
         &mut rows,
         &mut size,
     )?;
     let mut zero = (0.0, 0, 0.0);
-    let (base_returns, base_metrics) = run(&mut Actor::Zero, None, &mut base_rows, &mut zero)?;
+    let (base_returns, base_metrics, base_seconds) =
+        run(&mut Actor::Zero, None, &mut base_rows, &mut zero)?;
     let report = TaskReport {
         name: task.name().to_string(),
         mean_return: mean(returns.iter().copied()),
@@ -302,6 +312,8 @@ fn eval_jump(
         jump_distances: Some(per_jump(&metrics, |j| j.distance)),
         mptg_only: Some(JumpSummary::completing(&base_metrics, args.jumps)),
         mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
+        mean_episode_s: Some(mean(seconds.iter().copied())),
+        mptg_only_mean_episode_s: Some(mean(base_seconds.iter().copied())),
         residual_rms_rad: residual.then(|| (size.0 / size.1.max(1) as f64).sqrt()),
         residual_max_rad: residual.then_some(size.2),
         prior_amplitude_rad: Some(amplitude(&base_rows)),
@@ -362,6 +374,8 @@ fn eval_pendulum(
         jump_distances: None,
         mptg_only: None,
         mptg_only_mean_return: None,
+        mean_episode_s: None,
+        mptg_only_mean_episode_s: None,
         residual_rms_rad: None,
         residual_max_rad: None,
         prior_amplitude_rad: None,
