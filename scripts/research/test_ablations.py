@@ -9,6 +9,8 @@ resumes it) and on a Ray instance it starts and stops, checks that both backends
 same bytes, then runs report.py.
 """
 
+import contextlib
+import io
 import json
 import os
 import shutil
@@ -29,6 +31,7 @@ import experiment_spec  # noqa: E402
 import headroom  # noqa: E402
 import interval  # noqa: E402
 import run_state  # noqa: E402
+import splay_table  # noqa: E402
 import study_data  # noqa: E402
 import tables  # noqa: E402
 
@@ -614,6 +617,36 @@ class HeadroomTableTest(unittest.TestCase):
         self.assertIn("The default prior alone on the same unseen plane episodes: return 1500.0", text)
         # rows without a JSON are left out, not invented
         self.assertEqual(text.count("| plane |"), 1)
+
+
+
+class SplayTableTest(unittest.TestCase):
+    """splay_table.py: the per-second gain over MPTG alone, from a run's eval metrics."""
+
+    def test_row_from_metrics(self):
+        def metrics(steps, ret, secs):
+            jump = {"episodes": 10, "falls": 1, "mean_jump_height": 2.1, "mean_jump_distance": 3.2}
+            return {"trained_steps": steps, "tasks": [{
+                "mean_return": ret, "returns": [ret - 5.0, ret + 5.0], "jump": jump,
+                "mptg_only": {"mean_jump_height": 2.0, "mean_jump_distance": 3.3},
+                "mptg_only_mean_return": 1000.0, "mean_episode_s": secs,
+                "mptg_only_mean_episode_s": 100.0, "residual_rms_rad": 0.02}]}
+
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "a-s0"))
+            os.makedirs(os.path.join(d, "notes"))  # no metrics: left out
+            with open(os.path.join(d, "a-s0", "metrics.json"), "w") as f:
+                json.dump(metrics(80000, 1100.0, 100.0), f)
+            with open(os.path.join(d, "a-s0", "metrics_best.json"), "w") as f:
+                json.dump(metrics(45000, 1100.0, 110.0), f)
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                splay_table.main(d)
+        text = out.getvalue()
+        # +10 % per episode; per second +10 % at equal length, 0 % when the episode is 10 % longer
+        self.assertIn("| `a-s0` | last (80k) | 9/10 | 1100 | 1000 | +10.00 % | 1095 | 2.100 (2.000) |", text)
+        self.assertIn("| `a-s0` | best (45k) | 9/10 | 1100 | 1000 | +0.00 % |", text)
+        self.assertEqual(text.count("| `"), 2)
 
 
 if __name__ == "__main__":
