@@ -9,7 +9,9 @@ does with its default settings, and writes the jump metrics of crates/env/src/me
 - reset: level at x = y = 0 in the prior's posture at τ = 0, lowest foot sphere 2 mm above the
   ground, 0.3 s holding that posture, then t = 0;
 - PD at every physics step through TORQUE_CONTROL (default motors off): τ = Kp(q* − q) − Kd q̇
-  clipped to the URDF effort, Kp 105 and Kd 6 on every joint, hips' target 0, and
+  clipped to the URDF effort, Kp 105 and Kd 6 on every joint, the hips' target the main-point
+  file's `hip_splay` outward (−hip_splay on FR and RR, +hip_splay on FL and RL, as
+  crates/mptg/src/mptg.rs `hip_target`; 0 when the key is absent), and
   q* = a(τ) + (Kd/Kp)·(a(τ + dt) − a(τ − dt))/(2 dt) (velocity feedforward);
 - the prior a(τ): NOT re-implemented here. `lunar-leap mptg show FILE --samples n` writes the
   thigh/knee targets over one period on a grid of `--table-dt` (default 0.25 ms); the script
@@ -105,8 +107,10 @@ def prior_table(cmd, points_file, period, table_dt):
 class Prior:
     """a(τ): the `mptg show` table interpolated linearly, τ wrapped into [0, T)."""
 
-    def __init__(self, ts, thigh, knee, period):
+    def __init__(self, ts, thigh, knee, period, hip_splay=0.0):
         self.ts, self.thigh, self.knee, self.period = ts, thigh, knee, period
+        # outward: right legs (FR, RR) −, left legs (FL, RL) +
+        self.hips = [-hip_splay if leg.endswith("R") else hip_splay for leg in LEGS]
 
     def legs(self, tau):
         t = tau % self.period
@@ -116,9 +120,9 @@ class Prior:
                 self.knee[i] + w * (self.knee[i + 1] - self.knee[i]))
 
     def joints(self, tau):
-        """12 targets in URDF leg order FR, FL, RR, RL × (hip, thigh, knee); hips 0."""
+        """12 targets in URDF leg order FR, FL, RR, RL × (hip, thigh, knee)."""
         th, kn = self.legs(tau)
-        return [0.0, th, kn] * len(LEGS)
+        return [q for hip in self.hips for q in (hip, th, kn)]
 
 
 class Clock:
@@ -285,7 +289,8 @@ def main():
     hold_at = points[PRE_LANDING_POINT]["t"] if len(points) > PRE_LANDING_POINT else period
     ts, thigh, knee = prior_table(lunar_leap_cmd(a.lunar_leap), os.path.abspath(a.main_points),
                                   period, a.table_dt)
-    prior = Prior(ts, thigh, knee, period)
+    hip_splay = float(mp.get("hip_splay", 0.0))
+    prior = Prior(ts, thigh, knee, period, hip_splay)
     settings = dict(SETTINGS, dt=a.dt)
     jumps, fall_t, duration = run(a.urdf, prior, a.clock, hold_at, a.jumps, settings)
     path = os.path.abspath(a.main_points)
@@ -297,7 +302,8 @@ def main():
         clock=a.clock,
         table_dt=ts[1] - ts[0],
         settings=settings,
-        main_points=dict(period=period, interpolant=mp.get("interpolant", "cubic"), point=points),
+        main_points=dict(period=period, interpolant=mp.get("interpolant", "cubic"), point=points,
+                         **({"hip_splay": hip_splay} if hip_splay else {})),
         fell=fall_t is not None,
         fall_t=fall_t,
         duration=duration,

@@ -41,7 +41,19 @@ const TIMING: f64 = 0.015;
 
 fn fixture() -> Value {
     let path = std::env::var("PYBULLET_JUMP_FIXTURE").unwrap_or_else(|_| FIXTURE.to_string());
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    read_fixture(&path)
+}
+
+/// The splayed prior's fixture (`assets/mptg/splay.toml`, hips 0.143 rad outward):
+/// `python3 scripts/reference/pybullet_jump.py --main-points assets/mptg/splay.toml --out
+/// tests/fixtures/jump_pb_splay.json`.
+const SPLAY_FIXTURE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../tests/fixtures/jump_pb_splay.json"
+);
+
+fn read_fixture(path: &str) -> Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     serde_json::from_str(&text).expect("fixture JSON")
 }
 
@@ -111,8 +123,12 @@ fn per_cycle(jumps: &[(f64, f64, f64)]) -> Vec<(f64, f64)> {
 }
 
 #[test]
-fn fixture_was_made_with_the_default_task_settings() {
-    let fx = fixture();
+fn fixtures_were_made_with_the_default_task_settings() {
+    fixture_has_the_default_task_settings(&fixture());
+    fixture_has_the_default_task_settings(&read_fixture(SPLAY_FIXTURE));
+}
+
+fn fixture_has_the_default_task_settings(fx: &Value) {
     let st = &fx["settings"];
     let d = JumpSettings::default();
     let env = JumpEnv::new(d.clone()).expect("env");
@@ -145,7 +161,7 @@ fn fixture_was_made_with_the_default_task_settings() {
         Some(d.velocity_feedforward)
     );
     assert!(d.sim.actuation.clip_to_effort, "the script clips to effort");
-    let mp = settings_of(&fx).main_points;
+    let mp = settings_of(fx).main_points;
     if mp != d.main_points {
         eprintln!(
             "note: the fixture's main points are not the current default; compared as recorded"
@@ -156,25 +172,53 @@ fn fixture_was_made_with_the_default_task_settings() {
 /// Stiffness and damping scale, and physics step (s), of the contact matched to PyBullet's.
 const STIFF: (f64, f64) = (5.0, 0.00025);
 
-#[test]
-fn jump_matches_pybullet_first_three_jumps_with_a_stiff_contact() {
-    let mut s = settings_of(&fixture());
+/// The fixture's settings with the contact matched to PyBullet's ([`STIFF`]).
+fn stiff(fx: &Value) -> JumpSettings {
+    let mut s = settings_of(fx);
     s.sim.contact.stiffness *= STIFF.0;
     s.sim.contact.damping *= STIFF.0;
     s.sim.dt = STIFF.1;
-    compare(s, APEX_REL, TIMING);
+    s
+}
+
+#[test]
+fn jump_matches_pybullet_first_three_jumps_with_a_stiff_contact() {
+    let fx = fixture();
+    compare(&fx, stiff(&fx), APEX_REL, TIMING);
 }
 
 #[test]
 fn default_contact_stays_within_3_percent_of_pybullet() {
-    compare(settings_of(&fixture()), 0.03, 0.05);
+    let fx = fixture();
+    compare(&fx, settings_of(&fx), 0.03, 0.05);
 }
 
-/// Our jumps under `settings` against the fixture's: apex within `apex_rel`, liftoff and
+/// The splayed prior (hips outward) against PyBullet with the same targets: measured, stiff
+/// contact apex 0.10 % / timing 14.7 ms (worst of three jumps), the same tolerances as the
+/// default's.
+#[test]
+fn splayed_prior_matches_pybullet_with_a_stiff_contact() {
+    let fx = read_fixture(SPLAY_FIXTURE);
+    assert!(
+        settings_of(&fx).main_points.hip_splay > 0.1,
+        "not a splayed fixture"
+    );
+    compare(&fx, stiff(&fx), APEX_REL, TIMING);
+}
+
+/// With the task's compliant default contact the splayed prior's push sinks the feet more
+/// than PyBullet's rigid contact: measured apex +3.09 %, touchdown +64 ms (the default prior:
+/// ≈ 2 %, 35 ms). Bounded so the gap cannot grow unnoticed.
+#[test]
+fn splayed_prior_default_contact_stays_within_4_percent_of_pybullet() {
+    let fx = read_fixture(SPLAY_FIXTURE);
+    compare(&fx, settings_of(&fx), 0.04, 0.08);
+}
+
+/// Our jumps under `settings` against the fixture `fx`'s: apex within `apex_rel`, liftoff and
 /// touchdown within `timing` (s) of each from the previous touchdown.
-fn compare(settings: JumpSettings, apex_rel_tol: f64, timing: f64) {
-    let fx = fixture();
-    let pb = fixture_jumps(&fx);
+fn compare(fx: &Value, settings: JumpSettings, apex_rel_tol: f64, timing: f64) {
+    let pb = fixture_jumps(fx);
     let (ours, our_fall) = our_jumps(settings, JUMPS);
     let (pc_ours, pc_pb) = (per_cycle(&ours), per_cycle(&pb));
     let mut worst = (0.0f64, 0.0f64);
