@@ -38,7 +38,8 @@ pub struct MainPoint {
 /// initial posture, lowest squat, bounce (takeoff, legs extended), flight (legs retracted),
 /// pre-landing (legs extended to meet the ground), back to the initial posture.
 ///
-/// TOML form (`period` in s, one `[[point]]` table per main point, unknown keys rejected):
+/// TOML form (`period` in s, optional `interpolant` and `hip_splay`, one `[[point]]` table per
+/// main point, unknown keys rejected):
 ///
 /// ```toml
 /// period = 3.0
