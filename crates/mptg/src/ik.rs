@@ -83,7 +83,8 @@ impl Default for LegGeometry {
 impl LegGeometry {
     /// The A1 of `assets/a1/a1.urdf` (pybullet_data): thigh and calf 0.2 m, thigh limits
     /// `[−1.0471975512, 4.18879020479]`, calf (knee) limits `[−2.69653369433, −0.916297857297]`,
-    /// hip limits `[−0.802851455917, 0.802851455917]` rad, digit for digit as in the URDF (so that `from_model` on it compares equal).
+    /// hip limits `[−0.802851455917, 0.802851455917]` rad, digit for digit as in the URDF (so
+    /// that `from_model` on it compares equal).
     // The URDF's literals (≈ −π/3, 4π/3), kept bit-identical to the file rather than exact π.
     #[allow(clippy::approx_constant)]
     pub fn a1() -> Self {
