@@ -11,6 +11,7 @@
 //! through the task's action path like the noise (their sum must stay within the bound).
 
 use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, time_for_jumps};
+use lunar_mptg::hip_target;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -54,11 +55,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     } else {
                         0.0
                     };
-                    // legs FR, FL, RR, RL: even legs are right ones
-                    let outward = match (j % 3, (j / 3) % 2) {
-                        (0, 0) => -splay,
-                        (0, _) => splay,
-                        _ => 0.0,
+                    // the prior's own sign convention (`MainPoints::hip_splay`)
+                    let outward = if j % 3 == 0 {
+                        hip_target(j / 3, splay)
+                    } else {
+                        0.0
                     };
                     *a = ((u + outward) / bound) as f32;
                 }
