@@ -87,6 +87,13 @@ pub struct TrainConfig {
     /// so that evaluation and resume rebuild the same environments.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub main_points: Option<String>,
+    /// MPTG main-points file for the platform task alone, taking precedence over
+    /// `main_points` there: Algorithm 2 (`task = "both"`) then runs each task on its own prior
+    /// (e.g. the splayed plane and platform priors). None: the platform takes `main_points`
+    /// if that is set, else its own default points (`MainPoints::platform_a1`). Read by the
+    /// caller, kept in the run's config like `main_points`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub platform_main_points: Option<String>,
     /// The jump tasks' settings (TOML table `[env]`, the format of `lunar_env::JumpSettings`:
     /// action bound, reset noise, time limit, reward weights, PD, contact, …), merged key by
     /// key onto the task's defaults by the caller. Kept in the run's `config.toml`, so `eval`
@@ -179,6 +186,7 @@ impl Default for TrainConfig {
         Self {
             task: "pendulum".into(),
             main_points: None,
+            platform_main_points: None,
             env: None,
             algo: Algo::V1,
             seed: 0,

@@ -84,6 +84,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
                 resume,
                 quiet: false,
                 main_points: None,
+                platform_main_points: None,
             })
             .with_context(|| format!("training seed {k}"))?;
         }

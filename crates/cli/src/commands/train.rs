@@ -88,28 +88,35 @@ pub struct TrainArgs {
     /// config's `main_points`; kept in the run's config for eval and resume).
     #[arg(long)]
     pub main_points: Option<PathBuf>,
+    /// MPTG main points (TOML) for the platform task alone (overrides the config's
+    /// `platform_main_points`; with `--task both` each task runs on its own prior).
+    #[arg(long)]
+    pub platform_main_points: Option<PathBuf>,
 }
 
-/// Main points of a run's config: the file it names, or the defaults; errors name the file.
-pub fn main_points(cfg: &TrainConfig) -> Result<MainPoints> {
-    match &cfg.main_points {
-        Some(p) => MainPoints::from_toml_file(p)
-            .with_context(|| format!("invalid config value `main_points`: {p}")),
-        None => Ok(MainPoints::default_a1()),
+/// The main-points file a run's config names for jump task `task`, with the config key that
+/// names it: `platform_main_points` on the platform if set, else `main_points`; none: the
+/// task's default points.
+fn main_points_file(cfg: &TrainConfig, task: Task) -> Option<(&'static str, &str)> {
+    match (&cfg.platform_main_points, task) {
+        (Some(p), Task::Platform) => Some(("platform_main_points", p.as_str())),
+        _ => cfg.main_points.as_deref().map(|p| ("main_points", p)),
     }
 }
 
 /// The settings of jump task `task` in a run: the config's `[env]` table merged onto the
-/// task's defaults (`JumpSettings::for_task`: the platform has its own main points), then its
-/// `main_points` file if it names one. Errors name the config value.
+/// task's defaults (`JumpSettings::for_task`: the platform has its own main points), then the
+/// main-points file the config names for the task, if any (`main_points`, or
+/// `platform_main_points` on the platform). Errors name the config value.
 pub fn jump_settings(cfg: &TrainConfig, task: Task) -> Result<JumpSettings> {
     let mut settings = match &cfg.env {
         Some(table) => JumpSettings::from_toml_table_for(table, task, "the config's [env] table")
             .context("invalid config value `env`")?,
         None => JumpSettings::for_task(task),
     };
-    if cfg.main_points.is_some() {
-        settings.main_points = main_points(cfg)?;
+    if let Some((key, p)) = main_points_file(cfg, task) {
+        settings.main_points = MainPoints::from_toml_file(p)
+            .with_context(|| format!("invalid config value `{key}`: {p}"))?;
     }
     settings
         .validate()
@@ -121,15 +128,18 @@ pub fn jump_settings(cfg: &TrainConfig, task: Task) -> Result<JumpSettings> {
 /// tasks (both checked here, before training starts).
 pub fn factory(cfg: &TrainConfig) -> Result<Box<dyn EnvFactory>> {
     let task = cfg.task.as_str();
-    if task == "pendulum" && (cfg.main_points.is_some() || cfg.env.is_some()) {
-        bail!(
-            "invalid config value `{}`: the task `pendulum` is not a jump task",
-            if cfg.env.is_some() {
-                "env"
-            } else {
-                "main_points"
-            }
-        );
+    if task == "pendulum" {
+        let set = [
+            ("env", cfg.env.is_some()),
+            ("main_points", cfg.main_points.is_some()),
+            ("platform_main_points", cfg.platform_main_points.is_some()),
+        ];
+        if let Some((key, _)) = set.iter().find(|(_, is_set)| *is_set) {
+            bail!("invalid config value `{key}`: the task `pendulum` is not a jump task");
+        }
+    }
+    if task == "plane" && cfg.platform_main_points.is_some() {
+        bail!("invalid config value `platform_main_points`: the task `plane` has no platform");
     }
     let settings = if task == "pendulum" {
         None
@@ -209,6 +219,9 @@ pub fn resolve_config(args: &TrainArgs) -> Result<(TrainConfig, PathBuf)> {
     }
     if let Some(p) = &args.main_points {
         cfg.main_points = Some(p.display().to_string());
+    }
+    if let Some(p) = &args.platform_main_points {
+        cfg.platform_main_points = Some(p.display().to_string());
     }
     cfg.validate().with_context(|| format!("config {origin}"))?;
     if !TASKS.contains(&cfg.task.as_str()) {
@@ -304,4 +317,79 @@ pub fn run(args: TrainArgs) -> Result<()> {
     };
     println!("{}", serde_json::to_string_pretty(&s)?);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn asset(name: &str) -> String {
+        format!("{}/../../assets/mptg/{name}", env!("CARGO_MANIFEST_DIR"))
+    }
+
+    fn points(path: &str) -> MainPoints {
+        MainPoints::from_toml_file(path).unwrap()
+    }
+
+    fn jump_cfg(main: Option<&str>, platform: Option<&str>) -> TrainConfig {
+        TrainConfig {
+            task: "both".into(),
+            main_points: main.map(asset),
+            platform_main_points: platform.map(asset),
+            ..TrainConfig::default()
+        }
+    }
+
+    /// `main_points` used to be the only key, so `task = both` ran the platform on the plane's
+    /// prior: `platform_main_points` gives the platform its own.
+    #[test]
+    fn platform_main_points_apply_to_the_platform_alone() {
+        let cfg = jump_cfg(Some("splay.toml"), Some("platform.toml"));
+        let plane = jump_settings(&cfg, Task::Plane).unwrap();
+        let platform = jump_settings(&cfg, Task::Platform).unwrap();
+        assert_eq!(plane.main_points, points(&asset("splay.toml")));
+        assert_eq!(platform.main_points, points(&asset("platform.toml")));
+        assert_ne!(plane.main_points, platform.main_points);
+    }
+
+    #[test]
+    fn main_points_alone_still_apply_to_both_tasks_and_none_keeps_the_defaults() {
+        let cfg = jump_cfg(Some("splay.toml"), None);
+        for task in [Task::Plane, Task::Platform] {
+            let s = jump_settings(&cfg, task).unwrap();
+            assert_eq!(s.main_points, points(&asset("splay.toml")), "{task:?}");
+        }
+        let cfg = jump_cfg(None, None);
+        for task in [Task::Plane, Task::Platform] {
+            let s = jump_settings(&cfg, task).unwrap();
+            assert_eq!(s.main_points, JumpSettings::for_task(task).main_points);
+        }
+        let cfg = jump_cfg(None, Some("platform.toml"));
+        let plane = jump_settings(&cfg, Task::Plane).unwrap();
+        assert_eq!(plane.main_points, MainPoints::default_a1());
+    }
+
+    #[test]
+    fn bad_platform_main_points_are_named() {
+        let cfg = jump_cfg(None, Some("no-such-file.toml"));
+        let e = format!("{:#}", jump_settings(&cfg, Task::Platform).unwrap_err());
+        assert!(
+            e.contains("platform_main_points") && e.contains("no-such-file.toml"),
+            "{e}"
+        );
+        // the plane does not read it
+        assert!(jump_settings(&cfg, Task::Plane).is_ok());
+        let cfg = TrainConfig {
+            task: "plane".into(),
+            ..jump_cfg(None, Some("platform.toml"))
+        };
+        let e = format!("{:#}", factory(&cfg).err().unwrap());
+        assert!(e.contains("platform_main_points"), "{e}");
+        let cfg = TrainConfig {
+            task: "pendulum".into(),
+            ..jump_cfg(None, Some("platform.toml"))
+        };
+        let e = format!("{:#}", factory(&cfg).err().unwrap());
+        assert!(e.contains("platform_main_points"), "{e}");
+    }
 }
