@@ -8,9 +8,10 @@
 //!
 //! `-` keeps the default. Rows: zero residual; residual noise 0.003 / 0.006 / 0.01 / 0.02 rad;
 //! friction 0.6 / 1.0; Kp −15 % / +15 %; contact stiffness ×0.5 / ×2. The scenarios run in
-//! parallel (rayon); every trial is seeded (seed 0, 1, …).
+//! parallel (rayon); every trial is seeded (seed 0, 1, …). A settings file with
+//! `task = "platform"` tabulates the platform task, with its checkpoint counts.
 
-use lunar_env::{JumpSettings, Perturbation, TrialsReport, run_trials};
+use lunar_env::{JumpSettings, Perturbation, Task, TrialsReport, run_trials};
 use lunar_mptg::MainPoints;
 use rayon::prelude::*;
 
@@ -106,13 +107,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .into_par_iter()
         .map(|(name, p)| (name, run_trials(&settings, &p, trials, 20, 0)))
         .collect();
-    println!("| scenario | survived | apex (m) | distance (m) | min clearance (mm) | return |");
-    println!("|---|---|---|---|---|---|");
+    let platform = settings.task == Task::Platform;
+    let (extra, rule) = if platform {
+        (" landed / off / kept jumping |", "---|")
+    } else {
+        ("", "")
+    };
+    println!(
+        "| scenario | survived |{extra} apex (m) | distance (m) | min clearance (mm) | return |"
+    );
+    println!("|---|---|{rule}---|---|---|---|");
     let mut json = Vec::new();
     for (name, r) in rows {
         let r = r?;
+        let checkpoints = match &r.checkpoints {
+            Some(c) if platform => format!(
+                " {}/{n} / {}/{n} / {}/{n} |",
+                c.landed_on_platform,
+                c.jumped_off,
+                c.kept_jumping,
+                n = r.n
+            ),
+            _ => String::new(),
+        };
         println!(
-            "| {name} | {}/{} | {:.3} ± {:.3} | {:.3} ± {:.3} | {:.1} | {:.0} |",
+            "| {name} | {}/{} |{checkpoints} {:.3} ± {:.3} | {:.3} ± {:.3} | {:.1} | {:.0} |",
             r.survived,
             r.n,
             r.apex.mean,

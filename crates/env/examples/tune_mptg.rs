@@ -24,10 +24,12 @@
 //! cargo run --release -p lunar-env --example tune_mptg -- platform-check [main-points.toml] [settings.toml] [trials]
 //! ```
 //!
-//! The same search scored by [`platform_score`] over [`PLATFORM_SCENARIOS`] (MPTG alone on the
+//! The same search scored by [`platform_score`] over [`platform_scenarios`] (MPTG alone on the
 //! platform task with [`platform_reset`]'s noise, [`PLATFORM_JUMPS`] jumps, seeds from 1000);
 //! `platform-check` prints the checkpoint counts, apex, distance, landing x and clearance on
-//! seeds 0… (never searched), without and with a ±0.003 rad residual noise. Without a
+//! seeds 0… (never searched), without and with a ±0.003, ±0.006 and ±0.01 rad residual noise
+//! (`PLATFORM_NOISE` sets the search's noisy scenario, default ±0.003 rad; `SEARCH_SPLAY=1`
+//! also searches `hip_splay`). Without a
 //! settings file the platform modes use `JumpSettings::for_task(Task::Platform)` with that
 //! reset noise.
 
@@ -314,14 +316,20 @@ fn platform_score(settings: &JumpSettings, trials: &[PlatformTrial]) -> f64 {
 }
 
 /// Platform scenarios: (trials, residual noise); search seeds start at 1000 (the acceptance
-/// figures use seeds 0…19).
-const PLATFORM_SCENARIOS: [(usize, f64); 2] = [(6, 0.0), (4, 0.003)];
+/// figures use seeds 0…19). The second scenario's noise is [`PLATFORM_NOISE`] unless the
+/// environment variable `PLATFORM_NOISE` (rad) sets another.
+fn platform_scenarios() -> [(usize, f64); 2] {
+    [(6, 0.0), (4, env_or("PLATFORM_NOISE", PLATFORM_NOISE))]
+}
+
+/// Per-step residual noise (rad) of the second platform scenario.
+const PLATFORM_NOISE: f64 = 0.003;
 
 fn platform_evaluate(
     settings: &JumpSettings,
     points: &MainPoints,
 ) -> Option<(f64, Vec<Vec<PlatformTrial>>)> {
-    let all: Option<Vec<Vec<PlatformTrial>>> = PLATFORM_SCENARIOS
+    let all: Option<Vec<Vec<PlatformTrial>>> = platform_scenarios()
         .par_iter()
         .enumerate()
         .map(|(k, &(n, noise))| platform_trials(settings, points, n, 1000 + 100 * k as u64, noise))
@@ -495,7 +503,7 @@ fn main() {
             let settings = settings_at(3);
             let points = load(args.get(2), settings.main_points.clone());
             let n: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(20);
-            for noise in [0.0, 0.003] {
+            for noise in [0.0, 0.003, 0.006, 0.01] {
                 match platform_trials(&settings, &points, n, 0, noise) {
                     Some(t) => {
                         println!(
