@@ -1,9 +1,12 @@
 //! The splayed prior (`assets/mptg/splay.toml`, `MainPoints::hip_splay`): the feet stand wider,
 //! and MPTG alone survives the random ±0.01 rad per-step residual that fells the default
 //! (issue 9's robustness target; `results/priors/splay/README.md` holds the 20-trial table).
-//! Release mode: about 15 s.
+//! The splayed platform prior (`assets/mptg/platform-splay.toml`) likewise keeps every checkpoint.
+//! Release mode: about 20 s.
 
-use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Perturbation, run_trials};
+use lunar_env::{
+    Env, JumpEnv, JumpSettings, OBS_DIM, Perturbation, ResetSettings, Task, run_trials,
+};
 use lunar_mptg::MainPoints;
 
 fn splayed() -> JumpSettings {
@@ -68,4 +71,49 @@ fn splayed_prior_survives_the_residual_that_fells_the_default() {
         narrow.survived
     );
     assert!(wide.apex.mean > 1.9, "splayed apex {:.3} m", wide.apex.mean);
+}
+
+/// The platform task with reset noise (that of the 3M-DRL configs) on `points`.
+fn platform(points: Option<&str>) -> JumpSettings {
+    let mut s = JumpSettings::for_task(Task::Platform);
+    s.reset = ResetSettings {
+        joint_noise: 0.01,
+        attitude_noise: 0.01,
+        angular_velocity_noise: 0.05,
+        phase_window: 0.1,
+        ..ResetSettings::default()
+    };
+    if let Some(p) = points {
+        let path = format!("{}/../../assets/mptg/{p}", env!("CARGO_MANIFEST_DIR"));
+        s.main_points = MainPoints::from_toml_file(path).unwrap();
+    }
+    s
+}
+
+#[test]
+fn splayed_platform_prior_passes_every_checkpoint_under_the_residual() {
+    let noise = Perturbation {
+        residual_noise: 0.01,
+        ..Perturbation::default()
+    };
+    let wide = run_trials(&platform(Some("platform-splay.toml")), &noise, 10, 10, 0).unwrap();
+    let narrow = run_trials(&platform(None), &noise, 10, 10, 0).unwrap();
+    let (w, n) = (wide.checkpoints.unwrap(), narrow.checkpoints.unwrap());
+    assert!(
+        (w.landed_on_platform, w.jumped_off, w.kept_jumping) == (10, 10, 10),
+        "splayed: {w:?}"
+    );
+    // measured: 9/10 and 2/10 reach 10 jumps; the unsplayed prior keeps jumping in 6/10
+    assert!(n.kept_jumping <= 8, "unsplayed: {n:?}");
+    assert!(
+        wide.survived >= 8,
+        "splayed: {}/10 reach 10 jumps",
+        wide.survived
+    );
+    assert!(
+        narrow.survived <= 4,
+        "unsplayed: {}/10 reach 10 jumps",
+        narrow.survived
+    );
+    assert!(wide.apex.mean > 1.4, "splayed apex {:.3} m", wide.apex.mean);
 }
