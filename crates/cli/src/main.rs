@@ -6,6 +6,7 @@
 mod commands;
 mod plot;
 mod render;
+mod reward_terms;
 
 use std::process::ExitCode;
 

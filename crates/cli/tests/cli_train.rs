@@ -361,6 +361,31 @@ fn plane_task_trains_and_evaluates_with_jump_metrics() {
             "{list}: {t}"
         );
     }
+    // the return broken down by reward term adds up to the return, for the policy and the
+    // prior; the residual's RMS per stage covers the four stages
+    for (terms, ret) in [
+        ("reward_terms", "mean_return"),
+        ("mptg_only_reward_terms", "mptg_only_mean_return"),
+    ] {
+        let m = t[terms]
+            .as_object()
+            .unwrap_or_else(|| panic!("{terms} missing: {t}"));
+        assert!(m.contains_key("reward/takeoff/velocity"), "{terms}: {t}");
+        let sum: f64 = m.values().map(|v| v.as_f64().unwrap()).sum();
+        let r = t[ret].as_f64().unwrap();
+        assert!(
+            (sum - r).abs() < 1e-6 * r.abs().max(1.0),
+            "{terms}: {sum} vs {r}"
+        );
+    }
+    let stages = t["residual_rms_by_stage_rad"].as_object().unwrap();
+    assert_eq!(stages.len(), 4, "{t}");
+    let overall = t["residual_rms_rad"].as_f64().unwrap();
+    let top = stages
+        .values()
+        .map(|v| v.as_f64().unwrap())
+        .fold(0.0, f64::max);
+    assert!(top >= overall - 1e-12, "{top} < {overall}");
     let _ = std::fs::remove_dir_all(d);
 }
 

@@ -9,12 +9,14 @@
 //! `torques.png` (first episode). Everything is computed before anything is written, so a
 //! failing evaluation leaves the run directory as it was.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use lunar_env::{
-    ActionMode, Env, JumpEnv, JumpMetrics, JumpRecord, JumpSummary, Pendulum, Task, time_for_jumps,
+    ActionMode, Env, JumpEnv, JumpMetrics, JumpRecord, JumpSummary, Pendulum, Stage, Task,
+    time_for_jumps,
 };
 use lunar_rl::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE};
 use lunar_rl::{Policy, load_policy, load_policy_from, run_episode};
@@ -22,6 +24,7 @@ use serde::Serialize;
 
 use crate::commands::rollout::{Row, joint_amplitude as amplitude, stage_plots};
 use crate::plot::{Series, line_plot};
+use crate::reward_terms::RewardTerms;
 
 /// Jumps per evaluation episode by default (`--jumps`).
 pub const EVAL_JUMPS: usize = 20;
@@ -91,6 +94,17 @@ pub struct TaskReport {
     /// episode (rad); absent in the no-MPTG ablation (its action is the target itself).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub residual_rms_rad: Option<f64>,
+    /// Jump tasks: the same RMS in each stage (takeoff, flight, landing, recovery: the stage
+    /// the step ended in), so a reader sees where the residual acts (rad).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub residual_rms_by_stage_rad: Option<BTreeMap<String, f64>>,
+    /// Jump tasks: the mean episode return broken down by reward term (`reward/<stage>/<term>`
+    /// summed over the episode, averaged over the episodes; the terms add up to the return).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reward_terms: Option<BTreeMap<String, f64>>,
+    /// Jump tasks: the same for MPTG alone on the same episodes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mptg_only_reward_terms: Option<BTreeMap<String, f64>>,
     /// Jump tasks: the largest |residual| of any step and joint (rad).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub residual_max_rad: Option<f64>,
@@ -223,6 +237,42 @@ struct JumpEval {
 }
 
 /// Evaluate a jump task: the policy and the MPTG prior alone, `episodes` × up to `jumps` jumps.
+/// Size of the residuals the steps applied (rad): sums of squares and counts, overall and per
+/// stage, and the largest |r|.
+#[derive(Debug, Default)]
+struct ResidualSize {
+    squares: [f64; 4],
+    count: [usize; 4],
+    max: f64,
+}
+
+impl ResidualSize {
+    fn add(&mut self, stage: Stage, residual: &[f64]) {
+        let i = stage.index();
+        for &r in residual {
+            self.squares[i] += r * r;
+            self.count[i] += 1;
+            self.max = self.max.max(r.abs());
+        }
+    }
+
+    fn rms(&self) -> f64 {
+        let n: usize = self.count.iter().sum();
+        (self.squares.iter().sum::<f64>() / n.max(1) as f64).sqrt()
+    }
+
+    fn rms_by_stage(&self) -> BTreeMap<String, f64> {
+        Stage::ALL
+            .iter()
+            .map(|s| {
+                let i = s.index();
+                let rms = (self.squares[i] / self.count[i].max(1) as f64).sqrt();
+                (s.name().to_string(), rms)
+            })
+            .collect()
+    }
+}
+
 fn eval_jump(
     policy: &mut Policy,
     k: usize,
@@ -242,12 +292,12 @@ fn eval_jump(
     let residual = settings.action_mode == ActionMode::Residual;
     let mut env = JumpEnv::new(settings)?;
     let jumps = args.jumps;
-    // (sum of squares, count, max |r|) of the residuals the steps applied (rad)
-    let mut size = (0.0f64, 0usize, 0.0f64);
+    let mut size = ResidualSize::default();
     let mut run = |actor: &mut Actor,
                    trace: Option<&mut Vec<Sample>>,
                    rows: &mut Vec<Row>,
-                   size: &mut (f64, usize, f64)|
+                   size: &mut ResidualSize,
+                   terms: &mut RewardTerms|
      -> Result<(Vec<f64>, Vec<JumpMetrics>, Vec<f64>)> {
         let mut returns = Vec::new();
         let mut metrics = Vec::new();
@@ -262,11 +312,8 @@ fn eval_jump(
                 &mut |obs, action| actor.act(obs, action),
                 &mut |e: &JumpEnv, view| {
                     if view.is_some() {
-                        for &r in e.residual() {
-                            size.0 += r * r;
-                            size.1 += 1;
-                            size.2 = size.2.max(r.abs());
-                        }
+                        size.add(e.stage(), e.residual());
+                        terms.add(e.stage(), e.info());
                     }
                     if i == 0 {
                         let s = e.state();
@@ -294,15 +341,22 @@ fn eval_jump(
         Ok((returns, metrics, seconds))
     };
     let (mut rows, mut base_rows) = (Vec::new(), Vec::new());
+    let (mut terms, mut base_terms) = (RewardTerms::default(), RewardTerms::default());
     let (returns, metrics, seconds) = run(
         &mut Actor::Policy(policy, k),
         Some(trace),
         &mut rows,
         &mut size,
+        &mut terms,
     )?;
-    let mut zero = (0.0, 0, 0.0);
-    let (base_returns, base_metrics, base_seconds) =
-        run(&mut Actor::Zero, None, &mut base_rows, &mut zero)?;
+    let (base_returns, base_metrics, base_seconds) = run(
+        &mut Actor::Zero,
+        None,
+        &mut base_rows,
+        &mut ResidualSize::default(),
+        &mut base_terms,
+    )?;
+    let episodes = args.episodes as usize;
     let report = TaskReport {
         name: task.name().to_string(),
         mean_return: mean(returns.iter().copied()),
@@ -314,8 +368,11 @@ fn eval_jump(
         mptg_only_mean_return: Some(mean(base_returns.iter().copied())),
         mean_episode_s: Some(mean(seconds.iter().copied())),
         mptg_only_mean_episode_s: Some(mean(base_seconds.iter().copied())),
-        residual_rms_rad: residual.then(|| (size.0 / size.1.max(1) as f64).sqrt()),
-        residual_max_rad: residual.then_some(size.2),
+        residual_rms_rad: residual.then(|| size.rms()),
+        residual_rms_by_stage_rad: residual.then(|| size.rms_by_stage()),
+        reward_terms: Some(terms.per_episode(episodes)),
+        mptg_only_reward_terms: Some(base_terms.per_episode(episodes)),
+        residual_max_rad: residual.then_some(size.max),
         prior_amplitude_rad: Some(amplitude(&base_rows)),
     };
     Ok(JumpEval {
@@ -377,6 +434,9 @@ fn eval_pendulum(
         mean_episode_s: None,
         mptg_only_mean_episode_s: None,
         residual_rms_rad: None,
+        residual_rms_by_stage_rad: None,
+        reward_terms: None,
+        mptg_only_reward_terms: None,
         residual_max_rad: None,
         prior_amplitude_rad: None,
     })

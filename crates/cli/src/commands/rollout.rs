@@ -33,6 +33,7 @@ use lunar_mptg::{LEGS, MainPoints};
 
 use crate::commands::common;
 use crate::plot::{Band, Series, line_plot};
+use crate::reward_terms::RewardTerms;
 
 /// The task, as chosen on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -163,7 +164,7 @@ pub fn run(args: RolloutArgs) -> Result<()> {
     applied.time_limit = applied.time_limit.max(time_for_jumps(args.jumps, period));
     let mut env = JumpEnv::new(applied).context("cannot build the task")?;
     let mut rows = Vec::new();
-    let mut terms = TermMeans::default();
+    let mut terms = RewardTerms::default();
     let (metrics, ret) = noisy_episode(
         &mut env,
         args.seed,
@@ -254,44 +255,11 @@ pub fn run(args: RolloutArgs) -> Result<()> {
         "min non-foot clearance {:.1} mm",
         1e3 * trials.min_clearance_m
     );
-    print!("{}", terms.table());
+    print!(
+        "reward per term (first trial): mean per control step of its stage | sum\n{}",
+        terms.table()
+    );
     Ok(())
-}
-
-/// Each reward term's sum over the control steps of its own stage (first trial).
-#[derive(Default)]
-struct TermMeans {
-    /// Control steps per stage (takeoff, flight, landing, recovery).
-    steps: [usize; 4],
-    /// (term, sum) in `info` order; a term `reward/<stage>/<name>` counts only in its stage.
-    sums: Vec<(&'static str, f64)>,
-}
-
-impl TermMeans {
-    fn add(&mut self, stage: Stage, info: &[(&'static str, f64)]) {
-        self.steps[stage.index()] += 1;
-        for &(k, v) in info.iter().filter(|(k, _)| k.starts_with("reward/")) {
-            match self.sums.iter_mut().find(|(n, _)| *n == k) {
-                Some(e) => e.1 += v,
-                None => self.sums.push((k, v)),
-            }
-        }
-    }
-
-    fn table(&self) -> String {
-        let mut out = String::from(
-            "reward per term (first trial): mean per control step of its stage | sum\n",
-        );
-        for &(k, sum) in &self.sums {
-            let stage = Stage::ALL
-                .iter()
-                .find(|s| k.split('/').nth(1) == Some(s.name()));
-            let n = stage.map_or(self.steps.iter().sum(), |s| self.steps[s.index()]);
-            let mean = if n > 0 { sum / n as f64 } else { 0.0 };
-            out += &format!("  {k:<26} {mean:>9.4} | {sum:>9.2}  ({n} steps)\n");
-        }
-        out
-    }
 }
 
 fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {
