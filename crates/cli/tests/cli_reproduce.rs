@@ -37,7 +37,10 @@ fn reproduce_writes_tables_2_and_3_beside_the_paper_and_mptg_alone() {
     for want in [
         "## Table 2 — plane",
         "## Table 3 — platform",
-        "| 3M-DRL (paper) | one run | – | 20 | 2.0012 ± 0.0575 | 2.7421 ± 0.0705 | – |",
+        "| 3M-DRL (paper) | one run | – | 20 | 2.0012 ± 0.0575 | 2.7421 ± 0.0705 | – | – |",
+        "## The residual: where it acts and what it earns",
+        "| actor_check | plane | ",
+        "| actor_check | platform | ",
         "| 3M-DRL (ours) | actor_check (",
         "| MPTG alone | actor_check |",
     ] {
@@ -49,6 +52,12 @@ fn reproduce_writes_tables_2_and_3_beside_the_paper_and_mptg_alone() {
         .find(|l| l.starts_with("| MPTG alone"))
         .unwrap();
     assert!(mptg.contains("| 1/1 | 1.0 |"), "{mptg}");
+    // The policy's return is set against MPTG alone's, per second of episode.
+    let ours = text
+        .lines()
+        .find(|l| l.starts_with("| 3M-DRL (ours)"))
+        .unwrap();
+    assert!(ours.contains(" %) |"), "{ours}");
     // The run's own directory is left as committed; the metrics went under --out.
     assert!(!fixture.join("metrics.json").exists());
     let metrics = std::fs::read_to_string(dir.join("runs/actor_check/metrics.json")).unwrap();

@@ -9,6 +9,7 @@
 //! seeds are first trained from scratch (`assets/train/3m-drl.toml`, into `runs/3m-drl/seedK`,
 //! resumed when interrupted) and those runs are evaluated instead.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -16,7 +17,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use lunar_env::JumpSummary;
 
-use crate::commands::eval::{EvalArgs, Report, evaluate_run, read_log};
+use crate::commands::eval::{EvalArgs, Report, TaskReport, evaluate_run, read_log};
 use crate::commands::train::{TrainArgs, run as train_run};
 use crate::plot::{Series, line_plot};
 
@@ -162,7 +163,7 @@ fn run_label(name: &str, r: &Report, best: bool) -> String {
     format!("{name} ({} steps{kept})", r.trained_steps)
 }
 
-fn task<'a>(r: &'a Report, name: &str) -> Option<&'a crate::commands::eval::TaskReport> {
+fn task<'a>(r: &'a Report, name: &str) -> Option<&'a TaskReport> {
     r.tasks.iter().find(|t| t.name == name)
 }
 
@@ -173,10 +174,30 @@ fn pm(mean: Option<f64>, std: Option<f64>) -> String {
     }
 }
 
-fn plane_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary, extra: &str) {
+/// The return column: the policy's mean return and its return per second of episode against
+/// MPTG alone's on the same episodes (an episode ends at the last jump, so a slower gait
+/// collects more steps); MPTG alone's row: its return.
+fn return_cell(t: &TaskReport, policy: bool) -> String {
+    let per_s = |r: f64, s: Option<f64>| s.filter(|s| *s > 0.0).map(|s| r / s);
+    let base = t.mptg_only_mean_return.unwrap_or(f64::NAN);
+    if !policy {
+        return format!("{base:.0}");
+    }
+    match (
+        per_s(t.mean_return, t.mean_episode_s),
+        per_s(base, t.mptg_only_mean_episode_s),
+    ) {
+        (Some(a), Some(b)) if b > 0.0 => {
+            format!("{:.0} ({:+.2} %)", t.mean_return, 100.0 * (a / b - 1.0))
+        }
+        _ => format!("{:.0}", t.mean_return),
+    }
+}
+
+fn plane_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary, ret: &str, extra: &str) {
     let _ = writeln!(
         out,
-        "| {policy} | {run} | {}/{} | {:.1} | {} | {} | {extra} |",
+        "| {policy} | {run} | {}/{} | {:.1} | {} | {} | {ret} | {extra} |",
         j.episodes - j.falls,
         j.episodes,
         j.mean_jumps,
@@ -185,17 +206,70 @@ fn plane_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary, extra: 
     );
 }
 
-fn platform_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary) {
+fn platform_row(out: &mut String, policy: &str, run: &str, j: &JumpSummary, ret: &str) {
     let c = |x: Option<usize>| x.map_or("–".into(), |n| format!("{n}/{}", j.episodes));
     let _ = writeln!(
         out,
-        "| {policy} | {run} | {} | {} | {} | {}/{} |",
+        "| {policy} | {run} | {} | {} | {} | {}/{} | {ret} |",
         c(j.landed_on_platform),
         c(j.jumped_off),
         c(j.kept_jumping),
         j.falls,
         j.episodes
     );
+}
+
+/// The stages, in the order of the reward's `reward/<stage>/<term>` keys.
+const STAGES: [&str; 4] = ["takeoff", "flight", "landing", "recovery"];
+
+/// Sum of a stage's reward terms in a per-term map (per episode).
+fn stage_sum(terms: &BTreeMap<String, f64>, stage: &str) -> f64 {
+    let prefix = format!("reward/{stage}/");
+    terms
+        .iter()
+        .filter(|(k, _)| k.starts_with(&prefix))
+        .map(|(_, v)| v)
+        .sum()
+}
+
+/// Where the residual acts (its RMS per stage) and what it earns there (each stage's reward,
+/// policy − MPTG alone, per episode), for every run and task.
+fn residual_table(reports: &[(String, bool, Report)]) -> String {
+    let mut s = String::from(
+        "\n## The residual: where it acts and what it earns\n\nPer run and task: the residual's \
+         RMS in each stage (rad), and each stage's reward per episode, the policy's minus MPTG \
+         alone's on the same episodes (`eval`'s `reward_terms`, by stage; the contact penalty \
+         apart).\n\n| run | task | RMS takeoff / flight / landing / recovery (rad) | Δ takeoff | Δ flight | Δ landing | Δ recovery | Δ contact |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for (name, _, r) in reports {
+        for t in &r.tasks {
+            let (Some(rms), Some(a), Some(b)) = (
+                &t.residual_rms_by_stage_rad,
+                &t.reward_terms,
+                &t.mptg_only_reward_terms,
+            ) else {
+                continue;
+            };
+            let rms: Vec<String> = STAGES
+                .iter()
+                .map(|k| format!("{:.4}", rms.get(*k).copied().unwrap_or(0.0)))
+                .collect();
+            let delta: Vec<String> = STAGES
+                .iter()
+                .map(|k| format!("{:+.1}", stage_sum(a, k) - stage_sum(b, k)))
+                .collect();
+            let contact = a.get("reward/contact").copied().unwrap_or(0.0)
+                - b.get("reward/contact").copied().unwrap_or(0.0);
+            let _ = writeln!(
+                s,
+                "| {name} | {} | {} | {} | {contact:+.1} |",
+                t.name,
+                rms.join(" / "),
+                delta.join(" | ")
+            );
+        }
+    }
+    s
 }
 
 /// Tables 2 and 3 as Markdown.
@@ -221,12 +295,12 @@ fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
     );
     let _ = writeln!(
         s,
-        "## Table 2 — plane\n\n| policy | run | episodes without a fall | jumps per episode | jump height (m) | jump distance (m) | residual RMS / max (rad) |\n|---|---|---|---|---|---|---|"
+        "## Table 2 — plane\n\n| policy | run | episodes without a fall | jumps per episode | jump height (m) | jump distance (m) | return (per s vs MPTG alone) | residual RMS / max (rad) |\n|---|---|---|---|---|---|---|---|"
     );
     let (h, hs, d, ds) = PAPER_PLANE;
     let _ = writeln!(
         s,
-        "| 3M-DRL (paper) | one run | – | 20 | {h:.4} ± {hs:.4} | {d:.4} ± {ds:.4} | – |"
+        "| 3M-DRL (paper) | one run | – | 20 | {h:.4} ± {hs:.4} | {d:.4} ± {ds:.4} | – | – |"
     );
     for (name, best, r) in reports {
         if let Some(t) = task(r, "plane")
@@ -239,22 +313,23 @@ fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
                 t.prior_amplitude_rad.unwrap_or(0.0)
             );
             let label = run_label(name, r, *best);
-            plane_row(&mut s, "3M-DRL (ours)", &label, j, &extra);
-            plane_row(&mut s, "MPTG alone", name, b, "0");
+            let (ret, base) = (return_cell(t, true), return_cell(t, false));
+            plane_row(&mut s, "3M-DRL (ours)", &label, j, &ret, &extra);
+            plane_row(&mut s, "MPTG alone", name, b, &base, "0");
         }
     }
     let _ = writeln!(
         s,
-        "\n## Table 3 — platform (1 m box, near edge 0.8 m ahead)\n\n| policy | run | landed on the platform | jumped off | kept jumping | falls |\n|---|---|---|---|---|---|\n| 3M-DRL (paper) | one run | ✓ | ✓ | ✓ | – |"
+        "\n## Table 3 — platform (1 m box, near edge 0.8 m ahead)\n\n| policy | run | landed on the platform | jumped off | kept jumping | falls | return (per s vs MPTG alone) |\n|---|---|---|---|---|---|---|\n| 3M-DRL (paper) | one run | ✓ | ✓ | ✓ | – | – |"
     );
     for (name, best, r) in reports {
         if let Some(t) = task(r, "platform")
             && let (Some(j), Some(b)) = (&t.jump, &t.mptg_only)
         {
             let label = run_label(name, r, *best);
-            platform_row(&mut s, "3M-DRL (ours)", &label, j);
-            platform_row(&mut s, "MPTG alone", name, b);
+            platform_row(&mut s, "3M-DRL (ours)", &label, j, &return_cell(t, true));
+            platform_row(&mut s, "MPTG alone", name, b, &return_cell(t, false));
         }
     }
-    s
+    s + &residual_table(reports)
 }
