@@ -447,20 +447,43 @@ fn main_points_go_into_the_run_and_eval_uses_them() {
     ]));
     let saved = std::fs::read_to_string(r.join("config.toml")).unwrap();
     assert!(saved.contains("main_points"), "config.toml: {saved}");
-    // eval rebuilds the environment from the run's main points: without the file it fails
-    // naming it
+    // the run keeps a copy of the file: eval rebuilds the environment from it even when the
+    // file the config names is gone (a run whose asset later changed used to change prior)
+    let copy = r.join("main_points.toml");
+    assert_eq!(
+        std::fs::read_to_string(&copy).unwrap(),
+        std::fs::read_to_string(&pts).unwrap()
+    );
     std::fs::remove_file(&pts).unwrap();
-    let out = run(&[
-        "eval",
-        "--run",
+    let eval = |r: &Path| {
+        run(&[
+            "eval",
+            "--run",
+            p(r),
+            "--episodes",
+            "1",
+            "--jumps",
+            "1",
+            "--no-plots",
+        ])
+    };
+    ok(&eval(&r));
+    // --resume reads the copy too
+    ok(&run(&[
+        "train",
+        "--out",
         p(&r),
-        "--episodes",
-        "1",
-        "--jumps",
-        "1",
-        "--no-plots",
-    ]);
-    assert_fails_naming(&out, "points.toml");
+        "--resume",
+        "--steps",
+        "40",
+        "--quiet",
+    ]));
+    // a corrupt copy is named; without the copy (runs written before copies were kept) eval
+    // reads the file the config names, and names it when it is missing
+    std::fs::write(&copy, "period = \"x\"\n").unwrap();
+    assert_fails_naming(&eval(&r), "main_points.toml");
+    std::fs::remove_file(&copy).unwrap();
+    assert_fails_naming(&eval(&r), "points.toml");
     // bad inputs: a missing file, and main points for a task without an MPTG prior
     let r2 = d.join("run2");
     let out = run(&[

@@ -6,7 +6,7 @@
 //! residual, eq. 8), and `both`: multitask experience sharing (Algorithm 2) over plane and
 //! platform, one policy per task, one shared buffer, switching every R episodes.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
@@ -94,29 +94,53 @@ pub struct TrainArgs {
     pub platform_main_points: Option<PathBuf>,
 }
 
+/// The copy of the config's `main_points` file that a run directory keeps: the run holds the
+/// prior it trained on even if the file it names changes later, and `eval`, `render` and
+/// `--resume` read it from any working directory.
+pub const MAIN_POINTS_COPY: &str = "main_points.toml";
+/// The same for `platform_main_points`.
+pub const PLATFORM_MAIN_POINTS_COPY: &str = "platform_main_points.toml";
+
 /// The main-points file a run's config names for jump task `task`, with the config key that
-/// names it: `platform_main_points` on the platform if set, else `main_points`; none: the
-/// task's default points.
-fn main_points_file(cfg: &TrainConfig, task: Task) -> Option<(&'static str, &str)> {
+/// names it and the name of its copy in a run directory: `platform_main_points` on the
+/// platform if set, else `main_points`; none: the task's default points.
+fn main_points_file(cfg: &TrainConfig, task: Task) -> Option<(&'static str, &str, &'static str)> {
     match (&cfg.platform_main_points, task) {
-        (Some(p), Task::Platform) => Some(("platform_main_points", p.as_str())),
-        _ => cfg.main_points.as_deref().map(|p| ("main_points", p)),
+        (Some(p), Task::Platform) => Some((
+            "platform_main_points",
+            p.as_str(),
+            PLATFORM_MAIN_POINTS_COPY,
+        )),
+        _ => cfg
+            .main_points
+            .as_deref()
+            .map(|p| ("main_points", p, MAIN_POINTS_COPY)),
     }
 }
 
 /// The settings of jump task `task` in a run: the config's `[env]` table merged onto the
 /// task's defaults (`JumpSettings::for_task`: the platform has its own main points), then the
-/// main-points file the config names for the task, if any (`main_points`, or
-/// `platform_main_points` on the platform). Errors name the config value.
-pub fn jump_settings(cfg: &TrainConfig, task: Task) -> Result<JumpSettings> {
+/// main points the config names for the task, if any (`main_points`, or
+/// `platform_main_points` on the platform): from the run directory's copy when `run` is given
+/// and holds one, else from the file the config names. Errors name the config value.
+pub fn jump_settings(cfg: &TrainConfig, task: Task, run: Option<&Path>) -> Result<JumpSettings> {
     let mut settings = match &cfg.env {
         Some(table) => JumpSettings::from_toml_table_for(table, task, "the config's [env] table")
             .context("invalid config value `env`")?,
         None => JumpSettings::for_task(task),
     };
-    if let Some((key, p)) = main_points_file(cfg, task) {
-        settings.main_points = MainPoints::from_toml_file(p)
-            .with_context(|| format!("invalid config value `{key}`: {p}"))?;
+    if let Some((key, p, copy)) = main_points_file(cfg, task) {
+        let kept = run.map(|r| r.join(copy)).filter(|c| c.exists());
+        settings.main_points = match kept {
+            Some(c) => MainPoints::from_toml_file(&c).with_context(|| {
+                format!(
+                    "invalid copy of config value `{key}` in the run: {}",
+                    c.display()
+                )
+            })?,
+            None => MainPoints::from_toml_file(p)
+                .with_context(|| format!("invalid config value `{key}`: {p}"))?,
+        };
     }
     settings
         .validate()
@@ -124,9 +148,27 @@ pub fn jump_settings(cfg: &TrainConfig, task: Task) -> Result<JumpSettings> {
     Ok(settings)
 }
 
+/// Copies the main-point files a fresh run's config names into its directory
+/// ([`MAIN_POINTS_COPY`], [`PLATFORM_MAIN_POINTS_COPY`]).
+fn keep_main_points(cfg: &TrainConfig, out: &Path) -> Result<()> {
+    let files = [
+        (&cfg.main_points, MAIN_POINTS_COPY),
+        (&cfg.platform_main_points, PLATFORM_MAIN_POINTS_COPY),
+    ];
+    for (file, copy) in files {
+        if let Some(p) = file {
+            std::fs::create_dir_all(out)
+                .with_context(|| format!("cannot create {}", out.display()))?;
+            std::fs::copy(p, out.join(copy))
+                .with_context(|| format!("cannot copy {p} into {}", out.display()))?;
+        }
+    }
+    Ok(())
+}
+
 /// The environments of a run's task, with its `[env]` settings and main points for the jump
 /// tasks (both checked here, before training starts).
-pub fn factory(cfg: &TrainConfig) -> Result<Box<dyn EnvFactory>> {
+pub fn factory(cfg: &TrainConfig, run: Option<&Path>) -> Result<Box<dyn EnvFactory>> {
     let task = cfg.task.as_str();
     if task == "pendulum" {
         let set = [
@@ -145,8 +187,8 @@ pub fn factory(cfg: &TrainConfig) -> Result<Box<dyn EnvFactory>> {
         None
     } else {
         Some((
-            jump_settings(cfg, Task::Plane)?,
-            jump_settings(cfg, Task::Platform)?,
+            jump_settings(cfg, Task::Plane, run)?,
+            jump_settings(cfg, Task::Platform, run)?,
         ))
     };
     let jump = move |task: Task| -> Result<Box<dyn Env>, EnvError> {
@@ -295,7 +337,15 @@ fn progress_message(p: &Progress) -> String {
 /// Run `lunar-leap train`.
 pub fn run(args: TrainArgs) -> Result<()> {
     let (cfg, out) = resolve_config(&args)?;
-    let factory = factory(&cfg)?;
+    // a fresh run (the learner refuses one over a checkpoint or policy) reads the files its
+    // config names and keeps copies; a resumed one reads its copies
+    let fresh = !args.resume
+        && !out.join(lunar_rl::train::CHECKPOINT_FILE).exists()
+        && !out.join(lunar_rl::POLICY_FILE).exists();
+    let factory = factory(&cfg, (!fresh).then_some(out.as_path()))?;
+    if fresh {
+        keep_main_points(&cfg, &out)?;
+    }
     let bar = progress_bar(cfg.total_steps, 0, args.quiet);
     let mut on_progress = |p: &Progress| {
         bar.set_position(p.step);
@@ -345,8 +395,8 @@ mod tests {
     #[test]
     fn platform_main_points_apply_to_the_platform_alone() {
         let cfg = jump_cfg(Some("splay.toml"), Some("platform.toml"));
-        let plane = jump_settings(&cfg, Task::Plane).unwrap();
-        let platform = jump_settings(&cfg, Task::Platform).unwrap();
+        let plane = jump_settings(&cfg, Task::Plane, None).unwrap();
+        let platform = jump_settings(&cfg, Task::Platform, None).unwrap();
         assert_eq!(plane.main_points, points(&asset("splay.toml")));
         assert_eq!(platform.main_points, points(&asset("platform.toml")));
         assert_ne!(plane.main_points, platform.main_points);
@@ -356,40 +406,43 @@ mod tests {
     fn main_points_alone_still_apply_to_both_tasks_and_none_keeps_the_defaults() {
         let cfg = jump_cfg(Some("splay.toml"), None);
         for task in [Task::Plane, Task::Platform] {
-            let s = jump_settings(&cfg, task).unwrap();
+            let s = jump_settings(&cfg, task, None).unwrap();
             assert_eq!(s.main_points, points(&asset("splay.toml")), "{task:?}");
         }
         let cfg = jump_cfg(None, None);
         for task in [Task::Plane, Task::Platform] {
-            let s = jump_settings(&cfg, task).unwrap();
+            let s = jump_settings(&cfg, task, None).unwrap();
             assert_eq!(s.main_points, JumpSettings::for_task(task).main_points);
         }
         let cfg = jump_cfg(None, Some("platform.toml"));
-        let plane = jump_settings(&cfg, Task::Plane).unwrap();
+        let plane = jump_settings(&cfg, Task::Plane, None).unwrap();
         assert_eq!(plane.main_points, MainPoints::default_a1());
     }
 
     #[test]
     fn bad_platform_main_points_are_named() {
         let cfg = jump_cfg(None, Some("no-such-file.toml"));
-        let e = format!("{:#}", jump_settings(&cfg, Task::Platform).unwrap_err());
+        let e = format!(
+            "{:#}",
+            jump_settings(&cfg, Task::Platform, None).unwrap_err()
+        );
         assert!(
             e.contains("platform_main_points") && e.contains("no-such-file.toml"),
             "{e}"
         );
         // the plane does not read it
-        assert!(jump_settings(&cfg, Task::Plane).is_ok());
+        assert!(jump_settings(&cfg, Task::Plane, None).is_ok());
         let cfg = TrainConfig {
             task: "plane".into(),
             ..jump_cfg(None, Some("platform.toml"))
         };
-        let e = format!("{:#}", factory(&cfg).err().unwrap());
+        let e = format!("{:#}", factory(&cfg, None).err().unwrap());
         assert!(e.contains("platform_main_points"), "{e}");
         let cfg = TrainConfig {
             task: "pendulum".into(),
             ..jump_cfg(None, Some("platform.toml"))
         };
-        let e = format!("{:#}", factory(&cfg).err().unwrap());
+        let e = format!("{:#}", factory(&cfg, None).err().unwrap());
         assert!(e.contains("platform_main_points"), "{e}");
     }
 }
