@@ -90,8 +90,9 @@ pub struct TrainConfig {
     /// MPTG main-points file for the platform task alone, taking precedence over
     /// `main_points` there: Algorithm 2 (`task = "both"`) then runs each task on its own prior
     /// (e.g. the splayed plane and platform priors). None: the platform takes `main_points`
-    /// if that is set, else its own default points (`MainPoints::platform_a1`). Read by the
-    /// caller, kept in the run's config like `main_points`.
+    /// if that is set, else its own default points (`MainPoints::platform_a1`). A plane-only
+    /// run leaves it unread (one recipe serves both tasks trained together and each alone).
+    /// Read by the caller, kept in the run's config like `main_points`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub platform_main_points: Option<String>,
     /// The jump tasks' settings (TOML table `[env]`, the format of `lunar_env::JumpSettings`:

@@ -180,22 +180,31 @@ pub fn factory(cfg: &TrainConfig, run: Option<&Path>) -> Result<Box<dyn EnvFacto
             bail!("invalid config value `{key}`: the task `pendulum` is not a jump task");
         }
     }
-    if task == "plane" && cfg.platform_main_points.is_some() {
-        bail!("invalid config value `platform_main_points`: the task `plane` has no platform");
-    }
-    let settings = if task == "pendulum" {
-        None
-    } else {
-        Some((
-            jump_settings(cfg, Task::Plane, run)?,
-            jump_settings(cfg, Task::Platform, run)?,
-        ))
+    // `platform_main_points` on a plane-only run is left unread, like the platform's share of
+    // `[env]`: one recipe serves the tasks trained together and each trained alone (the
+    // ablation study's "separate" variants)
+    let trains = |t: Task| match task {
+        "plane" => t == Task::Plane,
+        "platform" => t == Task::Platform,
+        other => other == "both",
     };
+    let settings_of = |t: Task| -> Result<Option<JumpSettings>> {
+        Ok(if trains(t) {
+            Some(jump_settings(cfg, t, run)?)
+        } else {
+            None
+        })
+    };
+    let (plane, platform) = (settings_of(Task::Plane)?, settings_of(Task::Platform)?);
     let jump = move |task: Task| -> Result<Box<dyn Env>, EnvError> {
-        let (plane, platform) = settings.clone().ok_or_else(|| {
-            EnvError::Task("the task `pendulum` has no jump settings".to_string())
+        let s = if task == Task::Plane {
+            &plane
+        } else {
+            &platform
+        };
+        let s = s.clone().ok_or_else(|| {
+            EnvError::Task(format!("the run does not train the task `{}`", task.name()))
         })?;
-        let s = if task == Task::Plane { plane } else { platform };
         Ok(Box::new(JumpEnv::new(s)?))
     };
     Ok(match task {
@@ -432,12 +441,12 @@ mod tests {
         );
         // the plane does not read it
         assert!(jump_settings(&cfg, Task::Plane, None).is_ok());
+        // a plane-only run of a two-task recipe does not read it
         let cfg = TrainConfig {
             task: "plane".into(),
-            ..jump_cfg(None, Some("platform.toml"))
+            ..jump_cfg(None, Some("no-such-file.toml"))
         };
-        let e = format!("{:#}", factory(&cfg, None).err().unwrap());
-        assert!(e.contains("platform_main_points"), "{e}");
+        assert!(factory(&cfg, None).is_ok());
         let cfg = TrainConfig {
             task: "pendulum".into(),
             ..jump_cfg(None, Some("platform.toml"))
