@@ -455,3 +455,39 @@ mod tests {
         assert!(e.contains("platform_main_points"), "{e}");
     }
 }
+
+#[cfg(test)]
+mod shipped_configs {
+    use super::*;
+
+    /// Every training config under assets/train parses, validates and builds its tasks (main
+    /// points resolved from the repository root, as the configs say to run them).
+    #[test]
+    fn every_shipped_training_config_builds_its_tasks() {
+        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let mut n = 0;
+        for entry in std::fs::read_dir(root.join("assets/train")).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "toml") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let mut cfg = TrainConfig::from_toml_str(&text)
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            cfg.validate()
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            let at_root = |p: &mut Option<String>| {
+                if let Some(f) = p {
+                    *f = root.join(&*f).display().to_string();
+                }
+            };
+            at_root(&mut cfg.main_points);
+            at_root(&mut cfg.platform_main_points);
+            if let Err(e) = factory(&cfg, None) {
+                panic!("{}: {e:#}", path.display());
+            }
+            n += 1;
+        }
+        assert!(n >= 10, "{n} configs");
+    }
+}
