@@ -170,6 +170,13 @@ pub struct TrainConfig {
     pub eval_every: u64,
     /// Episodes per evaluation.
     pub eval_episodes: u64,
+    /// Time limit (s) of training's evaluation episodes on the jump tasks, instead of the
+    /// task's `time_limit` (which the training episodes keep): what `keep_best` selects on can
+    /// be as long as the final evaluation's episodes (20 jumps of a 2.9 s cycle take ≈ 92 s;
+    /// the jump tasks' default is 20 s). Read by the caller (the CLI), which builds the
+    /// evaluation environments. None (default): the task's own.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub eval_time_limit: Option<f64>,
     /// Loss averages are logged every this many env steps.
     pub log_every: u64,
     /// Checkpoint every this many env steps (0: only at the end).
@@ -216,6 +223,7 @@ impl Default for TrainConfig {
             actor_init_log_std: None,
             eval_every: 5000,
             eval_episodes: 10,
+            eval_time_limit: None,
             log_every: 1000,
             checkpoint_every: 10_000,
             keep_best: false,
@@ -312,6 +320,9 @@ impl TrainConfig {
             ));
         }
         positive("lr", self.lr)?;
+        if let Some(t) = self.eval_time_limit {
+            positive("eval_time_limit", t)?;
+        }
         if self.hidden.is_empty() || self.hidden.iter().any(|&h| h == 0 || h > MAX_WIDTH) {
             return Err(RlError::config(
                 "hidden",

@@ -9,6 +9,11 @@ pub trait EnvFactory {
     fn num_tasks(&self) -> usize;
     /// A new environment of task `task` (< num_tasks).
     fn make(&self, task: usize) -> Result<Box<dyn Env>, EnvError>;
+    /// A new environment of task `task` for training's evaluations (default: [`Self::make`]'s;
+    /// a factory may give them longer episodes, e.g. `TrainConfig::eval_time_limit`).
+    fn make_eval(&self, task: usize) -> Result<Box<dyn Env>, EnvError> {
+        self.make(task)
+    }
 }
 
 /// An [`EnvFactory`] from a closure.

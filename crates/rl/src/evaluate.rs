@@ -305,7 +305,7 @@ pub fn evaluate(
     }
     let mut tasks = Vec::new();
     for (k, agent) in policy.agents.iter_mut().enumerate() {
-        let mut env = factory.make(k)?;
+        let mut env = factory.make_eval(k)?;
         if env.obs_dim() != agent.obs_dim() {
             return Err(RlError::DimMismatch {
                 what: "observation",

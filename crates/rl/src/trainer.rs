@@ -90,7 +90,7 @@ impl Trainer {
         let mut eval_envs = Vec::with_capacity(n);
         for k in 0..n {
             envs.push(factory.make(k)?);
-            eval_envs.push(factory.make(k)?);
+            eval_envs.push(factory.make_eval(k)?);
         }
         let (o, a) = (envs[0].obs_dim(), envs[0].act_dim());
         for (k, e) in envs.iter().enumerate() {

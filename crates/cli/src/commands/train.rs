@@ -13,7 +13,7 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use lunar_env::{Env, EnvError, JumpEnv, JumpSettings, Task};
 use lunar_mptg::MainPoints;
-use lunar_rl::{Algo, EnvFactory, FnFactory, PendulumTasks, Progress, TrainConfig};
+use lunar_rl::{Algo, EnvFactory, PendulumTasks, Progress, TrainConfig};
 use serde::Serialize;
 
 /// The default configuration (`assets/train/default.toml`, compiled in).
@@ -183,49 +183,64 @@ pub fn factory(cfg: &TrainConfig, run: Option<&Path>) -> Result<Box<dyn EnvFacto
     // `platform_main_points` on a plane-only run is left unread, like the platform's share of
     // `[env]`: one recipe serves the tasks trained together and each trained alone (the
     // ablation study's "separate" variants)
-    let trains = |t: Task| match task {
-        "plane" => t == Task::Plane,
-        "platform" => t == Task::Platform,
-        other => other == "both",
-    };
-    let settings_of = |t: Task| -> Result<Option<JumpSettings>> {
-        Ok(if trains(t) {
-            Some(jump_settings(cfg, t, run)?)
-        } else {
-            None
-        })
-    };
-    let (plane, platform) = (settings_of(Task::Plane)?, settings_of(Task::Platform)?);
-    let jump = move |task: Task| -> Result<Box<dyn Env>, EnvError> {
-        let s = if task == Task::Plane {
-            &plane
-        } else {
-            &platform
-        };
-        let s = s.clone().ok_or_else(|| {
-            EnvError::Task(format!("the run does not train the task `{}`", task.name()))
-        })?;
-        Ok(Box::new(JumpEnv::new(s)?))
-    };
-    Ok(match task {
-        "pendulum" => Box::new(PendulumTasks::single()),
-        "plane" => Box::new(FnFactory {
-            tasks: 1,
-            make: move |_| jump(Task::Plane),
-        }),
-        "platform" => Box::new(FnFactory {
-            tasks: 1,
-            make: move |_| jump(Task::Platform),
-        }),
-        "both" => Box::new(FnFactory {
-            tasks: 2,
-            make: move |k| jump(if k == 0 { Task::Plane } else { Task::Platform }),
-        }),
+    let tasks: Vec<Task> = match task {
+        "pendulum" => {
+            if cfg.eval_time_limit.is_some() {
+                bail!(
+                    "invalid config value `eval_time_limit`: the task `pendulum` is not a jump task"
+                );
+            }
+            return Ok(Box::new(PendulumTasks::single()));
+        }
+        "plane" => vec![Task::Plane],
+        "platform" => vec![Task::Platform],
+        "both" => vec![Task::Plane, Task::Platform],
         other => bail!(
             "invalid config value `task`: unknown task `{other}` (expected one of {})",
             TASKS.join(", ")
         ),
-    })
+    };
+    let settings = tasks
+        .iter()
+        .map(|&t| jump_settings(cfg, t, run))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Box::new(JumpTasks {
+        settings,
+        eval_time_limit: cfg.eval_time_limit,
+    }))
+}
+
+/// A run's jump tasks: one settings per task (plane first in `both`), and training's
+/// evaluation episodes' time limit if the config sets one.
+struct JumpTasks {
+    settings: Vec<JumpSettings>,
+    eval_time_limit: Option<f64>,
+}
+
+impl JumpTasks {
+    fn settings(&self, task: usize) -> Result<&JumpSettings, EnvError> {
+        self.settings
+            .get(task)
+            .ok_or_else(|| EnvError::Task(format!("the run has no task {task}")))
+    }
+}
+
+impl EnvFactory for JumpTasks {
+    fn num_tasks(&self) -> usize {
+        self.settings.len()
+    }
+
+    fn make(&self, task: usize) -> Result<Box<dyn Env>, EnvError> {
+        Ok(Box::new(JumpEnv::new(self.settings(task)?.clone())?))
+    }
+
+    fn make_eval(&self, task: usize) -> Result<Box<dyn Env>, EnvError> {
+        let mut s = self.settings(task)?.clone();
+        if let Some(t) = self.eval_time_limit {
+            s.time_limit = t;
+        }
+        Ok(Box::new(JumpEnv::new(s)?))
+    }
 }
 
 /// The configuration: file (or default / the run's own on resume), then flag overrides.
@@ -426,6 +441,47 @@ mod tests {
         let cfg = jump_cfg(None, Some("platform.toml"));
         let plane = jump_settings(&cfg, Task::Plane, None).unwrap();
         assert_eq!(plane.main_points, MainPoints::default_a1());
+    }
+
+    /// Episode length in control steps of an environment acting with zero residuals.
+    fn steps(env: &mut dyn Env) -> u64 {
+        let zero = |_: &[f32], a: &mut [f32]| a.fill(0.0);
+        lunar_rl::run_episode(env, 0, 100_000, &mut { zero }, &mut |_, _| false)
+            .unwrap()
+            .steps
+    }
+
+    /// `keep_best` selected on 20-s evaluation episodes for 92-s final ones: training's
+    /// evaluation environments take `eval_time_limit`, the training ones keep the task's.
+    #[test]
+    fn eval_time_limit_lengthens_only_the_evaluation_episodes() {
+        let cfg = TrainConfig {
+            task: "plane".into(),
+            eval_time_limit: Some(1.0),
+            env: Some(toml::from_str("time_limit = 2.0").unwrap()),
+            ..TrainConfig::default()
+        };
+        let f = factory(&cfg, None).unwrap();
+        assert_eq!(steps(f.make(0).unwrap().as_mut()), 100); // 2 s at 50 Hz
+        assert_eq!(steps(f.make_eval(0).unwrap().as_mut()), 50);
+        let cfg = TrainConfig {
+            eval_time_limit: None,
+            ..cfg
+        };
+        let f = factory(&cfg, None).unwrap();
+        assert_eq!(steps(f.make_eval(0).unwrap().as_mut()), 100);
+        let cfg = TrainConfig {
+            task: "pendulum".into(),
+            eval_time_limit: Some(1.0),
+            ..TrainConfig::default()
+        };
+        let e = format!("{:#}", factory(&cfg, None).err().unwrap());
+        assert!(e.contains("eval_time_limit"), "{e}");
+        let bad = TrainConfig {
+            eval_time_limit: Some(-1.0),
+            ..TrainConfig::default()
+        };
+        assert!(format!("{}", bad.validate().unwrap_err()).contains("eval_time_limit"));
     }
 
     #[test]
