@@ -52,12 +52,17 @@ fn splayed_prior_stands_wider_with_mirrored_hips() {
     );
 }
 
+/// A random per-step residual of ±`rad` on every joint, nothing else perturbed.
+fn residual(rad: f64) -> Perturbation {
+    Perturbation {
+        residual_noise: rad,
+        ..Perturbation::default()
+    }
+}
+
 #[test]
 fn splayed_prior_survives_the_residual_that_fells_the_default() {
-    let noise = Perturbation {
-        residual_noise: 0.01,
-        ..Perturbation::default()
-    };
+    let noise = residual(0.01);
     let wide = run_trials(&splayed(), &noise, 10, 20, 0).unwrap();
     let narrow = run_trials(&JumpSettings::default(), &noise, 10, 20, 0).unwrap();
     assert!(
@@ -92,10 +97,7 @@ fn platform(points: Option<&str>) -> JumpSettings {
 
 #[test]
 fn splayed_platform_prior_passes_every_checkpoint_under_the_residual() {
-    let noise = Perturbation {
-        residual_noise: 0.01,
-        ..Perturbation::default()
-    };
+    let noise = residual(0.01);
     let wide = run_trials(&platform(Some("platform-splay.toml")), &noise, 10, 10, 0).unwrap();
     let narrow = run_trials(&platform(None), &noise, 10, 10, 0).unwrap();
     let (w, n) = (wide.checkpoints.unwrap(), narrow.checkpoints.unwrap());
