@@ -175,6 +175,7 @@ pub fn factory(cfg: &TrainConfig, run: Option<&Path>) -> Result<Box<dyn EnvFacto
             ("env", cfg.env.is_some()),
             ("main_points", cfg.main_points.is_some()),
             ("platform_main_points", cfg.platform_main_points.is_some()),
+            ("eval_time_limit", cfg.eval_time_limit.is_some()),
         ];
         if let Some((key, _)) = set.iter().find(|(_, is_set)| *is_set) {
             bail!("invalid config value `{key}`: the task `pendulum` is not a jump task");
@@ -184,14 +185,7 @@ pub fn factory(cfg: &TrainConfig, run: Option<&Path>) -> Result<Box<dyn EnvFacto
     // `[env]`: one recipe serves the tasks trained together and each trained alone (the
     // ablation study's "separate" variants)
     let tasks: Vec<Task> = match task {
-        "pendulum" => {
-            if cfg.eval_time_limit.is_some() {
-                bail!(
-                    "invalid config value `eval_time_limit`: the task `pendulum` is not a jump task"
-                );
-            }
-            return Ok(Box::new(PendulumTasks::single()));
-        }
+        "pendulum" => return Ok(Box::new(PendulumTasks::single())),
         "plane" => vec![Task::Plane],
         "platform" => vec![Task::Platform],
         "both" => vec![Task::Plane, Task::Platform],
