@@ -25,6 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         config: &cfg,
         task_names: actor_fixture::TASKS.iter().map(|s| s.to_string()).collect(),
         trained_steps: 0,
+        task_steps: None,
     };
     write_policy(&dir.join(POLICY_FILE), &refs, &meta)?;
     write_atomic(&dir.join("config.toml"), cfg.to_toml().as_bytes())?;

@@ -32,6 +32,7 @@
 //! log_every = 1000
 //! checkpoint_every = 10000   # 0 = only at the end
 //! keep_best = false          # policy_best.safetensors: the best evaluation's policy
+//! keep_best_per_task = false # with keep_best: each task's best evaluation, not the mean's
 //!
 //! [multitask]
 //! switch_every_episodes = 1  # R of Algorithm 2
@@ -185,6 +186,13 @@ pub struct TrainConfig {
     /// training's evaluation seeds) in `policy_best.safetensors`: model selection on seeds
     /// that final evaluations (`eval --seed S`) need not share. Default false.
     pub keep_best: bool,
+    /// With `keep_best`: keep each task's actor from that task's own best evaluation, rather
+    /// than every actor from the evaluation of the best mean over the tasks. Algorithm 2's
+    /// policies act alone, one per task, so selecting them on their mean couples two
+    /// independent choices. The file then records each actor's step (`task_steps`).
+    /// Default false.
+    #[serde(skip_serializing_if = "is_false")]
+    pub keep_best_per_task: bool,
     /// Algorithm 2 settings.
     pub multitask: MultitaskConfig,
 }
@@ -227,9 +235,14 @@ impl Default for TrainConfig {
             log_every: 1000,
             checkpoint_every: 10_000,
             keep_best: false,
+            keep_best_per_task: false,
             multitask: MultitaskConfig::default(),
         }
     }
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// Largest accepted `buffer_size` (1e8 transitions; 4 GB at Pendulum's sizes, 50 GB at the
@@ -320,6 +333,18 @@ impl TrainConfig {
             ));
         }
         positive("lr", self.lr)?;
+        if self.keep_best_per_task && !self.keep_best {
+            return Err(RlError::config(
+                "keep_best_per_task",
+                "selects what keep_best keeps: set keep_best = true too",
+            ));
+        }
+        if self.keep_best && self.eval_every == 0 {
+            return Err(RlError::config(
+                "keep_best",
+                "needs evaluations to select on: eval_every must be > 0",
+            ));
+        }
         if let Some(t) = self.eval_time_limit {
             positive("eval_time_limit", t)?;
         }

@@ -219,6 +219,9 @@ pub struct Policy {
     pub agents: Vec<Agent>,
     /// Environment steps trained.
     pub trained_steps: u64,
+    /// The step each task's policy is from (`trained_steps` unless a per-task `keep_best`
+    /// file kept them from different evaluations).
+    pub task_steps: Vec<u64>,
     rng: Rng,
 }
 
@@ -239,11 +242,14 @@ impl Policy {
 
 /// Load the policies of a policy file (`policy.safetensors`, `policy_best.safetensors`).
 pub fn load_policy_from(path: &Path) -> Result<Policy, RlError> {
-    let (config, agents, trained_steps) = crate::load_policy_file(path)?;
+    let file = crate::read_policy(path)?;
+    let (config, trained_steps) = (file.config.clone(), file.trained_steps);
+    let task_steps = file.task_steps.clone();
     Ok(Policy {
         config,
-        agents,
+        agents: file.into_agents(),
         trained_steps,
+        task_steps,
         rng: Rng::new(0),
     })
 }
@@ -278,6 +284,7 @@ pub fn load_policy(run_dir: &Path) -> Result<Policy, RlError> {
         config,
         agents,
         trained_steps,
+        task_steps: vec![trained_steps; n],
         rng: Rng::new(0),
     })
 }

@@ -8,6 +8,7 @@
 //! environment / another process.
 
 pub mod agent;
+pub mod best_policy;
 pub mod checkpoint;
 pub mod common;
 pub mod config;
@@ -25,6 +26,7 @@ pub mod trainer;
 pub mod trainer_checkpoint;
 
 pub use agent::Agent;
+pub use best_policy::BestPolicy;
 pub use config::{Algo, MultitaskConfig, TrainConfig};
 pub use env_factory::{EnvFactory, FnFactory, PendulumTasks};
 pub use error::RlError;

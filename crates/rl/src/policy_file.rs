@@ -56,6 +56,9 @@ pub struct PolicyMeta<'a> {
     pub task_names: Vec<String>,
     /// Environment steps trained.
     pub trained_steps: u64,
+    /// The step each task's actor is from, when they differ (a per-task `keep_best` file);
+    /// None: every actor is from `trained_steps`.
+    pub task_steps: Option<Vec<u64>>,
 }
 
 /// A policy file's contents.
@@ -67,6 +70,9 @@ pub struct PolicyFile {
     pub task_names: Vec<String>,
     /// Environment steps trained.
     pub trained_steps: u64,
+    /// The step each task's actor is from (the `task_steps` key; `trained_steps` for every
+    /// task in a file without it).
+    pub task_steps: Vec<u64>,
     /// One actor per task: obs → [μ; log σ].
     pub actors: Vec<Mlp>,
 }
@@ -156,6 +162,7 @@ pub fn read_policy(path: &Path) -> Result<PolicyFile, RlError> {
         map: header.metadata().as_ref().unwrap_or(&empty),
     };
     let (config, task_names, trained_steps, sizes) = meta.parse()?;
+    let task_steps = meta.task_steps(task_names.len(), trained_steps)?;
     check_tensor_names(path, &st, task_names.len(), sizes.len() - 1)?;
     let actors = (0..task_names.len())
         .map(|k| read_actor(path, &st, k, &sizes))
@@ -164,6 +171,7 @@ pub fn read_policy(path: &Path) -> Result<PolicyFile, RlError> {
         config,
         task_names,
         trained_steps,
+        task_steps,
         actors,
     })
 }
@@ -189,6 +197,21 @@ fn check_actors(path: &Path, actors: &[&Mlp], meta: &PolicyMeta) -> Result<(), R
     let Some(first) = actors.first() else {
         return Err(bad(path, "tasks", "no actor to write"));
     };
+    if let Some(steps) = &meta.task_steps
+        && steps.len() != actors.len()
+    {
+        let reason = format!("{} steps for {} actors", steps.len(), actors.len());
+        return Err(bad(path, "task_steps", reason));
+    }
+    if let Some(s) = meta
+        .task_steps
+        .iter()
+        .flatten()
+        .find(|&&s| s > meta.trained_steps)
+    {
+        let reason = format!("step {s} is after trained_steps {}", meta.trained_steps);
+        return Err(bad(path, "task_steps", reason));
+    }
     if meta.task_names.len() != actors.len() {
         let reason = format!(
             "{} names for {} actors",
@@ -262,7 +285,12 @@ fn metadata(actor: &Mlp, meta: &PolicyMeta) -> HashMap<String, String> {
         ("trained_steps", meta.trained_steps.to_string()),
         ("config_toml", cfg.to_toml()),
     ];
-    pairs.into_iter().map(|(k, v)| (k.to_string(), v)).collect()
+    let mut map: HashMap<String, String> =
+        pairs.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+    if let Some(steps) = &meta.task_steps {
+        map.insert("task_steps".into(), serde_json::to_string(steps).unwrap());
+    }
+    map
 }
 
 /// The same file with its JSON header's keys sorted (the crate writes the metadata map in
@@ -353,6 +381,23 @@ impl Meta<'_> {
         let trained_steps: u64 = self.parse_as("trained_steps")?;
         let sizes = [&[obs_dim][..], &hidden, &[2 * act_dim]].concat();
         Ok((config, tasks, trained_steps, sizes))
+    }
+
+    /// The optional `task_steps` key: one step per task, none after `trained_steps`.
+    fn task_steps(&self, tasks: usize, trained_steps: u64) -> Result<Vec<u64>, RlError> {
+        if !self.map.contains_key("task_steps") {
+            return Ok(vec![trained_steps; tasks]);
+        }
+        let steps: Vec<u64> = self.json("task_steps")?;
+        if steps.len() != tasks {
+            let reason = format!("{} steps for {tasks} tasks", steps.len());
+            return Err(bad(self.path, "task_steps", reason));
+        }
+        if let Some(s) = steps.iter().find(|&&s| s > trained_steps) {
+            let reason = format!("step {s} is after trained_steps {trained_steps}");
+            return Err(bad(self.path, "task_steps", reason));
+        }
+        Ok(steps)
     }
 
     fn same_as_config(&self, key: &str, in_config: f64) -> Result<(), RlError> {

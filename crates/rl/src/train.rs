@@ -21,6 +21,7 @@
 //! replayed (environments must be deterministic given seed and actions, which is checked
 //! against the stored observation).
 
+use crate::best_policy::BestPolicy;
 use crate::checkpoint;
 use crate::config::TrainConfig;
 use crate::env_factory::EnvFactory;
@@ -110,7 +111,7 @@ pub fn train(
     let ckpt = out_dir.join(CHECKPOINT_FILE);
     let log_path = out_dir.join(LOG_FILE);
     let timing_path = out_dir.join(TIMING_FILE);
-    let mut tr;
+    let (mut tr, mut best);
     if resume {
         let payload = checkpoint::load_file(&ckpt)?;
         tr = Trainer::from_checkpoint(config, factory, &payload, &ckpt)?;
@@ -124,6 +125,12 @@ pub fn train(
                 ),
             });
         }
+        best = BestPolicy::resume(
+            config.keep_best_per_task,
+            tr.num_tasks(),
+            &log_prefix(&log_path, tr.log_bytes)?,
+            &out_dir.join(crate::BEST_POLICY_FILE),
+        )?;
         let f = std::fs::OpenOptions::new()
             .write(true)
             .open(&log_path)
@@ -135,6 +142,7 @@ pub fn train(
             return Err(RlError::RunExists(out_dir.display().to_string()));
         }
         tr = Trainer::new(config, factory)?;
+        best = BestPolicy::new(config.keep_best_per_task, tr.num_tasks());
         std::fs::create_dir_all(out_dir).map_err(|e| RlError::io(out_dir, e))?;
         checkpoint::write_atomic(&out_dir.join("config.toml"), config.to_toml().as_bytes())?;
         std::fs::write(&log_path, "").map_err(|e| RlError::io(&log_path, e))?;
@@ -161,24 +169,15 @@ pub fn train(
         )?;
         checkpoint::save_file(&ckpt, &tr.checkpoint_payload())
     };
-    let mut best = if resume {
-        best_eval_in_log(&log_path)?
-    } else {
-        None
-    };
+    let best_path = out_dir.join(crate::BEST_POLICY_FILE);
     let mut saved_at = None;
     while tr.step < config.total_steps {
         let ended = tr.step_once()?;
-        if config.keep_best && config.eval_every > 0 && tr.step.is_multiple_of(config.eval_every) {
-            let mean = tr.last_eval.iter().flatten().sum::<f64>() / tr.num_tasks() as f64;
-            if best.is_none_or(|b| mean > b) {
-                best = Some(mean);
-                crate::policy_file::write_agents(
-                    &out_dir.join(crate::BEST_POLICY_FILE),
-                    &tr.agents,
-                    &tr.policy_meta(),
-                )?;
-            }
+        if config.keep_best
+            && tr.step.is_multiple_of(config.eval_every)
+            && best.offer(tr.step, &tr.last_eval, &tr.agents)
+        {
+            best.write(&best_path, &tr.policy_meta())?;
         }
         if ended {
             append(&log_path, &tr.take_log())?;
@@ -203,26 +202,16 @@ pub fn train(
     })
 }
 
-/// The best mean (over the tasks) `charts/eval_return` of a run's log: where a resumed run's
-/// `keep_best` starts from.
-fn best_eval_in_log(path: &Path) -> Result<Option<f64>, RlError> {
-    let text = std::fs::read_to_string(path).map_err(|e| RlError::io(path, e))?;
-    let mut per_step: std::collections::BTreeMap<u64, (f64, usize)> = Default::default();
-    for line in text.lines().skip(1) {
-        let f: Vec<&str> = line.split(',').collect();
-        if f.len() == 4
-            && f[2] == "charts/eval_return"
-            && let (Ok(step), Ok(v)) = (f[0].parse::<u64>(), f[3].parse::<f64>())
-        {
-            let e = per_step.entry(step).or_insert((0.0, 0));
-            e.0 += v;
-            e.1 += 1;
-        }
-    }
-    Ok(per_step
-        .values()
-        .map(|(s, n)| s / *n as f64)
-        .fold(None, |b: Option<f64>, m| Some(b.map_or(m, |b| b.max(m)))))
+/// The first `bytes` bytes of the log at `path` (what a checkpoint recorded), as text.
+fn log_prefix(path: &Path, bytes: u64) -> Result<String, RlError> {
+    let mut text = std::fs::read(path).map_err(|e| RlError::io(path, e))?;
+    text.truncate(bytes as usize);
+    String::from_utf8(text).map_err(|e| {
+        RlError::io(
+            path,
+            std::io::Error::new(std::io::ErrorKind::InvalidData, e.to_string()),
+        )
+    })
 }
 
 /// The progress report of `tr` at its current step.

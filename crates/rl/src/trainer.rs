@@ -175,6 +175,7 @@ impl Trainer {
             config: &self.config,
             task_names: self.envs.iter().map(|e| e.name().to_string()).collect(),
             trained_steps: self.step,
+            task_steps: None,
         }
     }
 

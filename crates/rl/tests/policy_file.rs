@@ -46,6 +46,7 @@ fn meta(cfg: &TrainConfig, tasks: usize) -> PolicyMeta<'_> {
         config: cfg,
         task_names: (0..tasks).map(|k| format!("task-{k}")).collect(),
         trained_steps: 12_345,
+        task_steps: None,
     }
 }
 
@@ -92,6 +93,26 @@ fn round_trip_gives_bit_identical_actors_and_actions() {
             );
         }
     }
+}
+
+#[test]
+fn task_steps_round_trip_and_default_to_trained_steps() {
+    let dir = tmp("steps");
+    let cfg = config(Algo::V1);
+    let ag = agents(&cfg, 2, 4);
+    let path = dir.join(POLICY_FILE);
+    write_agents(&path, &ag, &meta(&cfg, 2)).unwrap();
+    assert_eq!(read_policy(&path).unwrap().task_steps, vec![12_345; 2]);
+    let per_task = PolicyMeta {
+        task_steps: Some(vec![5000, 12_345]),
+        ..meta(&cfg, 2)
+    };
+    write_agents(&path, &ag, &per_task).unwrap();
+    let file = read_policy(&path).unwrap();
+    assert_eq!(
+        (file.trained_steps, file.task_steps),
+        (12_345, vec![5000, 12_345])
+    );
 }
 
 #[test]
@@ -186,6 +207,7 @@ fn trained_run_written_and_read_back_acts_as_its_checkpoint() {
         config: &policy.config,
         task_names: vec!["pendulum".into()],
         trained_steps: policy.trained_steps,
+        task_steps: None,
     };
     write_agents(&dir.join(POLICY_FILE), &policy.agents, &meta).unwrap();
     let (config, mut agents, steps) = load_policy_safetensors(&dir).unwrap();
@@ -327,7 +349,7 @@ fn obs_dim_disagreeing_with_the_tensors_names_the_tensor() {
 
 #[test]
 fn bad_metadata_values_are_named() {
-    let cases: [(&str, &str, &str); 14] = [
+    let cases: [(&str, &str, &str); 17] = [
         ("format", "safetensors", "expected \"lunar-leap-policy\""),
         ("format_version", "2", "expected \"1\""),
         ("activation", "tanh", "expected \"relu\""),
@@ -342,6 +364,13 @@ fn bad_metadata_values_are_named() {
         ("trained_steps", "-1", "invalid digit"),
         ("config_toml", "hidden = 3", "cannot parse config"),
         ("config_toml", "gamma = 2.0", "gamma"),
+        ("task_steps", "[100]", "1 steps for 2 tasks"),
+        (
+            "task_steps",
+            "[100, 12346]",
+            "step 12346 is after trained_steps 12345",
+        ),
+        ("task_steps", "100", "invalid type"),
     ];
     for (i, (key, value, reason)) in cases.into_iter().enumerate() {
         let p = edited(&format!("meta-{i}"), |_, m| {
@@ -417,6 +446,21 @@ fn bad_writes_are_refused_and_write_nothing() {
     let other = Mlp::new(&[OBS, 16, 8, 2 * ACT + 2], &mut Rng::new(0));
     let (c, _) = culprit(write_policy(&path, &[actors[0], &other], &meta(&cfg, 2)));
     assert_eq!(c, "task1");
+
+    let steps = |task_steps: Vec<u64>| PolicyMeta {
+        task_steps: Some(task_steps),
+        ..meta(&cfg, 2)
+    };
+    let (c, reason) = culprit(write_policy(&path, &actors, &steps(vec![1, 2, 3])));
+    assert_eq!(
+        (c.as_str(), reason.as_str()),
+        ("task_steps", "3 steps for 2 actors")
+    );
+    let (c, reason) = culprit(write_policy(&path, &actors, &steps(vec![1, 20_000])));
+    assert_eq!(
+        (c.as_str(), reason.as_str()),
+        ("task_steps", "step 20000 is after trained_steps 12345")
+    );
 
     let odd = Mlp::new(&[OBS, 16, 8, 5], &mut Rng::new(0));
     let (c, _) = culprit(write_policy(&path, &[&odd], &meta(&cfg, 1)));

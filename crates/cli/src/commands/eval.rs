@@ -67,6 +67,9 @@ pub struct TaskReport {
     pub returns: Vec<f64>,
     /// Their mean.
     pub mean_return: f64,
+    /// The training step this task's policy is from (the run's `trained_steps`, or the
+    /// task's own kept step in a per-task `keep_best` file).
+    pub policy_step: u64,
     /// Jump tasks: the trained policy's figures.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub jump: Option<JumpSummary>,
@@ -361,6 +364,7 @@ fn eval_jump(
     let report = TaskReport {
         name: task.name().to_string(),
         mean_return: mean(returns.iter().copied()),
+        policy_step: policy.task_steps[k],
         returns,
         jump: Some(JumpSummary::completing(&metrics, args.jumps)),
         jump_heights: Some(per_jump(&metrics, |j| j.apex_height)),
@@ -426,6 +430,7 @@ fn eval_pendulum(
     Ok(TaskReport {
         name: "pendulum".into(),
         mean_return: mean(returns.iter().copied()),
+        policy_step: policy.task_steps[0],
         returns,
         jump: None,
         jump_heights: None,

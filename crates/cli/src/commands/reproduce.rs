@@ -157,10 +157,11 @@ fn run_name(dir: &std::path::Path) -> String {
         .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into())
 }
 
-/// The table's run column: name, trained steps, and whether it is the kept best policy.
-fn run_label(name: &str, r: &Report, best: bool) -> String {
+/// The table's run column: name, the step the task's policy is from, and whether it is the
+/// kept best policy.
+fn run_label(name: &str, t: &TaskReport, best: bool) -> String {
     let kept = if best { ", best" } else { "" };
-    format!("{name} ({} steps{kept})", r.trained_steps)
+    format!("{name} ({} steps{kept})", t.policy_step)
 }
 
 fn task<'a>(r: &'a Report, name: &str) -> Option<&'a TaskReport> {
@@ -312,7 +313,7 @@ fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
                 t.residual_max_rad.unwrap_or(0.0),
                 t.prior_amplitude_rad.unwrap_or(0.0)
             );
-            let label = run_label(name, r, *best);
+            let label = run_label(name, t, *best);
             let (ret, base) = (return_cell(t, true), return_cell(t, false));
             plane_row(&mut s, "3M-DRL (ours)", &label, j, &ret, &extra);
             plane_row(&mut s, "MPTG alone", name, b, &base, "0");
@@ -326,7 +327,7 @@ fn tables(reports: &[(String, bool, Report)], args: &ReproduceArgs) -> String {
         if let Some(t) = task(r, "platform")
             && let (Some(j), Some(b)) = (&t.jump, &t.mptg_only)
         {
-            let label = run_label(name, r, *best);
+            let label = run_label(name, t, *best);
             platform_row(&mut s, "3M-DRL (ours)", &label, j, &return_cell(t, true));
             platform_row(&mut s, "MPTG alone", name, b, &return_cell(t, false));
         }
