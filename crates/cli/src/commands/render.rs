@@ -165,7 +165,7 @@ fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)>
         "{} ({} policy, {} steps)",
         short_path(run),
         if args.best { "best" } else { "last" },
-        policy.trained_steps
+        policy.task_steps[k]
     );
     Ok((settings, Actor::Run(Box::new(policy), k), label))
 }
