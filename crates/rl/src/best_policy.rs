@@ -121,16 +121,6 @@ impl BestPolicy {
         Vec::new()
     }
 
-    /// Best score so far: the mean's, or each task's.
-    pub fn scores(&self) -> &[Option<f64>] {
-        &self.scores
-    }
-
-    /// The step each kept actor is from.
-    pub fn steps(&self) -> &[u64] {
-        &self.steps
-    }
-
     /// Write the kept actors to `path` (nothing before every task has one). `meta` gives the
     /// config and task names; the file's `trained_steps` is the latest kept step, and per task
     /// it records every actor's step.
