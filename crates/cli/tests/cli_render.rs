@@ -203,7 +203,12 @@ fn run_and_policy_are_exclusive_and_run_must_hold_the_task() {
 #[test]
 fn the_committed_learned_policy_renders_both_tasks() {
     let run_dir = repo("results/3m-drl/seed1");
-    for task in ["plane", "platform"] {
+    let kept = lunar_rl::read_policy(&run_dir.join(lunar_rl::BEST_POLICY_FILE)).unwrap();
+    assert_ne!(
+        kept.task_steps[0], kept.task_steps[1],
+        "the committed run keeps each task's policy from its own evaluation"
+    );
+    for (k, task) in ["plane", "platform"].into_iter().enumerate() {
         let out = tmp(&format!("drl_{task}.png"));
         let o = run(&[
             "render",
@@ -218,7 +223,10 @@ fn the_committed_learned_policy_renders_both_tasks() {
             out.to_str().unwrap(),
         ]);
         let m = ok(&o);
-        assert!(m["policy"].as_str().unwrap().contains("best policy"));
+        let label = m["policy"].as_str().unwrap();
+        assert!(label.contains("best policy"), "{label}");
+        let steps = format!("{} steps", kept.task_steps[k]);
+        assert!(label.contains(&steps), "{label}: the task's own kept step");
         png_size(&out);
     }
 }
