@@ -47,6 +47,15 @@ fn run(cfg: &TrainConfig, dir: &Path, resume: bool) -> Result<(), RlError> {
     train(cfg, &tasks(), dir, resume, &mut |_| {}).map(|_| ())
 }
 
+/// A fresh run of `cfg` in `dir` stopped at `steps` (to be resumed).
+fn run_until(cfg: &TrainConfig, dir: &Path, steps: u64) {
+    let cut = TrainConfig {
+        total_steps: steps,
+        ..cfg.clone()
+    };
+    run(&cut, dir, false).unwrap();
+}
+
 /// `charts/eval_return` of the log: per step, one value per task.
 fn evals(dir: &Path) -> BTreeMap<u64, Vec<f64>> {
     let text = std::fs::read_to_string(dir.join(LOG_FILE)).unwrap();
@@ -125,15 +134,7 @@ fn resumed_keep_best_per_task_keeps_the_same_actors() {
         checkpoint_every: 500,
         ..config(true, 4000)
     };
-    run(
-        &TrainConfig {
-            total_steps: 2300,
-            ..cfg.clone()
-        },
-        &cut,
-        false,
-    )
-    .unwrap();
+    run_until(&cfg, &cut, 2300);
     run(&cfg, &cut, true).unwrap();
     let (a, b) = (
         read_policy(&whole.join(BEST_POLICY_FILE)).unwrap(),
@@ -152,15 +153,7 @@ fn resumed_keep_best_per_task_without_its_file_is_an_error_naming_it() {
         checkpoint_every: 500,
         ..config(true, 2000)
     };
-    run(
-        &TrainConfig {
-            total_steps: 1000,
-            ..cfg.clone()
-        },
-        &dir,
-        false,
-    )
-    .unwrap();
+    run_until(&cfg, &dir, 1000);
     std::fs::remove_file(dir.join(BEST_POLICY_FILE)).unwrap();
     let log = std::fs::read(dir.join(LOG_FILE)).unwrap();
     let err = run(&cfg, &dir, true).unwrap_err().to_string();
