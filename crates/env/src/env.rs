@@ -20,8 +20,9 @@ pub type InfoEntry = (&'static str, f64);
 ///
 /// Gymnasium's `reset(seed) -> obs` and `step(action) -> (obs, reward, terminated,
 /// truncated, info)`, with the observation written into a caller-owned buffer so that a
-/// rollout allocates nothing.
-pub trait Env {
+/// rollout allocates nothing. `Send`: batches ([`crate::VecEnv`]) step environments on
+/// worker threads.
+pub trait Env: Send {
     /// Short task name (`pendulum`, `plane`, `platform`).
     fn name(&self) -> &'static str;
     /// Observation size.

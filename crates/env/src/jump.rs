@@ -140,6 +140,9 @@ pub struct JumpEnv {
     power: f64,
     /// The residual the last control step added to the prior (rad, (12)).
     residual: [f64; N_JOINTS],
+    /// Scratch configuration and velocity for resets (nq), (nv): a reset allocates nothing.
+    q_buf: Vec<f64>,
+    v_buf: Vec<f64>,
 }
 
 impl JumpEnv {
@@ -211,7 +214,6 @@ impl JumpEnv {
         let clock = PriorClock::new(settings.clock, &settings.main_points);
         let tracker = JumpTracker::new(settings.stages.contact_force, settings.stages.liftoff_time);
         Ok(Self {
-            world,
             mptg,
             clock,
             reward,
@@ -236,6 +238,9 @@ impl JumpEnv {
             reward_total: 0.0,
             power: 0.0,
             residual: [0.0; N_JOINTS],
+            q_buf: vec![0.0; world.model().nq],
+            v_buf: vec![0.0; world.model().nv],
+            world,
             settings,
         })
     }
@@ -440,34 +445,37 @@ impl JumpEnv {
     /// Places the robot at x = y = 0 in `pose` with trunk `roll`, `pitch` (rad), at rest, its
     /// lowest foot sphere `spawn_clearance` above the terrain; time 0.
     fn spawn(&mut self, pose: &[f64; N_JOINTS], roll: f64, pitch: f64) -> Result<(), SimError> {
-        let mut q = vec![0.0; self.world.model().nq];
+        let (q, v) = (&mut self.q_buf, &mut self.v_buf);
+        q.fill(0.0);
+        v.fill(0.0);
         let (cr, sr) = ((0.5 * roll).cos(), (0.5 * roll).sin());
         let (cp, sp) = ((0.5 * pitch).cos(), (0.5 * pitch).sin());
         // q_y(pitch) · q_x(roll) as (x, y, z, w)
         q[3..7].copy_from_slice(&[cp * sr, sp * cr, -sp * sr, cp * cr]);
         q[2] = 1.0;
-        for (j, &iq) in self.world.actuation().idx_q.clone().iter().enumerate() {
+        for (j, &iq) in self.world.actuation().idx_q.iter().enumerate() {
             q[iq] = pose[j];
         }
-        let v = vec![0.0; self.world.model().nv];
-        self.world.set_state(&q, &v, 0.0)?;
+        self.world.set_state(q, v, 0.0)?;
         self.world.update_kinematics()?;
         let mut lowest = f64::INFINITY;
         for f in self.world.feet() {
             let p = &self.world.primitives()[f.primitive];
             let x = &self.world.data().world_from_body[p.body];
             let c = x.rotation * p.points[0] + x.translation;
-            lowest = lowest.min(c.z - p.radius - self.height_at(c.x, c.y));
+            let ground = self.world.terrain().height_at(c.x, c.y).unwrap_or(0.0);
+            lowest = lowest.min(c.z - p.radius - ground);
         }
         q[2] += self.settings.spawn_clearance - lowest;
-        self.world.set_state(&q, &v, 0.0)
+        self.world.set_state(q, v, 0.0)
     }
 
     /// Adds `kick` = (linear world-frame m/s, angular trunk-frame rad/s) to the trunk's
     /// velocity, keeping the time.
     fn add_base_velocity(&mut self, kick: &[f64; 6]) -> Result<(), SimError> {
-        let q = self.world.q().as_slice().to_vec();
-        let mut v = self.world.v().as_slice().to_vec();
+        let (q, v) = (&mut self.q_buf, &mut self.v_buf);
+        q.copy_from_slice(self.world.q().as_slice());
+        v.copy_from_slice(self.world.v().as_slice());
         // v[0..3] is the base-frame linear velocity: rotate the world-frame kick into it.
         let r = rot(q[3], q[4], q[5], q[6]);
         for i in 0..3 {
@@ -475,7 +483,7 @@ impl JumpEnv {
             v[3 + i] += kick[3 + i];
         }
         let t = self.world.time();
-        self.world.set_state(&q, &v, t)
+        self.world.set_state(q, v, t)
     }
 
     fn write_obs(&self, obs: &mut [f32]) {

@@ -13,6 +13,7 @@ pub mod settings;
 pub mod stage;
 pub mod state;
 pub mod trials;
+pub mod vec_env;
 
 pub use env::{Env, InfoEntry, Transition, check_action};
 pub use error::EnvError;
@@ -33,3 +34,4 @@ pub use trials::{
     CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials,
     time_for_jumps,
 };
+pub use vec_env::{VecEnv, episode_seed};

@@ -39,7 +39,7 @@ fn bench(c: &mut Criterion) {
             algo,
             ..TrainConfig::default()
         };
-        let mut agent = Agent::new(&cfg, OBS, ACT, &mut rng);
+        let mut agent = Agent::new(&cfg, OBS, ACT, &mut rng).unwrap();
         let mut batch = Batch::new(OBS, ACT, cfg.batch_size);
         buf.sample(&mut rng, &mut batch);
         let name = format!("sac_update/{algo:?}_jump_sizes_b256").to_lowercase();

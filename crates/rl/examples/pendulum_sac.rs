@@ -46,7 +46,8 @@ fn main() {
         }
     }
     let wall = t0.elapsed().as_secs_f64();
-    let r = eval_episodes(&mut tr.agents[0], &mut Pendulum::new(), 10, 1000).expect("eval");
+    let mut envs: Vec<Box<dyn lunar_env::Env>> = vec![Box::new(Pendulum::new())];
+    let r = eval_episodes(&tr.agents[0], &mut envs, 10, 1000).expect("eval");
     let mean = r.iter().sum::<f64>() / r.len() as f64;
     println!(
         "{algo:?} seed {seed}: {steps} steps in {wall:.1} s ({:.0} steps/s), eval mean {mean:.1}",

@@ -40,7 +40,7 @@ fn main() {
             algo,
             ..TrainConfig::default()
         };
-        let mut agent = Agent::new(&cfg, o, a, &mut rng);
+        let mut agent = Agent::new(&cfg, o, a, &mut rng).unwrap();
         let mut batch = Batch::new(o, a, cfg.batch_size);
         for _ in 0..10 {
             buf.sample(&mut rng, &mut batch);

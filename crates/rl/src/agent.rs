@@ -3,6 +3,7 @@
 use crate::checkpoint::{Reader, Writer};
 use crate::common::Losses;
 use crate::config::{Algo, TrainConfig};
+use crate::error::RlError;
 use crate::nn::Mlp;
 use crate::replay::Batch;
 use crate::rng::Rng;
@@ -19,11 +20,20 @@ pub enum Agent {
 }
 
 impl Agent {
-    /// Fresh agent of `cfg.algo`.
-    pub fn new(cfg: &TrainConfig, obs_dim: usize, act_dim: usize, rng: &mut Rng) -> Self {
+    /// Fresh agent of `cfg.algo` (a SAC version: PPO's learner is [`crate::ppo::Ppo`]).
+    pub fn new(
+        cfg: &TrainConfig,
+        obs_dim: usize,
+        act_dim: usize,
+        rng: &mut Rng,
+    ) -> Result<Self, RlError> {
         match cfg.algo {
-            Algo::V1 => Agent::V1(Box::new(SacV1::new(cfg, obs_dim, act_dim, rng))),
-            Algo::V2 => Agent::V2(Box::new(SacV2::new(cfg, obs_dim, act_dim, rng))),
+            Algo::V1 => Ok(Agent::V1(Box::new(SacV1::new(cfg, obs_dim, act_dim, rng)))),
+            Algo::V2 => Ok(Agent::V2(Box::new(SacV2::new(cfg, obs_dim, act_dim, rng)))),
+            Algo::Ppo => Err(RlError::config(
+                "algo",
+                "\"ppo\" has no SAC agent: PPO runs train with lunar_rl::ppo_runner",
+            )),
         }
     }
     /// Observation size.

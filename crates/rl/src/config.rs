@@ -47,14 +47,148 @@
 use crate::error::RlError;
 use serde::{Deserialize, Serialize};
 
-/// Which SAC.
+/// Which learner.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Algo {
-    /// Haarnoja et al. 2018a, as the paper's eqs. 1–7: V, target V, Q0, Q1, fixed α.
+    /// SAC, Haarnoja et al. 2018a, as the paper's eqs. 1–7: V, target V, Q0, Q1, fixed α.
     V1,
-    /// Haarnoja et al. 2018b: twin Q with target Qs, automatic α.
+    /// SAC, Haarnoja et al. 2018b: twin Q with target Qs, automatic α.
     V2,
+    /// PPO (Schulman et al. 2017) on `num_envs` batched environments ([`PpoConfig`]).
+    Ppo,
+}
+
+impl Algo {
+    /// A SAC version (v1, v2), not PPO.
+    pub fn is_sac(self) -> bool {
+        matches!(self, Algo::V1 | Algo::V2)
+    }
+}
+
+/// PPO's settings (TOML table `[ppo]`; `gamma`, `lr` (the initial rate), `hidden`, `seed`,
+/// `reward_scale`, `action_penalty` and the evaluation keys are the top-level ones). The
+/// defaults are rsl_rl's for legged robots.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PpoConfig {
+    /// Steps per environment in one rollout (T; a rollout is T × num_envs transitions).
+    pub rollout_steps: usize,
+    /// Passes over each rollout.
+    pub epochs: usize,
+    /// Minibatches per pass (the rollout is split into this many).
+    pub minibatches: usize,
+    /// Clip range ε of the probability ratio (and of the value change when `clip_value`).
+    pub clip: f64,
+    /// GAE's λ.
+    pub gae_lambda: f64,
+    /// Weight of the value loss.
+    pub value_coef: f64,
+    /// Clip the value loss around the rollout's values (PPO2 / rsl_rl).
+    pub clip_value: bool,
+    /// Weight of the entropy bonus.
+    pub entropy_coef: f64,
+    /// Normalise the advantages of each minibatch to zero mean and unit variance.
+    pub normalize_advantages: bool,
+    /// Global gradient-norm clip of actor and critic together (0: none).
+    pub max_grad_norm: f64,
+    /// Adaptive learning rate: ÷1.5 when the minibatch's KL exceeds 2 × this, ×1.5 when it is
+    /// below half of it, within [`PpoConfig::lr_min`, `PpoConfig::lr_max`]. None: fixed `lr`.
+    pub desired_kl: Option<f64>,
+    /// Lower bound of the adaptive rate.
+    pub lr_min: f64,
+    /// Upper bound of the adaptive rate.
+    pub lr_max: f64,
+    /// Initial log σ of the state-independent Gaussian (in action units, [−1, 1]).
+    pub init_log_std: f64,
+    /// Running observation normalisation (mean / variance over every rollout so far; stored
+    /// with the policy).
+    pub normalize_obs: bool,
+    /// Normalised observations are clipped to ±this.
+    pub obs_clip: f64,
+    /// Multitask: one critic shared by every task's actor (its input gets the task's one-hot)
+    /// and trained on every task's rollouts: PPO's experience sharing. False: a critic per
+    /// task (the ablation).
+    pub shared_critic: bool,
+}
+
+impl Default for PpoConfig {
+    fn default() -> Self {
+        Self {
+            rollout_steps: 24,
+            epochs: 5,
+            minibatches: 4,
+            clip: 0.2,
+            gae_lambda: 0.95,
+            value_coef: 1.0,
+            clip_value: true,
+            entropy_coef: 0.01,
+            normalize_advantages: true,
+            max_grad_norm: 1.0,
+            desired_kl: Some(0.01),
+            lr_min: 1e-5,
+            lr_max: 1e-2,
+            init_log_std: 0.0,
+            normalize_obs: true,
+            obs_clip: 5.0,
+            shared_critic: true,
+        }
+    }
+}
+
+impl PpoConfig {
+    fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// Check every value; the error names the field (`ppo.<key>`).
+    pub fn validate(&self) -> Result<(), RlError> {
+        let f = |k: &str| format!("ppo.{k}");
+        if self.rollout_steps == 0 {
+            return Err(RlError::config(f("rollout_steps"), "must be > 0"));
+        }
+        if self.epochs == 0 {
+            return Err(RlError::config(f("epochs"), "must be > 0"));
+        }
+        if self.minibatches == 0 {
+            return Err(RlError::config(f("minibatches"), "must be > 0"));
+        }
+        positive(&f("clip"), self.clip)?;
+        if !(self.gae_lambda.is_finite() && (0.0..=1.0).contains(&self.gae_lambda)) {
+            return Err(RlError::config(
+                f("gae_lambda"),
+                format!("must be in [0, 1], got {}", self.gae_lambda),
+            ));
+        }
+        positive(&f("value_coef"), self.value_coef)?;
+        for (k, x) in [
+            ("entropy_coef", self.entropy_coef),
+            ("max_grad_norm", self.max_grad_norm),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(RlError::config(
+                    f(k),
+                    format!("must be finite and ≥ 0, got {x}"),
+                ));
+            }
+        }
+        if let Some(kl) = self.desired_kl {
+            positive(&f("desired_kl"), kl)?;
+        }
+        positive(&f("lr_min"), self.lr_min)?;
+        positive(&f("lr_max"), self.lr_max)?;
+        if self.lr_min > self.lr_max {
+            return Err(RlError::config(f("lr_min"), "must be ≤ lr_max"));
+        }
+        if !(self.init_log_std.is_finite() && self.init_log_std.abs() <= 10.0) {
+            return Err(RlError::config(
+                f("init_log_std"),
+                format!("must be finite, |x| ≤ 10, got {}", self.init_log_std),
+            ));
+        }
+        positive(&f("obs_clip"), self.obs_clip)?;
+        Ok(())
+    }
 }
 
 /// Multitask experience sharing (the paper's Algorithm 2).
@@ -195,7 +329,21 @@ pub struct TrainConfig {
     pub keep_best_per_task: bool,
     /// Algorithm 2 settings.
     pub multitask: MultitaskConfig,
+    /// Environments stepped together per task (a [`lunar_env::VecEnv`]): PPO's batch width.
+    /// 1 (default): one environment, as the paper's SAC.
+    #[serde(skip_serializing_if = "is_one")]
+    pub num_envs: usize,
+    /// PPO's settings (`algo = "ppo"`).
+    #[serde(skip_serializing_if = "PpoConfig::is_default")]
+    pub ppo: PpoConfig,
 }
+
+fn is_one(n: &usize) -> bool {
+    *n == 1
+}
+
+/// Largest accepted `num_envs`.
+pub const MAX_ENVS: usize = 4096;
 
 impl Default for TrainConfig {
     fn default() -> Self {
@@ -237,6 +385,8 @@ impl Default for TrainConfig {
             keep_best: false,
             keep_best_per_task: false,
             multitask: MultitaskConfig::default(),
+            num_envs: 1,
+            ppo: PpoConfig::default(),
         }
     }
 }
@@ -413,6 +563,37 @@ impl TrainConfig {
         }
         if self.log_every == 0 {
             return Err(RlError::config("log_every", "must be > 0"));
+        }
+        if self.num_envs == 0 || self.num_envs > MAX_ENVS {
+            return Err(RlError::config(
+                "num_envs",
+                format!("must be in 1..={MAX_ENVS}, got {}", self.num_envs),
+            ));
+        }
+        if self.algo.is_sac() && self.num_envs != 1 {
+            return Err(RlError::config(
+                "num_envs",
+                "SAC steps one environment per task (num_envs = 1); batched environments are PPO's",
+            ));
+        }
+        if self.algo == Algo::Ppo {
+            self.ppo.validate()?;
+            let batch = self.num_envs * self.ppo.rollout_steps;
+            if batch < self.ppo.minibatches {
+                return Err(RlError::config(
+                    "ppo.minibatches",
+                    format!(
+                        "must be ≤ num_envs × rollout_steps = {batch}, got {}",
+                        self.ppo.minibatches
+                    ),
+                ));
+            }
+            if self.keep_best {
+                return Err(RlError::config(
+                    "keep_best",
+                    "is SAC's (policy_best.safetensors); PPO reports its last policy",
+                ));
+            }
         }
         if self.multitask.switch_every_episodes == 0 {
             return Err(RlError::config(

@@ -108,27 +108,76 @@ pub fn run_episode<E: Env + ?Sized>(
     Ok(end)
 }
 
-/// Deterministic (mean-action) evaluation of `agent` on `env`: episodes with seeds
-/// `EVAL_SEED_BASE + i`. Returns each episode's return.
+/// An acting closure: `(obs, action)` writes the action.
+pub type ActFn<'a> = Box<dyn FnMut(&[f32], &mut [f32]) + 'a>;
+
+/// A deterministic policy that several threads act with at once, each through its own
+/// acting closure (with its own buffers).
+pub trait Actor: Sync {
+    /// A fresh acting closure: `(obs, action)` writes the deterministic action.
+    fn acting(&self) -> ActFn<'_>;
+}
+
+impl Actor for Agent {
+    fn acting(&self) -> ActFn<'_> {
+        let actor = self.actor();
+        let mut acting = crate::common::Acting::new(actor, self.act_dim(), -20.0, 2.0);
+        let mut dummy = Rng::new(0); // not drawn from by deterministic acting
+        Box::new(move |o, a| acting.act(actor, o, &mut dummy, true, a))
+    }
+}
+
+impl Actor for crate::ppo::PpoPolicy {
+    fn acting(&self) -> ActFn<'_> {
+        let mut scratch = self.scratch(1);
+        Box::new(move |o, a| self.act_mean(&mut scratch, o, a))
+    }
+}
+
+/// Deterministic (mean-action) evaluation of `actor`: episodes with seeds
+/// `EVAL_SEED_BASE + i`, run in parallel on `envs` (rayon; episode i on environment
+/// i mod `envs.len()`). Each episode depends on its seed alone, so the returns are the same
+/// for any number of environments and threads (a test). Returns each episode's return.
 pub fn eval_episodes(
-    agent: &mut Agent,
-    env: &mut dyn Env,
+    actor: &dyn Actor,
+    envs: &mut [Box<dyn Env>],
     episodes: u64,
     max_steps: u64,
 ) -> Result<Vec<f64>, RlError> {
-    let mut dummy = Rng::new(0); // not drawn from by deterministic acting
-    let mut returns = Vec::with_capacity(episodes as usize);
-    for i in 0..episodes {
-        let end = run_episode(
-            env,
-            EVAL_SEED_BASE + i,
-            max_steps,
-            &mut |o, a| agent.act(o, &mut dummy, true, a),
-            &mut |_, _| false,
-        )?;
-        returns.push(end.ret);
+    use rayon::prelude::*;
+    if envs.is_empty() {
+        return Err(RlError::config(
+            "eval_episodes",
+            "no evaluation environment",
+        ));
     }
-    Ok(returns)
+    let e = envs.len();
+    let per_env: Vec<Result<Vec<(u64, f64)>, RlError>> = envs
+        .par_iter_mut()
+        .enumerate()
+        .map(|(k, env)| {
+            let mut act = actor.acting();
+            (k as u64..episodes)
+                .step_by(e)
+                .map(|i| {
+                    run_episode(
+                        env.as_mut(),
+                        EVAL_SEED_BASE + i,
+                        max_steps,
+                        &mut *act,
+                        &mut |_, _| false,
+                    )
+                    .map(|end| (i, end.ret))
+                })
+                .collect()
+        })
+        .collect();
+    let mut all = Vec::with_capacity(episodes as usize);
+    for r in per_env {
+        all.extend(r?);
+    }
+    all.sort_by_key(|&(i, _)| i);
+    Ok(all.into_iter().map(|(_, r)| r).collect())
 }
 
 /// The critic against the truth on one deterministic episode: min_k Q_θk(s_t, a_t) next to
@@ -210,56 +259,132 @@ pub fn q_check(
 /// Longest evaluation episode (a guard for tasks that never end).
 pub const EVAL_MAX_STEPS: u64 = 100_000;
 
+/// One task's trained policy: a SAC agent's actor or a PPO policy.
+#[derive(Debug, Clone)]
+pub enum TaskPolicy {
+    /// SAC (v1, v2): tanh(μ).
+    Sac(Agent),
+    /// PPO: clip(μ(ŝ), −1, 1) on normalised observations.
+    Ppo(crate::ppo::PpoPolicy),
+}
+
+impl TaskPolicy {
+    /// Observation size.
+    pub fn obs_dim(&self) -> usize {
+        match self {
+            TaskPolicy::Sac(a) => a.obs_dim(),
+            TaskPolicy::Ppo(p) => p.obs_dim(),
+        }
+    }
+    /// Action size.
+    pub fn act_dim(&self) -> usize {
+        match self {
+            TaskPolicy::Sac(a) => a.act_dim(),
+            TaskPolicy::Ppo(p) => p.act_dim(),
+        }
+    }
+}
+
+impl Actor for TaskPolicy {
+    fn acting(&self) -> ActFn<'_> {
+        match self {
+            TaskPolicy::Sac(a) => a.acting(),
+            TaskPolicy::Ppo(p) => p.acting(),
+        }
+    }
+}
+
 /// A trained policy loaded from a run directory (deterministic mean actions).
 #[derive(Debug, Clone)]
 pub struct Policy {
     /// The run's configuration.
     pub config: TrainConfig,
-    /// One agent per task.
-    pub agents: Vec<Agent>,
+    /// One policy per task.
+    pub actors: Vec<TaskPolicy>,
     /// Environment steps trained.
     pub trained_steps: u64,
     /// The step each task's policy is from (`trained_steps` unless a per-task `keep_best`
     /// file kept them from different evaluations).
     pub task_steps: Vec<u64>,
     rng: Rng,
+    scratch: Vec<Option<crate::ppo::PolicyScratch>>,
 }
 
 impl Policy {
+    fn new(
+        config: TrainConfig,
+        actors: Vec<TaskPolicy>,
+        trained_steps: u64,
+        task_steps: Vec<u64>,
+    ) -> Self {
+        let scratch = actors
+            .iter()
+            .map(|a| match a {
+                TaskPolicy::Sac(_) => None,
+                TaskPolicy::Ppo(p) => Some(p.scratch(1)),
+            })
+            .collect();
+        Self {
+            config,
+            actors,
+            trained_steps,
+            task_steps,
+            rng: Rng::new(0),
+            scratch,
+        }
+    }
+    /// Number of tasks.
+    pub fn num_tasks(&self) -> usize {
+        self.actors.len()
+    }
     /// Observation size.
     pub fn obs_dim(&self) -> usize {
-        self.agents[0].obs_dim()
+        self.actors[0].obs_dim()
     }
     /// Action size.
     pub fn act_dim(&self) -> usize {
-        self.agents[0].act_dim()
+        self.actors[0].act_dim()
     }
-    /// Mean action tanh(μ(obs)) of task `task`'s policy.
+    /// The deterministic action of task `task`'s policy.
     pub fn act(&mut self, task: usize, obs: &[f32], action: &mut [f32]) {
-        self.agents[task].act(obs, &mut self.rng, true, action);
+        match (&mut self.actors[task], &mut self.scratch[task]) {
+            (TaskPolicy::Sac(a), _) => a.act(obs, &mut self.rng, true, action),
+            (TaskPolicy::Ppo(p), Some(s)) => p.act_mean(s, obs, action),
+            (TaskPolicy::Ppo(p), None) => {
+                let mut s = p.scratch(1);
+                p.act_mean(&mut s, obs, action)
+            }
+        }
     }
 }
 
 /// Load the policies of a policy file (`policy.safetensors`, `policy_best.safetensors`).
 pub fn load_policy_from(path: &Path) -> Result<Policy, RlError> {
+    if path.exists() && crate::ppo_policy_file::is_ppo_policy(path)? {
+        let (config, policies, steps) = crate::ppo_policy_file::read_ppo_policy(path)?;
+        let n = policies.len();
+        let actors = policies.into_iter().map(TaskPolicy::Ppo).collect();
+        return Ok(Policy::new(config, actors, steps, vec![steps; n]));
+    }
     let file = crate::read_policy(path)?;
     let (config, trained_steps) = (file.config.clone(), file.trained_steps);
     let task_steps = file.task_steps.clone();
-    Ok(Policy {
-        config,
-        agents: file.into_agents(),
-        trained_steps,
-        task_steps,
-        rng: Rng::new(0),
-    })
+    let actors = file
+        .into_agents()?
+        .into_iter()
+        .map(TaskPolicy::Sac)
+        .collect();
+    Ok(Policy::new(config, actors, trained_steps, task_steps))
 }
 
 /// Load the policies of the run in `run_dir`: from `checkpoint.bin`, or, in a committed run
-/// without it, from `policy.safetensors`.
+/// without it, from `policy.safetensors` (a PPO run: always from `policy.safetensors`, which
+/// every checkpoint rewrites).
 pub fn load_policy(run_dir: &Path) -> Result<Policy, RlError> {
     let path = run_dir.join(CHECKPOINT_FILE);
-    if !path.exists() && run_dir.join(crate::POLICY_FILE).exists() {
-        return load_policy_from(&run_dir.join(crate::POLICY_FILE));
+    let file = run_dir.join(crate::POLICY_FILE);
+    if file.exists() && (!path.exists() || crate::ppo_policy_file::is_ppo_policy(&file)?) {
+        return load_policy_from(&file);
     }
     let payload = checkpoint::load_file(&path)?;
     let corrupt = |reason: String| RlError::CorruptCheckpoint {
@@ -276,17 +401,17 @@ pub fn load_policy(run_dir: &Path) -> Result<Policy, RlError> {
     let trained_steps = r.u64().map_err(corrupt)?;
     let mut agents = Vec::with_capacity(n);
     for _ in 0..n {
-        let mut ag = Agent::new(&config, o, a, &mut Rng::new(0));
+        let mut ag = Agent::new(&config, o, a, &mut Rng::new(0))?;
         ag.load(&mut r).map_err(corrupt)?;
         agents.push(ag);
     }
-    Ok(Policy {
+    let actors = agents.into_iter().map(TaskPolicy::Sac).collect();
+    Ok(Policy::new(
         config,
-        agents,
+        actors,
         trained_steps,
-        task_steps: vec![trained_steps; n],
-        rng: Rng::new(0),
-    })
+        vec![trained_steps; n],
+    ))
 }
 
 /// Evaluate the run in `run_dir`: `episodes` deterministic episodes per task (seeds
@@ -299,20 +424,21 @@ pub fn evaluate(
     if episodes == 0 {
         return Err(RlError::config("episodes", "must be > 0"));
     }
-    let mut policy = load_policy(run_dir)?;
-    if factory.num_tasks() != policy.agents.len() {
+    let policy = load_policy(run_dir)?;
+    if factory.num_tasks() != policy.num_tasks() {
         return Err(RlError::config(
             "tasks",
             format!(
                 "the run has {} tasks, the factory gives {}",
-                policy.agents.len(),
+                policy.num_tasks(),
                 factory.num_tasks()
             ),
         ));
     }
     let mut tasks = Vec::new();
-    for (k, agent) in policy.agents.iter_mut().enumerate() {
-        let mut env = factory.make_eval(k)?;
+    for (k, agent) in policy.actors.iter().enumerate() {
+        let mut envs = crate::trainer::make_eval_envs(factory, k, episodes)?;
+        let env = &envs[0];
         if env.obs_dim() != agent.obs_dim() {
             return Err(RlError::DimMismatch {
                 what: "observation",
@@ -329,11 +455,12 @@ pub fn evaluate(
                 got: env.act_dim(),
             });
         }
-        let returns = eval_episodes(agent, env.as_mut(), episodes, EVAL_MAX_STEPS)?;
+        let name = env.name().to_string();
+        let returns = eval_episodes(agent, &mut envs, episodes, EVAL_MAX_STEPS)?;
         let mean_return = returns.iter().sum::<f64>() / returns.len() as f64;
         tasks.push(TaskEval {
             task: k,
-            name: env.name().to_string(),
+            name,
             returns,
             mean_return,
         });

@@ -16,9 +16,14 @@ pub mod env_factory;
 pub mod error;
 pub mod evaluate;
 pub mod nn;
+pub mod obs_norm;
 pub mod policy_file;
+pub mod ppo;
+pub mod ppo_policy_file;
+pub mod ppo_runner;
 pub mod replay;
 pub mod rng;
+pub mod rollout;
 pub mod sac_v1;
 pub mod sac_v2;
 pub mod train;
@@ -27,17 +32,19 @@ pub mod trainer_checkpoint;
 
 pub use agent::Agent;
 pub use best_policy::BestPolicy;
-pub use config::{Algo, MultitaskConfig, TrainConfig};
+pub use config::{Algo, MultitaskConfig, PpoConfig, TrainConfig};
 pub use env_factory::{EnvFactory, FnFactory, PendulumTasks};
 pub use error::RlError;
 pub use evaluate::{
-    EpisodeEnd, EvalSummary, Policy, QCheck, StepView, TaskEval, evaluate, load_policy,
-    load_policy_from, q_check, run_episode,
+    Actor, EpisodeEnd, EvalSummary, Policy, QCheck, StepView, TaskEval, TaskPolicy, evaluate,
+    load_policy, load_policy_from, q_check, run_episode,
 };
 pub use policy_file::{
     BEST_POLICY_FILE, POLICY_FILE, PolicyFile, PolicyMeta, load_policy_file,
     load_policy_safetensors, read_policy, write_agents, write_policy,
 };
+pub use ppo::{Ppo, PpoPolicy};
+pub use ppo_runner::{PpoRunner, train_ppo};
 pub use replay::{Batch, ReplayBuffer};
 pub use rng::Rng;
 pub use sac_v1::SacV1;

@@ -89,18 +89,18 @@ impl PolicyFile {
     }
 
     /// One agent per task with these actors (critics freshly initialised: for acting only).
-    pub fn into_agents(self) -> Vec<Agent> {
+    pub fn into_agents(self) -> Result<Vec<Agent>, RlError> {
         let (o, a) = (self.obs_dim(), self.act_dim());
         let config = self.config;
         self.actors
             .into_iter()
             .map(|actor| {
-                let mut agent = Agent::new(&config, o, a, &mut Rng::new(0));
+                let mut agent = Agent::new(&config, o, a, &mut Rng::new(0))?;
                 match &mut agent {
                     Agent::V1(s) => s.actor = actor,
                     Agent::V2(s) => s.actor = actor,
                 }
-                agent
+                Ok(agent)
             })
             .collect()
     }
@@ -116,7 +116,7 @@ pub fn load_policy_safetensors(run_dir: &Path) -> Result<(TrainConfig, Vec<Agent
 pub fn load_policy_file(path: &Path) -> Result<(TrainConfig, Vec<Agent>, u64), RlError> {
     let file = read_policy(path)?;
     let (config, steps) = (file.config.clone(), file.trained_steps);
-    Ok((config, file.into_agents(), steps))
+    Ok((config, file.into_agents()?, steps))
 }
 
 /// Write the agents' actors to `path` (atomically); see [`write_policy`].
@@ -176,7 +176,7 @@ pub fn read_policy(path: &Path) -> Result<PolicyFile, RlError> {
     })
 }
 
-fn bad(path: &Path, culprit: impl Into<String>, reason: impl Into<String>) -> RlError {
+pub(crate) fn bad(path: &Path, culprit: impl Into<String>, reason: impl Into<String>) -> RlError {
     RlError::PolicyFile {
         path: path.display().to_string(),
         culprit: culprit.into(),
@@ -245,7 +245,7 @@ fn check_actors(path: &Path, actors: &[&Mlp], meta: &PolicyMeta) -> Result<(), R
 
 /// Layer tensors of task `k`'s actor: (name, shape, little-endian f32 bytes), weights
 /// transposed from our column-major `out × in` to row-major `[out, in]`.
-fn actor_tensors(k: usize, actor: &Mlp) -> Vec<(String, Vec<usize>, Vec<u8>)> {
+pub(crate) fn actor_tensors(k: usize, actor: &Mlp) -> Vec<(String, Vec<usize>, Vec<u8>)> {
     let sizes = actor.sizes();
     let mut out = Vec::with_capacity(2 * actor.num_layers());
     for l in 0..actor.num_layers() {
@@ -260,7 +260,7 @@ fn actor_tensors(k: usize, actor: &Mlp) -> Vec<(String, Vec<usize>, Vec<u8>)> {
     out
 }
 
-fn le_bytes(xs: &[f32]) -> Vec<u8> {
+pub(crate) fn le_bytes(xs: &[f32]) -> Vec<u8> {
     xs.iter().flat_map(|x| x.to_le_bytes()).collect()
 }
 
@@ -295,7 +295,7 @@ fn metadata(actor: &Mlp, meta: &PolicyMeta) -> HashMap<String, String> {
 
 /// The same file with its JSON header's keys sorted (the crate writes the metadata map in
 /// hash order); the header keeps its length, so the data offsets stay valid.
-fn sorted_header(mut bytes: Vec<u8>) -> Result<Vec<u8>, String> {
+pub(crate) fn sorted_header(mut bytes: Vec<u8>) -> Result<Vec<u8>, String> {
     let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
     let header: serde_json::Value =
         serde_json::from_slice(&bytes[8..8 + n]).map_err(|e| e.to_string())?;
@@ -432,7 +432,12 @@ fn check_tensor_names(
 }
 
 /// Task `k`'s actor of layer sizes `sizes` from the file's tensors.
-fn read_actor(path: &Path, st: &SafeTensors, k: usize, sizes: &[usize]) -> Result<Mlp, RlError> {
+pub(crate) fn read_actor(
+    path: &Path,
+    st: &SafeTensors,
+    k: usize,
+    sizes: &[usize],
+) -> Result<Mlp, RlError> {
     let mut m = Mlp::new(sizes, &mut Rng::new(0));
     for l in 0..m.num_layers() {
         let (inp, rows) = (sizes[l], sizes[l + 1]);
@@ -448,7 +453,7 @@ fn read_actor(path: &Path, st: &SafeTensors, k: usize, sizes: &[usize]) -> Resul
 }
 
 /// Tensor `name` as f32 values (row-major), checked for dtype, shape and finiteness.
-fn read_f32(
+pub(crate) fn read_f32(
     path: &Path,
     st: &SafeTensors,
     name: &str,

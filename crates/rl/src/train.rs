@@ -108,6 +108,9 @@ pub fn train(
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<TrainSummary, RlError> {
     config.validate()?;
+    if config.algo == crate::Algo::Ppo {
+        return crate::ppo_runner::train_ppo(config, factory, out_dir, resume, progress);
+    }
     let ckpt = out_dir.join(CHECKPOINT_FILE);
     let log_path = out_dir.join(LOG_FILE);
     let timing_path = out_dir.join(TIMING_FILE);

@@ -23,7 +23,8 @@ pub struct Trainer {
     /// One shared buffer, or one per task.
     pub buffers: Vec<ReplayBuffer>,
     pub(crate) envs: Vec<Box<dyn Env>>,
-    pub(crate) eval_envs: Vec<Box<dyn Env>>,
+    /// Per task, the environments its evaluation episodes run on in parallel.
+    pub(crate) eval_envs: Vec<Vec<Box<dyn Env>>>,
     pub(crate) obs_dim: usize,
     pub(crate) act_dim: usize,
     pub(crate) batch: Batch,
@@ -78,6 +79,19 @@ pub fn penalized_reward(config: &TrainConfig, reward: f64, action: &[f32]) -> f6
     reward - lam * ms
 }
 
+/// The environments task `task`'s evaluations run on in parallel: one per episode, at most
+/// one per rayon thread (the returns do not depend on how many).
+pub(crate) fn make_eval_envs(
+    factory: &dyn EnvFactory,
+    task: usize,
+    episodes: u64,
+) -> Result<Vec<Box<dyn Env>>, RlError> {
+    let n = (episodes as usize).clamp(1, rayon::current_num_threads().max(1));
+    (0..n)
+        .map(|_| factory.make_eval(task).map_err(RlError::from))
+        .collect()
+}
+
 impl Trainer {
     /// A fresh learner for `factory`'s tasks (validates the config and the task sizes).
     pub fn new(config: &TrainConfig, factory: &dyn EnvFactory) -> Result<Self, RlError> {
@@ -90,7 +104,7 @@ impl Trainer {
         let mut eval_envs = Vec::with_capacity(n);
         for k in 0..n {
             envs.push(factory.make(k)?);
-            eval_envs.push(factory.make_eval(k)?);
+            eval_envs.push(make_eval_envs(factory, k, config.eval_episodes)?);
         }
         let (o, a) = (envs[0].obs_dim(), envs[0].act_dim());
         for (k, e) in envs.iter().enumerate() {
@@ -114,7 +128,7 @@ impl Trainer {
         let seed = config.seed;
         let agents = (0..n)
             .map(|k| Agent::new(config, o, a, &mut Rng::new(mix_seed(seed, 100 + k as u64))))
-            .collect();
+            .collect::<Result<Vec<_>, _>>()?;
         let nbuf = if config.multitask.shared_buffer { 1 } else { n };
         let buffers = (0..nbuf)
             .map(|_| ReplayBuffer::new(o, a, config.buffer_size))
@@ -127,7 +141,7 @@ impl Trainer {
                 "losses/actor",
                 "charts/alpha",
             ],
-            crate::config::Algo::V2 => [
+            crate::config::Algo::V2 | crate::config::Algo::Ppo => [
                 "losses/q0",
                 "losses/q1",
                 "losses/actor",
@@ -321,8 +335,8 @@ impl Trainer {
         if self.config.eval_every > 0 && self.step.is_multiple_of(self.config.eval_every) {
             for k in 0..self.num_tasks() {
                 let r = eval_episodes(
-                    &mut self.agents[k],
-                    self.eval_envs[k].as_mut(),
+                    &self.agents[k],
+                    &mut self.eval_envs[k],
                     self.config.eval_episodes,
                     EVAL_MAX_STEPS,
                 )?;
@@ -331,7 +345,7 @@ impl Trainer {
                 self.log_row(k, "charts/eval_return", mean);
                 let check = q_check(
                     &mut self.agents[k],
-                    self.eval_envs[k].as_mut(),
+                    self.eval_envs[k][0].as_mut(),
                     EVAL_SEED_BASE,
                     &self.config,
                 )?;
@@ -350,15 +364,15 @@ impl Trainer {
         let mut out = Vec::new();
         for k in 0..self.num_tasks() {
             let returns = eval_episodes(
-                &mut self.agents[k],
-                self.eval_envs[k].as_mut(),
+                &self.agents[k],
+                &mut self.eval_envs[k],
                 episodes,
                 EVAL_MAX_STEPS,
             )?;
             let mean_return = returns.iter().sum::<f64>() / returns.len().max(1) as f64;
             out.push(TaskEval {
                 task: k,
-                name: self.eval_envs[k].name().to_string(),
+                name: self.eval_envs[k][0].name().to_string(),
                 returns,
                 mean_return,
             });

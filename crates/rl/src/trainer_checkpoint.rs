@@ -187,7 +187,7 @@ fn check_dims(tr: &Trainer, n: usize, o: usize, a: usize) -> Result<(), RlError>
 }
 
 /// Resuming may change only `total_steps`; any other difference is an error naming the field.
-fn compare_configs(saved: &TrainConfig, given: &TrainConfig) -> Result<(), RlError> {
+pub(crate) fn compare_configs(saved: &TrainConfig, given: &TrainConfig) -> Result<(), RlError> {
     let mut s = serde_json::to_value(saved).unwrap();
     let mut g = serde_json::to_value(given).unwrap();
     s["total_steps"] = 0.into();

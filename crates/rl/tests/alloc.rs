@@ -37,7 +37,7 @@ fn gradient_step_allocates_nothing() {
             batch_size: 128,
             ..TrainConfig::default()
         };
-        let mut agent = Agent::new(&cfg, o, a, &mut rng);
+        let mut agent = Agent::new(&cfg, o, a, &mut rng).unwrap();
         let mut batch = Batch::new(o, a, cfg.batch_size);
         let mut action = vec![0.0f32; a];
         // warm-up: faer's per-thread scratch space is set up on the first products

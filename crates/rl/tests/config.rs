@@ -242,7 +242,8 @@ fn actor_init_options_shape_the_initial_policy_and_warmup() {
             5,
             2,
             &mut Rng::new(1),
-        );
+        )
+        .unwrap();
         let b = lunar_rl::Agent::new(
             &TrainConfig {
                 algo,
@@ -251,7 +252,8 @@ fn actor_init_options_shape_the_initial_policy_and_warmup() {
             5,
             2,
             &mut Rng::new(1),
-        );
+        )
+        .unwrap();
         let (pa, pb) = (&a.actor().params, &b.actor().params);
         let n = pa.len();
         // last layer: 256·4 weights then 4 biases (μ0, μ1, log σ0, log σ1)

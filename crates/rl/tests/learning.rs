@@ -45,8 +45,8 @@ fn short_run(algo: Algo, steps: u64) -> f64 {
     while tr.step < cfg.total_steps {
         tr.step_once().unwrap();
     }
-    let mut env = Pendulum::new();
-    let r = eval_episodes(&mut tr.agents[0], &mut env, 10, 1000).unwrap();
+    let mut envs: Vec<Box<dyn Env>> = vec![Box::new(Pendulum::new())];
+    let r = eval_episodes(&tr.agents[0], &mut envs, 10, 1000).unwrap();
     let mean = r.iter().sum::<f64>() / r.len() as f64;
     eprintln!(
         "{algo:?}: {steps} steps in {:.1} s, eval mean {mean:.1}",

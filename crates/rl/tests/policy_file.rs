@@ -37,7 +37,7 @@ fn config(algo: Algo) -> TrainConfig {
 fn agents(cfg: &TrainConfig, tasks: usize, seed: u64) -> Vec<Agent> {
     let mut rng = Rng::new(seed);
     (0..tasks)
-        .map(|_| Agent::new(cfg, OBS, ACT, &mut rng))
+        .map(|_| Agent::new(cfg, OBS, ACT, &mut rng).unwrap())
         .collect()
 }
 
@@ -209,7 +209,15 @@ fn trained_run_written_and_read_back_acts_as_its_checkpoint() {
         trained_steps: policy.trained_steps,
         task_steps: None,
     };
-    write_agents(&dir.join(POLICY_FILE), &policy.agents, &meta).unwrap();
+    let sac: Vec<Agent> = policy
+        .actors
+        .iter()
+        .map(|a| match a {
+            lunar_rl::TaskPolicy::Sac(x) => x.clone(),
+            lunar_rl::TaskPolicy::Ppo(_) => panic!("a SAC run"),
+        })
+        .collect();
+    write_agents(&dir.join(POLICY_FILE), &sac, &meta).unwrap();
     let (config, mut agents, steps) = load_policy_safetensors(&dir).unwrap();
     assert_eq!((&config, steps), (&cfg, 400));
     let (obs, mut a, mut b) = ([0.3f32, -0.8, 1.7], [0.0f32], [0.0f32]);
@@ -217,7 +225,7 @@ fn trained_run_written_and_read_back_acts_as_its_checkpoint() {
     agents[0].act(&obs, &mut Rng::new(0), true, &mut b);
     assert!(a[0].abs() > 0.0);
     assert_eq!(a[0].to_bits(), b[0].to_bits());
-    let mut ours = policy.agents.clone();
+    let mut ours = sac;
     assert_eq!(action_bits(&mut agents, 100), action_bits(&mut ours, 100));
 }
 
@@ -229,7 +237,7 @@ fn jump_sized_policy_file_is_small() {
     let cfg = TrainConfig::default();
     let mut rng = Rng::new(1);
     let two: Vec<Agent> = (0..2)
-        .map(|_| Agent::new(&cfg, lunar_env::OBS_DIM, lunar_env::ACT_DIM, &mut rng))
+        .map(|_| Agent::new(&cfg, lunar_env::OBS_DIM, lunar_env::ACT_DIM, &mut rng).unwrap())
         .collect();
     write_agents(&dir.join(POLICY_FILE), &two, &meta(&cfg, 2)).unwrap();
     let len = std::fs::metadata(dir.join(POLICY_FILE)).unwrap().len();

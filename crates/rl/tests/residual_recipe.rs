@@ -158,7 +158,7 @@ fn q_check_compares_the_critic_with_the_discounted_return_of_the_same_states() {
         ..TrainConfig::default()
     };
     let mut env = Countdown { len: 10, t: 0 };
-    let mut agent = Agent::new(&cfg, 1, 1, &mut Rng::new(7));
+    let mut agent = Agent::new(&cfg, 1, 1, &mut Rng::new(7)).unwrap();
     let c = q_check(&mut agent, &mut env, 0, &cfg).unwrap().unwrap();
     // G_t = (1 − γ^(10 − t)) / (1 − γ), every state counts after a termination.
     let mc: f64 = (0..10)

@@ -501,10 +501,10 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     let mut tasks = Vec::new();
     let mut stage_rows = Vec::new();
     let jump_tasks = jump_tasks(&task)?;
-    if policy.agents.len() != jump_tasks.len().max(1) {
+    if policy.num_tasks() != jump_tasks.len().max(1) {
         bail!(
             "the checkpoint holds {} policies, task `{task}` needs {}",
-            policy.agents.len(),
+            policy.num_tasks(),
             jump_tasks.len().max(1)
         );
     }

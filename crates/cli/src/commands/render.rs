@@ -144,10 +144,10 @@ fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)>
         load_policy(run).with_context(|| format!("run {}", run.display()))?
     };
     let tasks = jump_tasks(&policy.config.task)?;
-    if policy.agents.len() != tasks.len().max(1) {
+    if policy.num_tasks() != tasks.len().max(1) {
         bail!(
             "the checkpoint holds {} policies, task `{}` needs {}",
-            policy.agents.len(),
+            policy.num_tasks(),
             policy.config.task,
             tasks.len().max(1)
         );

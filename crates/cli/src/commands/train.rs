@@ -53,6 +53,8 @@ pub enum AlgoArg {
     V1,
     /// Twin target Qs, automatic α.
     V2,
+    /// PPO on `num_envs` batched environments (the config's `[ppo]` table).
+    Ppo,
 }
 
 /// `lunar-leap train` arguments.
@@ -65,7 +67,7 @@ pub struct TrainArgs {
     /// Task (overrides the config's `task`).
     #[arg(long, value_enum)]
     pub task: Option<TaskArg>,
-    /// SAC version (overrides the config's `algo`).
+    /// Learner (overrides the config's `algo`): SAC v1 / v2, or PPO.
     #[arg(long, value_enum)]
     pub algo: Option<AlgoArg>,
     /// Master seed (overrides the config's `seed`).
@@ -269,6 +271,7 @@ pub fn resolve_config(args: &TrainArgs) -> Result<(TrainConfig, PathBuf)> {
         cfg.algo = match a {
             AlgoArg::V1 => Algo::V1,
             AlgoArg::V2 => Algo::V2,
+            AlgoArg::Ppo => Algo::Ppo,
         };
     }
     if let Some(s) = args.seed {
@@ -298,6 +301,7 @@ pub fn resolve_config(args: &TrainArgs) -> Result<(TrainConfig, PathBuf)> {
             let algo = match cfg.algo {
                 Algo::V1 => "v1",
                 Algo::V2 => "v2",
+                Algo::Ppo => "ppo",
             };
             PathBuf::from(format!("runs/{}-{algo}-seed{}", cfg.task, cfg.seed))
         }
