@@ -46,6 +46,10 @@ enum Command {
     /// Motion snapshots (Figs. 6, 9, 12, 14): the robot's collision shapes from the side at
     /// chosen moments of one rollout, overlaid on one world-scale strip (PNG).
     Render(commands::render::RenderArgs),
+    /// Benchmarks that time us in one run and print the ratios (`throughput`: environment
+    /// and training steps per second).
+    #[command(subcommand)]
+    Bench(commands::bench::BenchCommand),
 }
 
 fn main() -> ExitCode {
@@ -60,6 +64,7 @@ fn main() -> ExitCode {
         Command::Mptg(cmd) => commands::mptg::run(cmd),
         Command::Rollout(args) => commands::rollout::run(args),
         Command::Render(args) => commands::render::run(args),
+        Command::Bench(cmd) => commands::bench::run(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

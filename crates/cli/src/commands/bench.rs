@@ -1,0 +1,230 @@
+//! `lunar-leap bench throughput`: control steps per second of the plane task (one environment
+//! on one thread; a batch on every core) and end-to-end training steps per second of the
+//! learners on their recipes (SAC v1 as the 3M-DRL headline, PPO as `ppo-plane.toml`), all
+//! measured in the same process so that the ratios mean something on any machine.
+//!
+//! The recipes are read from `assets/train/` (run from the repository root). Training is timed
+//! after its warm-up (SAC: from `learning_starts` on, where every step takes a gradient step)
+//! and without evaluations, which `eval_every` would add on top.
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Subcommand};
+use lunar_env::{Env, JumpEnv, VecEnv};
+use lunar_rl::{PpoRunner, TrainConfig, Trainer};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// `lunar-leap bench` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Environment and training throughput (steps per second), one run, ratios.
+    Throughput(ThroughputArgs),
+}
+
+/// `lunar-leap bench throughput` arguments.
+#[derive(Debug, Args)]
+pub struct ThroughputArgs {
+    /// Control steps per environment in the environment measurements.
+    #[arg(long, default_value_t = 2000)]
+    pub env_steps: usize,
+    /// Environments of the batched measurement.
+    #[arg(long, default_value_t = 16)]
+    pub num_envs: usize,
+    /// SAC steps timed after its warm-up.
+    #[arg(long, default_value_t = 1000)]
+    pub sac_steps: u64,
+    /// PPO iterations timed.
+    #[arg(long, default_value_t = 10)]
+    pub ppo_iterations: u64,
+    /// The SAC recipe (its plane task is timed).
+    #[arg(long, default_value = "assets/train/3m-drl.toml")]
+    pub sac_config: PathBuf,
+    /// The PPO recipe.
+    #[arg(long, default_value = "assets/train/ppo-plane.toml")]
+    pub ppo_config: PathBuf,
+    /// Print JSON only.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write the JSON to this file.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// One measurement.
+#[derive(Debug, Serialize)]
+struct Row {
+    name: &'static str,
+    what: String,
+    threads: usize,
+    steps: u64,
+    seconds: f64,
+    steps_per_second: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    cores: usize,
+    rows: Vec<Row>,
+    /// Batched environments / one environment.
+    batched_over_single: f64,
+    /// PPO end to end / SAC v1 end to end.
+    ppo_over_sac: f64,
+}
+
+/// Run the `bench` subcommand.
+pub fn run(cmd: BenchCommand) -> Result<()> {
+    match cmd {
+        BenchCommand::Throughput(args) => throughput(&args),
+    }
+}
+
+fn load(path: &Path) -> Result<TrainConfig> {
+    TrainConfig::load(path).with_context(|| {
+        format!(
+            "cannot load {} (run from the repository root)",
+            path.display()
+        )
+    })
+}
+
+fn plane_envs(cfg: &TrainConfig, n: usize) -> Result<Vec<Box<dyn Env>>> {
+    let settings = crate::commands::train::jump_settings(cfg, lunar_env::Task::Plane, None)?;
+    (0..n)
+        .map(|_| Ok(Box::new(JumpEnv::new(settings.clone())?) as Box<dyn Env>))
+        .collect()
+}
+
+/// `n` environments stepped `steps` times with zero residuals (the prior alone) on a pool of
+/// `threads` threads.
+fn env_rate(cfg: &TrainConfig, n: usize, steps: usize, threads: usize) -> Result<Row> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    let mut batch = VecEnv::new(plane_envs(cfg, n)?, 0)?;
+    let actions = vec![0.0f32; n * batch.act_dim()];
+    let seconds = pool.install(|| -> Result<f64> {
+        batch.reset()?;
+        let t = Instant::now();
+        for _ in 0..steps {
+            batch.step(&actions)?;
+        }
+        Ok(t.elapsed().as_secs_f64())
+    })?;
+    let total = (n * steps) as u64;
+    Ok(Row {
+        name: if n == 1 { "env_single" } else { "env_batched" },
+        what: format!("plane task, {n} env(s), control steps (20 ms over 1 ms physics)"),
+        threads,
+        steps: total,
+        seconds,
+        steps_per_second: total as f64 / seconds,
+    })
+}
+
+fn sac_rate(path: &Path, steps: u64) -> Result<Row> {
+    let mut cfg = load(path)?;
+    cfg.task = "plane".into();
+    cfg.eval_every = 0;
+    cfg.keep_best = false;
+    cfg.keep_best_per_task = false;
+    cfg.learning_starts = cfg.batch_size as u64;
+    cfg.actor_starts = 0;
+    cfg.total_steps = cfg.learning_starts + steps;
+    let factory = crate::commands::train::factory(&cfg, None)?;
+    let mut tr = Trainer::new(&cfg, factory.as_ref())?;
+    while tr.step < cfg.learning_starts {
+        tr.step_once()?;
+    }
+    let t = Instant::now();
+    while tr.step < cfg.total_steps {
+        tr.step_once()?;
+    }
+    let seconds = t.elapsed().as_secs_f64();
+    Ok(Row {
+        name: "sac_v1_recipe",
+        what: format!(
+            "SAC v1, {} (plane), 1 env, {} update(s) per step, one actor step per {}",
+            path.display(),
+            cfg.updates_per_step,
+            cfg.actor_every
+        ),
+        threads: 1,
+        steps,
+        seconds,
+        steps_per_second: steps as f64 / seconds,
+    })
+}
+
+fn ppo_rate(path: &Path, iterations: u64) -> Result<Row> {
+    let mut cfg = load(path)?;
+    cfg.eval_every = 0;
+    let factory = crate::commands::train::factory(&cfg, None)?;
+    let mut run = PpoRunner::new(&cfg, factory.as_ref())?;
+    run.iterate()?; // warm-up: first products, first resets
+    let (start, t) = (run.step, Instant::now());
+    for _ in 0..iterations {
+        run.iterate()?;
+    }
+    let seconds = t.elapsed().as_secs_f64();
+    let steps = run.step - start;
+    Ok(Row {
+        name: "ppo_recipe",
+        what: format!(
+            "PPO, {} ({}), {} envs × {} steps per rollout, {} epochs × {} minibatches",
+            path.display(),
+            cfg.task,
+            cfg.num_envs,
+            cfg.ppo.rollout_steps,
+            cfg.ppo.epochs,
+            cfg.ppo.minibatches
+        ),
+        threads: rayon::current_num_threads(),
+        steps,
+        seconds,
+        steps_per_second: steps as f64 / seconds,
+    })
+}
+
+fn throughput(args: &ThroughputArgs) -> Result<()> {
+    if args.env_steps == 0 || args.num_envs == 0 || args.sac_steps == 0 || args.ppo_iterations == 0
+    {
+        bail!("--env-steps, --num-envs, --sac-steps and --ppo-iterations must be > 0");
+    }
+    let cores = rayon::current_num_threads();
+    let ppo_cfg = load(&args.ppo_config)?;
+    let single = env_rate(&ppo_cfg, 1, args.env_steps, 1)?;
+    let batched = env_rate(&ppo_cfg, args.num_envs, args.env_steps, cores)?;
+    let sac = sac_rate(&args.sac_config, args.sac_steps)?;
+    let ppo = ppo_rate(&args.ppo_config, args.ppo_iterations)?;
+    let report = Report {
+        cores,
+        batched_over_single: batched.steps_per_second / single.steps_per_second,
+        ppo_over_sac: ppo.steps_per_second / sac.steps_per_second,
+        rows: vec![single, batched, sac, ppo],
+    };
+    let json = serde_json::to_string_pretty(&report)?;
+    if let Some(p) = &args.out {
+        if let Some(d) = p.parent() {
+            std::fs::create_dir_all(d)?;
+        }
+        std::fs::write(p, &json).with_context(|| format!("cannot write {}", p.display()))?;
+    }
+    if args.json {
+        println!("{json}");
+        return Ok(());
+    }
+    println!("| measurement | threads | steps | s | steps/s |");
+    println!("|---|---|---|---|---|");
+    for r in &report.rows {
+        println!(
+            "| {} ({}) | {} | {} | {:.2} | {:.0} |",
+            r.name, r.what, r.threads, r.steps, r.seconds, r.steps_per_second
+        );
+    }
+    println!(
+        "\nbatched / single: {:.2}×   PPO / SAC v1 end to end: {:.1}×   ({cores} threads)",
+        report.batched_over_single, report.ppo_over_sac
+    );
+    Ok(())
+}
