@@ -14,7 +14,10 @@ run's budget changed (see run_state.py).
 Backends: `local` runs --jobs processes side by side (default: the core count); `ray` submits the
 same runs as Ray tasks of one CPU each to `ray.init(address=--ray-address)` (default: a new
 local instance of --jobs CPUs). On a cluster every node needs the repository (with the built
-binary) at the same path and the --out directory on a shared file system.
+binary) at the same path and the --out directory on a shared file system. A new local instance,
+or an address on loopback (127.0.0.1, ::1, localhost), keeps every Ray process on 127.0.0.1: such
+a head must itself be started on loopback, as test_ablations.py does. After connecting, the ray
+backend prints one line `ray addresses: gcs=... driver=... node=...` of the addresses Ray reports.
 
 --smoke: every variant for a few thousand steps on the spec's smoke seeds, into a temporary
 directory unless --out is given. It checks the plumbing; its numbers mean nothing.
@@ -127,8 +130,36 @@ def run_local(jobs, n):
             yield f.result()
 
 
+LOOPBACK = ("127.0.0.1", "::1", "localhost")
+# Ray (2.60, on Linux) replaces a loopback node or GCS address (127.0.0.1, ::1, localhost) by the
+# machine's routable one, the interface routed towards 8.8.8.8
+# (ray._private.services.resolve_ip_for_localhost): `--ray-address 127.0.0.1:PORT` would be dialled
+# on eth0. With this switch off, as on macOS and Windows, it keeps loopback.
+RAY_CLUSTER_SWITCH = "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"
+
+
+def address_host(address):
+    """The host of `host:port`, `[v6]:port` or a bare host."""
+    if address.startswith("["):
+        return address[1 : address.index("]")]
+    return address.rsplit(":", 1)[0] if address.count(":") == 1 else address
+
+
+def ray_addresses(ray, info):
+    """Every address Ray reports for this driver (`info`: ray.init's address_info) and the
+    cluster: the GCS the driver joined, the driver's node, the dashboard if it runs, each node."""
+    pairs = [("gcs", info["gcs_address"]), ("driver", info["node_ip_address"])]
+    pairs += [("dashboard", info["webui_url"])] if info.get("webui_url") else []
+    pairs += [("node", n["NodeManagerAddress"]) for n in ray.nodes()]
+    return pairs
+
+
 def run_ray(jobs, n, address):
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")  # no reports leave the machine
+    # a new local instance, or a head on this machine's loopback: every Ray process stays on it
+    loopback = address is None or ("://" not in address and address_host(address) in LOOPBACK)
+    if loopback:
+        os.environ[RAY_CLUSTER_SWITCH] = "0"  # read when ray is imported
     try:
         import ray
     except ImportError:
@@ -136,11 +167,14 @@ def run_ray(jobs, n, address):
             "--backend ray needs the `ray` package: "
             "pip install -r scripts/research/requirements.txt"
         )
+    node_ip = {"_node_ip_address": "127.0.0.1"} if loopback else {}
     if address:
-        ray.init(address=address, log_to_driver=False)
+        ctx = ray.init(address=address, log_to_driver=False, **node_ip)
     else:
-        ray.init(num_cpus=n, include_dashboard=False, log_to_driver=False)
+        ctx = ray.init(num_cpus=n, include_dashboard=False, log_to_driver=False, **node_ip)
     try:
+        pairs = ray_addresses(ray, ctx.address_info)
+        print("ray addresses: " + " ".join(f"{k}={v}" for k, v in pairs), flush=True)
         remote = ray.remote(num_cpus=1, max_retries=0)(execute)
         pending = [remote.remote(j) for j in jobs]
         while pending:
