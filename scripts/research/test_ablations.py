@@ -13,6 +13,7 @@ import contextlib
 import io
 import json
 import os
+import secrets
 import shutil
 import signal
 import socket
@@ -26,6 +27,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
+import ablations  # noqa: E402
 import claims as claims_mod  # noqa: E402
 import experiment_spec  # noqa: E402
 import headroom  # noqa: E402
@@ -421,7 +423,9 @@ class SmokeTest(unittest.TestCase):
             raise RuntimeError(f"{BIN} missing: cargo build --release --bin lunar-leap")
         cls.tmp = tempfile.mkdtemp(prefix="ablations-smoke-")
         cls.spec = experiment_spec.load(SPEC, ROOT)
-        cls.env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+        # no RAY_ADDRESS, RAY_AUTH_TOKEN... of the caller's: the test's Ray cluster is its own
+        env = {k: v for k, v in os.environ.items() if not k.startswith("RAY_")}
+        cls.env = {**env, "RAY_USAGE_STATS_ENABLED": "0"}
         cls.seconds = {}
 
     @classmethod
@@ -432,7 +436,7 @@ class SmokeTest(unittest.TestCase):
             file=sys.stderr,
         )
 
-    def sweep(self, out, *extra):
+    def sweep(self, out, *extra, env=None):
         argv = [
             sys.executable,
             os.path.join(HERE, "ablations.py"),
@@ -446,7 +450,7 @@ class SmokeTest(unittest.TestCase):
             *extra,
         ]
         start = time.time()
-        r = cli(argv, env=self.env)
+        r = cli(argv, env=env or self.env)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         return r.stdout, time.time() - start
 
@@ -493,16 +497,38 @@ class SmokeTest(unittest.TestCase):
         self.assertIn("(7 already finished)", stdout)
         return out
 
+    def ray_env(self):
+        """The environment of the test's Ray head and of the driver joining it.
+
+        Ray 2.60 turns token authentication on by default: `ray start --head` as soon as it finds
+        a token (RAY_AUTH_TOKEN, then the file RAY_AUTH_TOKEN_PATH, then ~/.ray/auth_token),
+        ray.init() for a new local instance always, while a driver given an explicit address
+        only with RAY_AUTH_MODE=token. A head that found some token beside a driver that did not
+        look matches the CI failure of issue 28 (InvalidAuthToken for 20 s). Authentication stays
+        on here, with a token of the test's own: a cluster on loopback still accepts any local
+        user's connection, and with a token only the holder of this 0600 file in the test's 0700
+        temporary directory can run code on it. ~/.ray is neither read nor written.
+        """
+        token = os.path.join(self.tmp, "ray_auth_token")
+        with open(os.open(token, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600), "w") as f:
+            f.write(secrets.token_hex(32))  # as `ray get-auth-token --generate`
+        return {**self.env, "RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN_PATH": token}
+
     def ray_sweep(self):
         out = os.path.join(self.tmp, "ray")
         port = free_port()
         ray = os.path.join(os.path.dirname(sys.executable), "ray")
+        env = self.ray_env()
+        # Ray would replace 127.0.0.1 by the routable address (see ablations.RAY_CLUSTER_SWITCH);
+        # ablations.py sets the switch itself for a loopback --ray-address, the head needs it here
+        head_env = {**env, ablations.RAY_CLUSTER_SWITCH: "0"}
         head = subprocess.Popen(
             [
                 ray,
                 "start",
                 "--head",
                 "--block",
+                "--node-ip-address=127.0.0.1",
                 "--port",
                 str(port),
                 "--num-cpus",
@@ -512,7 +538,7 @@ class SmokeTest(unittest.TestCase):
                 "--temp-dir",
                 os.path.join(self.tmp, "ray"),
             ],
-            env=self.env,
+            env=head_env,
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
             start_new_session=True,
@@ -520,7 +546,9 @@ class SmokeTest(unittest.TestCase):
         try:
             wait_for_port(port, RAY_START_SECONDS, head)
             start = time.time()
-            self.sweep(out, "--backend", "ray", "--ray-address", f"127.0.0.1:{port}")
+            stdout, _ = self.sweep(
+                out, "--backend", "ray", "--ray-address", f"127.0.0.1:{port}", env=env
+            )
             self.seconds["ray"] = time.time() - start
         finally:
             os.killpg(head.pid, signal.SIGINT)
@@ -529,7 +557,17 @@ class SmokeTest(unittest.TestCase):
             except subprocess.TimeoutExpired:
                 os.killpg(head.pid, signal.SIGKILL)
                 head.wait()
+        self.assert_loopback(stdout, port)
         return out
+
+    def assert_loopback(self, stdout, port):
+        """Every address Ray reported to the driver (its one `ray addresses:` line) is loopback:
+        the GCS it joined is the test's head, its own node and the cluster's one node 127.0.0.1."""
+        lines = [line for line in stdout.splitlines() if line.startswith("ray addresses: ")]
+        self.assertEqual(len(lines), 1, stdout)
+        pairs = [kv.split("=", 1) for kv in lines[0].removeprefix("ray addresses: ").split()]
+        want = [["gcs", f"127.0.0.1:{port}"], ["driver", "127.0.0.1"], ["node", "127.0.0.1"]]
+        self.assertEqual(pairs, want, lines[0])
 
     def test_smoke_on_both_backends_then_report(self):
         local = self.local_sweep()
