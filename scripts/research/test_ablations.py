@@ -41,6 +41,22 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 SPEC = os.path.join(ROOT, "assets", "experiments", "paper.toml")
 BIN = os.path.join(ROOT, "target", "release", "lunar-leap")
 RAY_START_SECONDS = 120
+# The Ray head's dashboard process (started even with --include-dashboard=false, for its
+# UsageStatsHead module) asks the cloud metadata services (169.254.169.254,
+# metadata.google.internal) which cloud it runs on, and with usage stats off still posts a
+# "disabled" report to usage-stats.ray.io (ray/dashboard/modules/usage_stats/usage_stats_head.py,
+# Ray 2.60). Those requests go through `requests`, which honours these variables: through a proxy
+# on a closed loopback port they fail at once, nothing leaves the machine, and Ray's own traffic
+# to 127.0.0.1 (gRPC also reads them) bypasses it.
+NO_OUTBOUND_HTTP = {
+    k: v
+    for name, v in [
+        ("http_proxy", "http://127.0.0.1:9"),
+        ("https_proxy", "http://127.0.0.1:9"),
+        ("no_proxy", "127.0.0.1,localhost,::1"),
+    ]
+    for k in (name, name.upper())
+}
 
 
 class IntervalTest(unittest.TestCase):
@@ -512,7 +528,8 @@ class SmokeTest(unittest.TestCase):
         token = os.path.join(self.tmp, "ray_auth_token")
         with open(os.open(token, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600), "w") as f:
             f.write(secrets.token_hex(32))  # as `ray get-auth-token --generate`
-        return {**self.env, "RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN_PATH": token}
+        auth = {"RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN_PATH": token}
+        return {**self.env, **auth, **NO_OUTBOUND_HTTP}
 
     def ray_sweep(self):
         out = os.path.join(self.tmp, "ray")
