@@ -131,6 +131,9 @@ fn sac_rate(path: &Path, steps: u64) -> Result<Row> {
     cfg.learning_starts = cfg.batch_size as u64;
     cfg.actor_starts = 0;
     cfg.total_steps = cfg.learning_starts + steps;
+    // the buffer holds what the timed steps fill (sampling touches only that part; the
+    // recipe's 1.5e6 would allocate ~0.7 GB for nothing)
+    cfg.buffer_size = cfg.buffer_size.min(cfg.total_steps as usize);
     let factory = crate::commands::train::factory(&cfg, None)?;
     let mut tr = Trainer::new(&cfg, factory.as_ref())?;
     while tr.step < cfg.learning_starts {

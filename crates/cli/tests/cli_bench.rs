@@ -1,0 +1,60 @@
+//! `lunar-leap bench throughput` at tiny counts: every row measured, the JSON and the ratios
+//! consistent with the rows, and bad counts refused.
+
+mod common;
+
+use common::{assert_fails_naming, repo};
+use std::process::Command;
+
+fn bench(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
+        .current_dir(repo("."))
+        .args(["bench", "throughput"])
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn throughput_measures_every_row_in_one_run() {
+    let out = bench(&[
+        "--env-steps",
+        "20",
+        "--num-envs",
+        "3",
+        "--sac-steps",
+        "5",
+        "--ppo-iterations",
+        "1",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = r["rows"].as_array().unwrap();
+    let names: Vec<&str> = rows.iter().map(|x| x["name"].as_str().unwrap()).collect();
+    assert_eq!(
+        names,
+        ["env_single", "env_batched", "sac_v1_recipe", "ppo_recipe"]
+    );
+    let rate = |i: usize| rows[i]["steps_per_second"].as_f64().unwrap();
+    for i in 0..4 {
+        assert!(rate(i) > 0.0 && rate(i).is_finite(), "{}", rows[i]);
+    }
+    assert_eq!(rows[0]["steps"], 20);
+    assert_eq!(rows[1]["steps"], 60);
+    assert_eq!(rows[2]["steps"], 5);
+    // one PPO iteration of ppo-plane.toml: 16 envs × 64 steps
+    assert_eq!(rows[3]["steps"], 1024);
+    let ratio = r["batched_over_single"].as_f64().unwrap();
+    assert!((ratio - rate(1) / rate(0)).abs() < 1e-9 * ratio);
+}
+
+#[test]
+fn throughput_refuses_zero_counts() {
+    let out = bench(&["--env-steps", "0"]);
+    assert_fails_naming(&out, "--env-steps");
+}
