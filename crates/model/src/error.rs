@@ -89,37 +89,52 @@ pub enum ModelError {
         /// The mass read.
         mass: f64,
     },
-    /// An `<inertia>` tensor with a negative eigenvalue (beyond the relative tolerance).
+    /// A body (a link and the links welded to it) whose merged inertia tensor has a negative
+    /// eigenvalue beyond the tolerance ([`crate::urdf`]), or any negative one under
+    /// [`InertiaPolicy::Strict`](crate::InertiaPolicy::Strict). `link` is the culprit: the
+    /// welded link whose own tensor is the most indefinite.
     #[error(
-        "link `{link}` has an inertia tensor that is not positive semi-definite (smallest eigenvalue {min_eigenvalue:e})"
+        "link `{link}` has an inertia tensor that is not positive semi-definite (smallest eigenvalue {min_eigenvalue:e}); the body of links `{}` has smallest eigenvalue {body_min_eigenvalue:e}, beyond the tolerance {tolerance:e}", links.join("`, `")
     )]
     InertiaNotPositiveSemidefinite {
-        /// The link.
+        /// The culprit link.
         link: String,
-        /// The smallest eigenvalue of the 3×3 tensor.
+        /// The smallest eigenvalue of the culprit link's own 3×3 tensor.
         min_eigenvalue: f64,
+        /// Every link of the body (the body's own link first).
+        links: Vec<String>,
+        /// The smallest eigenvalue of the body's merged tensor.
+        body_min_eigenvalue: f64,
+        /// The most negative eigenvalue accepted (0 under the strict policy).
+        tolerance: f64,
     },
-    /// Principal moments `a ≤ b ≤ c` with `a + b < c` beyond the relative tolerance: no
-    /// physical body has this inertia.
+    /// Principal moments `a ≤ b ≤ c` of a body with `a + b < c` beyond the relative tolerance,
+    /// refused under [`InertiaPolicy::Strict`](crate::InertiaPolicy::Strict) (the default
+    /// policy loads it with a [`ModelWarning::NonPhysicalInertia`]).
     #[error(
-        "link `{link}` has principal moments of inertia {moments:?} that violate the triangle inequality a + b >= c"
+        "link `{link}` (body of links `{}`) has principal moments of inertia {moments:?} that violate the triangle inequality a + b >= c (refused by the strict inertia policy)", links.join("`, `")
     )]
     InertiaTriangleInequality {
-        /// The link.
+        /// The body's own link.
         link: String,
+        /// Every link of the body.
+        links: Vec<String>,
         /// The principal moments, ascending (kg·m²).
         moments: [f64; 3],
     },
     /// A movable joint (or the floating base, joint `root`) that moves no inertia along its
     /// motion once fixed links are merged: its ABA pivot is zero and forward dynamics singular.
     #[error(
-        "joint `{joint}` (link `{link}`) moves no inertia along its motion: its subtree is massless or carries only mass on the joint axis, so forward dynamics would divide by zero"
+        "joint `{joint}` (link `{link}`) moves no inertia along its motion: its subtree (links `{}`) is massless or carries only mass on the joint axis, so forward dynamics would divide by zero", subtree.join("`, `")
     )]
     ZeroJointInertia {
         /// The joint (`root` for the floating base).
         joint: String,
         /// The link carried by the joint.
         link: String,
+        /// The links the joint moves (its subtree, at most [`MAX_NAMED`](crate::urdf::MAX_NAMED) of
+        /// them, then `... (N more)`).
+        subtree: Vec<String>,
     },
     /// A joint type the model cannot represent (`planar`, `floating`, `spherical`).
     #[error(
@@ -218,6 +233,28 @@ pub enum ModelWarning {
         /// The joint.
         joint: String,
     },
+    /// A position limit beyond ±[`MAX_MAGNITUDE`](crate::MAX_MAGNITUDE) (files write
+    /// "unbounded" as ±1e16): treated as ±∞.
+    UnboundedLimit {
+        /// The joint.
+        joint: String,
+        /// `"lower limit"` or `"upper limit"`.
+        what: &'static str,
+        /// The value read.
+        value: f64,
+    },
+    /// A body whose merged inertia is not physical, but harmless to the dynamics: principal
+    /// moments breaking the triangle inequality, or a negative eigenvalue within the tolerance
+    /// scaled by the body's mass and size. Loaded as is, or repaired under
+    /// [`InertiaPolicy::Repair`](crate::InertiaPolicy::Repair).
+    NonPhysicalInertia {
+        /// Every link of the body (the body's own link first).
+        links: Vec<String>,
+        /// The principal moments read, ascending (kg·m²).
+        moments: [f64; 3],
+        /// The moments after repair (`None`: loaded as is).
+        repaired: Option<[f64; 3]>,
+    },
 }
 
 impl fmt::Display for ModelWarning {
@@ -232,6 +269,40 @@ impl fmt::Display for ModelWarning {
             ),
             ModelWarning::MissingLimit { joint } => {
                 write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
+            }
+            ModelWarning::UnboundedLimit { joint, what, value } => write!(
+                f,
+                "joint `{joint}` has {what} {value:e} beyond ±{:e}: treated as unbounded",
+                crate::MAX_MAGNITUDE
+            ),
+            ModelWarning::NonPhysicalInertia {
+                links,
+                moments: [a, b, c],
+                repaired,
+            } => {
+                write!(f, "link `{}`", links[0])?;
+                if links.len() > 1 {
+                    write!(f, " (with welded links `{}`)", links[1..].join("`, `"))?;
+                }
+                write!(
+                    f,
+                    ": principal moments of inertia [{a:e}, {b:e}, {c:e}] kg·m² are not physical ("
+                )?;
+                if *a < 0.0 {
+                    write!(f, "smallest negative")?;
+                }
+                if a + b < *c {
+                    if *a < 0.0 {
+                        write!(f, "; ")?;
+                    }
+                    write!(f, "a + b < c by {:e}", c - a - b)?;
+                }
+                match repaired {
+                    None => write!(f, "); loaded as is"),
+                    Some([a, b, c]) => {
+                        write!(f, "); repaired to [{a:e}, {b:e}, {c:e}]")
+                    }
+                }
             }
         }
     }

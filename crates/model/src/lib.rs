@@ -11,6 +11,7 @@ pub mod error;
 pub mod mesh;
 pub mod model;
 pub mod mutate;
+pub mod physical;
 pub mod pivot;
 pub mod random;
 pub mod scalar;
@@ -22,6 +23,7 @@ pub use model::{
     Placement, Shape, rpy_to_rotation,
 };
 pub use mutate::{MutationKind, UrdfMutation, mutate_urdf, mutate_urdf_with};
+pub use physical::{INERTIA_TOLERANCE, InertiaPolicy};
 pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
-pub use urdf::{INERTIA_TOLERANCE, LoadOptions, Loaded, MAX_MAGNITUDE};
+pub use urdf::{LoadOptions, Loaded, MAX_MAGNITUDE, MAX_NAMED};

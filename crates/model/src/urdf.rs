@@ -1,5 +1,5 @@
-//! URDF → [`Model<f64>`] (parsing by `urdf-rs` 0.10, then validation, fixed-link merging and
-//! coordinate layout).
+//! URDF → [`Model<f64>`] (parsing by `urdf-rs` 0.10 after removing `<material>` elements,
+//! then validation, fixed-link merging and coordinate layout).
 //!
 //! Conventions, following the URDF XML spec (<http://wiki.ros.org/urdf/XML>):
 //! - `<origin xyz rpy>` is `parent_from_child`; rpy are fixed-axis roll/pitch/yaw,
@@ -8,17 +8,26 @@
 //!   defaults to (1, 0, 0). We normalise it (a zero axis is an error).
 //! - `<inertial><origin>` places the centre of mass and the axes of `<inertia>` in the link frame;
 //!   the tensor is about the centre of mass. A link without `<inertial>` is massless (spec
-//!   default; urdf-rs reports it as mass 0 with a zero tensor). Mass ≥ 0 and a positive
-//!   semi-definite tensor satisfying the triangle inequality (both within
-//!   [`INERTIA_TOLERANCE`]) are accepted: massless frames and point masses are real robot
-//!   content. After fixed links are merged, a joint whose ABA pivot is zero (it moves no
-//!   inertia along its motion) is an error naming it ([`crate::pivot`]).
+//!   default; urdf-rs reports it as mass 0 with a zero tensor). Each link needs a finite mass
+//!   ≥ 0 and finite numbers; massless frames and point masses are real robot content.
+//!   The physical checks run on the bodies the dynamics use, after fixed links are merged
+//!   ([`crate::physical`]; a fixed base's root body is never checked): a body breaking the
+//!   triangle inequality, or indefinite within [`indefinite_tolerance`], loads with a
+//!   [`ModelWarning::NonPhysicalInertia`] (or is refused / repaired, [`InertiaPolicy`]); a body
+//!   indefinite beyond it is an error naming its most indefinite link. A joint whose ABA pivot
+//!   is zero (it moves no inertia along its motion) is an error naming it and the links it
+//!   moves ([`crate::pivot`]).
+//! - `<material>` elements (colour, texture) never enter the model; they are removed before
+//!   parsing, so what urdfdom accepts in them (a `<texture>` without `filename`, unknown tags)
+//!   loads.
 //! - Cylinders and capsules are along the shape's z axis; `<box size>` is full extents.
 //!
 //! Limits: `continuous` joints get ±∞ positions. A `velocity` or `effort` of 0 (what urdf-rs
 //! reports for an omitted `effort` before URDF 1.2) means "absent" and becomes +∞. A revolute
 //! or prismatic joint with no `<limit>` (all four values 0) is unbounded, with a
-//! [`ModelWarning::MissingLimit`]. `<dynamics>` absent → damping 0, friction 0.
+//! [`ModelWarning::MissingLimit`]. A lower limit below −[`MAX_MAGNITUDE`] or an upper limit
+//! above it ("unbounded" written as ±1e16) becomes ∓∞ with a [`ModelWarning::UnboundedLimit`];
+//! limits never enter the dynamics. `<dynamics>` absent → damping 0, friction 0.
 //!
 //! Layout: bodies are the root link and every link reached through a movable joint, in
 //! depth-first pre-order (children in `<joint>` order), so `parent < child` and every subtree is
@@ -35,6 +44,10 @@ use crate::mesh::{self, MeshPaths};
 use crate::model::{
     BaseKind, Body, Collision, Frame, Inertia, JointLimits, JointType, LUNAR_GRAVITY, Model,
     Placement, Shape,
+};
+use crate::physical::{
+    INERTIA_TOLERANCE, InertiaPolicy, from_principal, indefinite_tolerance, is_physical,
+    nearest_physical, principal,
 };
 use crate::pivot::first_zero_pivot;
 
@@ -53,7 +66,12 @@ pub struct LoadOptions {
     /// The directory `package://` mesh URIs resolve against (see [`crate::mesh::resolve`]);
     /// `None` leaves them unresolved (a [`ModelWarning::MissingMesh`] each).
     pub package_root: Option<PathBuf>,
+    /// What to do with a non-physical but harmless body inertia (default: warn).
+    pub inertia: InertiaPolicy,
 }
+
+/// How many link names an error lists before `... (N more)`.
+pub const MAX_NAMED: usize = 8;
 
 impl Model<f64> {
     /// Parses a URDF document. Relative mesh paths are resolved against the current directory.
@@ -71,7 +89,7 @@ impl Model<f64> {
             dir: None,
             package_root: options.package_root.as_deref(),
         };
-        load(xml, base, &paths, None)
+        load(xml, base, &paths, None, options.inertia)
     }
 
     /// Reads and parses a URDF file; relative mesh paths are resolved against its directory.
@@ -94,7 +112,7 @@ impl Model<f64> {
             dir: Some(path.parent().unwrap_or(Path::new(""))),
             package_root: options.package_root.as_deref(),
         };
-        load(&xml, base, &paths, Some(path))
+        load(&xml, base, &paths, Some(path), options.inertia)
     }
 }
 
@@ -136,18 +154,10 @@ fn pose(p: &urdf_rs::Pose, element: &dyn Fn() -> String) -> Result<Placement<f64
     Ok(Placement::from_xyz_rpy(&v3(&p.xyz), &v3(&p.rpy)))
 }
 
-/// Relative tolerance of the inertia checks, as a fraction of the largest principal moment:
-/// a smallest eigenvalue down to `−INERTIA_TOLERANCE · max` still counts as positive
-/// semi-definite, and `a + b ≥ c − INERTIA_TOLERANCE · c` as the triangle inequality (URDF files
-/// print inertias with 6–7 significant digits; a thin rod sits exactly on the boundary).
-pub const INERTIA_TOLERANCE: f64 = 1e-6;
-
 /// The link's inertia in its own frame (`None` when the link has no `<inertial>`, or a zero
-/// one). Mass ≥ 0 and a positive semi-definite tensor (a point mass, a massless frame) are
-/// accepted; whether every joint still moves some inertia is checked on the whole tree.
-/// `physical`: check the tensor (PSD, triangle inequality); false for links welded to a fixed
-/// base, whose inertia never enters the dynamics.
-fn link_inertia(link: &urdf_rs::Link, physical: bool) -> Result<Option<Inertia<f64>>, ModelError> {
+/// one). Mass ≥ 0 and finite numbers are required; whether the tensor is physical is checked
+/// on the merged body, and whether every joint still moves some inertia on the whole tree.
+fn link_inertia(link: &urdf_rs::Link) -> Result<Option<Inertia<f64>>, ModelError> {
     let inl = &link.inertial;
     let i = &inl.inertia;
     let tensor = [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz];
@@ -168,9 +178,6 @@ fn link_inertia(link: &urdf_rs::Link, physical: bool) -> Result<Option<Inertia<f
     let local = Matrix3::new(
         i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
     );
-    if physical {
-        check_physical(&link.name, &local)?;
-    }
     let r = origin.rotation;
     Ok(Some(Inertia {
         mass: m,
@@ -179,26 +186,75 @@ fn link_inertia(link: &urdf_rs::Link, physical: bool) -> Result<Option<Inertia<f
     }))
 }
 
-/// A tensor is positive semi-definite and satisfies the triangle inequality (both within
-/// [`INERTIA_TOLERANCE`] of its largest principal moment).
-fn check_physical(link: &str, local: &Matrix3<f64>) -> Result<(), ModelError> {
-    let eig = local.symmetric_eigenvalues();
-    let mut e = [eig[0], eig[1], eig[2]];
-    e.sort_by(f64::total_cmp);
-    let (a, b, c) = (e[0], e[1], e[2]);
-    let tol = INERTIA_TOLERANCE * c.abs().max(a.abs());
-    if a.is_nan() || a < -tol {
+/// Names for a message: the first [`MAX_NAMED`], then `... (N more)`.
+fn named(mut names: Vec<String>) -> Vec<String> {
+    if names.len() > MAX_NAMED {
+        let more = names.len() - MAX_NAMED;
+        names.truncate(MAX_NAMED);
+        names.push(format!("... ({more} more)"));
+    }
+    names
+}
+
+/// Checks the merged inertia of `body` (`links`: its links with their own inertias, the body's
+/// own link first; `radius`: its size for [`indefinite_tolerance`]) and, under
+/// [`InertiaPolicy::Repair`], repairs it.
+fn check_body(
+    body: &mut Body<f64>,
+    links: &[(String, Option<Inertia<f64>>)],
+    radius: f64,
+    policy: InertiaPolicy,
+    warnings: &mut Vec<ModelWarning>,
+) -> Result<(), ModelError> {
+    let (moments, axes) = principal(&body.inertia.inertia_com);
+    if is_physical(moments) {
+        return Ok(());
+    }
+    let [a, _, c] = moments;
+    let names = || named(links.iter().map(|(n, _)| n.clone()).collect());
+    let tolerance = match policy {
+        InertiaPolicy::Strict => INERTIA_TOLERANCE * c.abs().max(a.abs()),
+        _ => indefinite_tolerance(c, body.inertia.mass, radius),
+    };
+    if a.is_nan() || a < -tolerance {
+        // Merged tensors of PSD links are PSD: some link's own tensor is indefinite.
+        let (link, min_eigenvalue) = links
+            .iter()
+            .map(|(n, i)| {
+                let own = i.as_ref().map_or(0.0, |i| principal(&i.inertia_com).0[0]);
+                (n.clone(), own)
+            })
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap_or((body.name.clone(), a));
         return Err(ModelError::InertiaNotPositiveSemidefinite {
-            link: link.to_string(),
-            min_eigenvalue: a,
+            link,
+            min_eigenvalue,
+            links: names(),
+            body_min_eigenvalue: a,
+            tolerance,
         });
     }
-    if a + b < c - tol {
-        return Err(ModelError::InertiaTriangleInequality {
-            link: link.to_string(),
-            moments: [a, b, c],
-        });
-    }
+    let repaired = match policy {
+        // PSD within rounding here, so the triangle inequality is what fails
+        InertiaPolicy::Strict => {
+            return Err(ModelError::InertiaTriangleInequality {
+                link: body.name.clone(),
+                links: names(),
+                moments,
+            });
+        }
+        InertiaPolicy::Warn => None,
+        InertiaPolicy::Repair => {
+            let p = nearest_physical(moments);
+            body.inertia.inertia_com = from_principal(p, &axes);
+            Some(p)
+        }
+    };
+    warnings.push(ModelWarning::NonPhysicalInertia {
+        links: names(),
+        moments,
+        repaired,
+    });
     Ok(())
 }
 
@@ -300,14 +356,34 @@ fn movable_joint(
         what,
         value,
     };
-    for (what, v) in [("lower limit", l.lower), ("upper limit", l.upper)] {
+    let continuous = j.joint_type == urdf_rs::JointType::Continuous;
+    let mut bound = [l.lower, l.upper];
+    for (k, (what, v, open)) in [
+        ("lower limit", l.lower, f64::NEG_INFINITY),
+        ("upper limit", l.upper, f64::INFINITY),
+    ]
+    .into_iter()
+    .enumerate()
+    {
         if v.is_nan() {
             return Err(invalid(what, v));
         }
-        // ±∞ means unbounded; a finite position beyond MAX_MAGNITUDE is absurd
-        if v.is_finite() && v.abs() > MAX_MAGNITUDE {
+        if v.is_infinite() || v.abs() <= MAX_MAGNITUDE {
+            continue;
+        }
+        // "unbounded" written as a huge number on the open side (−1e16 lower, +1e16 upper)
+        // reads as ±∞; a huge number on the other side (a lower limit of +1e16) is absurd
+        if v.signum() != open.signum() {
             return Err(ModelError::Absurd {
                 element: format!("joint `{name}`"),
+                what,
+                value: v,
+            });
+        }
+        bound[k] = open;
+        if !continuous {
+            warnings.push(ModelWarning::UnboundedLimit {
+                joint: name.clone(),
                 what,
                 value: v,
             });
@@ -329,8 +405,8 @@ fn movable_joint(
         }
     }
     let mut limits = JointLimits {
-        lower: l.lower,
-        upper: l.upper,
+        lower: bound[0],
+        upper: bound[1],
         velocity: absent_or(l.velocity),
         effort: absent_or(l.effort),
         damping,
@@ -353,7 +429,7 @@ fn movable_joint(
         });
         limits.lower = f64::NEG_INFINITY;
         limits.upper = f64::INFINITY;
-    } else if l.lower > l.upper {
+    } else if limits.lower > limits.upper {
         return Err(ModelError::LimitOrder {
             joint: name.clone(),
             lower: l.lower,
@@ -376,6 +452,8 @@ fn parse(xml: &str, origin: Option<&Path>) -> Result<urdf_rs::Robot, ModelError>
         origin: origin.map(Path::to_path_buf),
         message,
     };
+    let stripped = without_materials(xml);
+    let xml = stripped.as_deref().unwrap_or(xml);
     // urdf-rs is not documented to be panic-free on arbitrary input; contain it.
     match std::panic::catch_unwind(|| urdf_rs::read_from_string(xml)) {
         Ok(Ok(robot)) => Ok(robot),
@@ -386,11 +464,58 @@ fn parse(xml: &str, origin: Option<&Path>) -> Result<urdf_rs::Robot, ModelError>
     }
 }
 
+/// The document without its `<material>` elements (robot-level and inside `<visual>`), which
+/// the model never uses and urdf-rs parses more strictly than urdfdom (it requires a
+/// `<texture filename>`). `None` when there are none, or when the XML does not tokenize (then
+/// urdf-rs reports the error on the original text).
+fn without_materials(xml: &str) -> Option<String> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut cuts: Vec<(usize, usize)> = Vec::new();
+    let mut open: Option<(usize, usize)> = None; // (start offset, nesting depth)
+    loop {
+        let before = usize::try_from(reader.buffer_position()).ok()?;
+        let event = reader.read_event().ok()?;
+        let after = usize::try_from(reader.buffer_position()).ok()?;
+        let is_material = |name: &[u8]| name == b"material";
+        match (&event, &mut open) {
+            (Event::Eof, _) => break,
+            (Event::Start(e), None) if is_material(e.local_name().as_ref()) => {
+                open = Some((before, 1));
+            }
+            (Event::Empty(e), None) if is_material(e.local_name().as_ref()) => {
+                cuts.push((before, after));
+            }
+            (Event::Start(_), Some((_, depth))) => *depth += 1,
+            (Event::End(_), Some((start, depth))) => {
+                *depth -= 1;
+                if *depth == 0 {
+                    cuts.push((*start, after));
+                    open = None;
+                }
+            }
+            _ => {}
+        }
+    }
+    if cuts.is_empty() || open.is_some() {
+        return None;
+    }
+    let mut out = String::with_capacity(xml.len());
+    let mut at = 0;
+    for (s, e) in cuts {
+        out.push_str(xml.get(at..s)?);
+        at = e;
+    }
+    out.push_str(xml.get(at..)?);
+    Some(out)
+}
+
 fn load(
     xml: &str,
     base: BaseKind,
     paths: &MeshPaths,
     origin: Option<&Path>,
+    policy: InertiaPolicy,
 ) -> Result<Loaded, ModelError> {
     let robot = parse(xml, origin)?;
     let mut warnings = Vec::new();
@@ -518,6 +643,7 @@ fn load(
     let mut body_from_link = vec![Placement::<f64>::identity(); links.len()];
     let mut bodies: Vec<Body<f64>> = Vec::new();
     let mut body_of_joint: Vec<Option<usize>> = vec![None; joints.len()];
+    let mut link_inertias: Vec<Option<Inertia<f64>>> = vec![None; links.len()];
     let root_joint = match base {
         BaseKind::Floating => JointType::FreeFlyer,
         BaseKind::Fixed => JointType::Fixed,
@@ -565,13 +691,14 @@ fn load(
             }
         }
         let b = owner[l];
-        let welded = b == 0 && base == BaseKind::Fixed;
-        if let Some(inertia) = link_inertia(link, !welded)? {
+        let own = link_inertia(link)?;
+        if let Some(inertia) = &own {
             let merged = bodies[b]
                 .inertia
                 .merged(&inertia.transformed(&body_from_link[l]));
             bodies[b].inertia = merged;
         }
+        link_inertias[l] = own;
         for c in &link.collision {
             let shape = collision_shape(&link.name, &c.geometry, paths, &mut warnings)?;
             let placement = pose(&c.origin, &|| format!("link `{}` <collision>", link.name))?;
@@ -581,6 +708,37 @@ fn load(
                 body_from_shape: body_from_link[l].compose(&placement),
             });
         }
+    }
+
+    // --- Physical checks on the merged bodies (a fixed base's root never moves) ----------------
+    for b in 0..bodies.len() {
+        if b == 0 && base == BaseKind::Fixed {
+            continue;
+        }
+        // the body's links in document order, its own link first
+        let mut members: Vec<(String, Option<Inertia<f64>>)> = vec![(
+            bodies[b].name.clone(),
+            link_index
+                .get(bodies[b].name.as_str())
+                .and_then(|&l| link_inertias[l]),
+        )];
+        let mut points = vec![Vector3::zeros()];
+        for (l, link) in links.iter().enumerate() {
+            if owner[l] == b && link.name != bodies[b].name {
+                members.push((link.name.clone(), link_inertias[l]));
+            }
+            if owner[l] == b {
+                points.push(body_from_link[l].translation);
+            }
+        }
+        for c in &bodies {
+            if c.parent == Some(b) {
+                points.push(c.parent_from_joint.translation);
+            }
+        }
+        let com = bodies[b].inertia.com;
+        let radius = points.iter().map(|p| (p - com).norm()).fold(0.0, f64::max);
+        check_body(&mut bodies[b], &members, radius, policy, &mut warnings)?;
     }
 
     // --- Coordinates: base first, then movable joints in <joint> order ----------------------------
@@ -617,9 +775,20 @@ fn load(
         gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
     };
     if let Some((b, joint)) = first_zero_pivot(&model) {
+        // bodies are in pre-order: b's subtree is the contiguous range after it
+        let end = (b + 1..model.bodies.len())
+            .find(|&c| model.bodies[c].parent.is_none_or(|p| p < b))
+            .unwrap_or(model.bodies.len());
+        let subtree = model
+            .frames
+            .iter()
+            .filter(|f| (b..end).contains(&f.body))
+            .map(|f| f.name.clone())
+            .collect();
         return Err(ModelError::ZeroJointInertia {
             joint,
             link: model.bodies[b].name.clone(),
+            subtree: named(subtree),
         });
     }
     Ok(Loaded { model, warnings })

@@ -14,7 +14,10 @@ fn load(package_root: Option<PathBuf>) -> lunar_model::Loaded {
     Model::from_urdf_file_with(
         fixtures().join("mesh_robot.urdf"),
         BaseKind::Floating,
-        &LoadOptions { package_root },
+        &LoadOptions {
+            package_root,
+            ..Default::default()
+        },
     )
     .expect("mesh robot loads")
 }

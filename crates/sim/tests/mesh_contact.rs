@@ -16,6 +16,7 @@ fn mesh_only_robot_rests_on_its_convex_hull() {
         BaseKind::Floating,
         &LoadOptions {
             package_root: Some(dir.clone()),
+            ..Default::default()
         },
     )
     .unwrap()

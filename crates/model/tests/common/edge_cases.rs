@@ -316,24 +316,6 @@ pub fn rejected() -> Vec<Rejected> {
             culprit: "`root`",
         },
         Rejected {
-            name: "triangle_inequality_violated",
-            base: BaseKind::Fixed,
-            xml: robot(
-                &[
-                    ("base", none()),
-                    ("odd", inertial(1.0, "0 0 0", [0.1, 0.1, 0.3])),
-                ],
-                &[joint("j", "revolute", "base", "odd", "0 0 0", "1 0 0")],
-            ),
-            culprit: "`odd`",
-        },
-        Rejected {
-            name: "triangle_inequality_violated_on_a_floating_root",
-            base: BaseKind::Floating,
-            xml: robot(&[("trunk", inertial(1.0, "0 0 0", [0.1, 0.1, 0.3]))], &[]),
-            culprit: "`trunk`",
-        },
-        Rejected {
             name: "eigenvalue_negative_beyond_tolerance",
             base: BaseKind::Fixed,
             xml: robot(
@@ -383,15 +365,39 @@ pub fn rejected() -> Vec<Rejected> {
             culprit: "`j`",
         },
         Rejected {
-            name: "absurd_prismatic_limit",
+            name: "absurd_lower_limit_on_the_upper_side",
             base: BaseKind::Fixed,
             xml: robot(
                 &[("base", none()), ("slider", solid())],
                 &[String::from(
-                    r#"<joint name="rail" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="1 0 0"/><limit lower="-1e8" upper="1" effort="1" velocity="1"/></joint>"#,
+                    r#"<joint name="rail" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="1 0 0"/><limit lower="1e8" upper="1e9" effort="1" velocity="1"/></joint>"#,
                 )],
             ),
             culprit: "`rail`",
+        },
+        Rejected {
+            name: "eigenvalue_negative_on_a_floating_root",
+            base: BaseKind::Floating,
+            xml: robot(
+                &[
+                    ("trunk", inertial(5.0, "0 0 0", [-0.02, 0.05, 0.06])),
+                    ("leg", inertial(0.5, "0 0 -0.2", [0.002, 0.002, 0.0005])),
+                ],
+                &[joint("hip", "revolute", "trunk", "leg", "0 0 0", "0 1 0")],
+            ),
+            culprit: "`trunk`",
+        },
+        Rejected {
+            name: "eigenvalue_negative_on_a_welded_link_beyond_what_the_body_absorbs",
+            base: BaseKind::Floating,
+            xml: robot(
+                &[
+                    ("trunk", solid()),
+                    ("plate", inertial(0.1, "0 0 0", [-0.05, 0.01, 0.01])),
+                ],
+                &[joint("bolt", "fixed", "trunk", "plate", "0 0 0.1", "1 0 0")],
+            ),
+            culprit: "`plate`",
         },
         Rejected {
             name: "negative_mass_with_zero_tensor",
@@ -401,6 +407,97 @@ pub fn rejected() -> Vec<Rejected> {
                 &[joint("j", "revolute", "base", "neg", "0 0 0", "0 1 0")],
             ),
             culprit: "`neg`",
+        },
+    ]
+}
+
+/// A URDF the loader accepts with a warning (issue 27), and the text that warning must contain.
+#[derive(Debug)]
+pub struct Warned {
+    /// Test name (the real description it stands for).
+    pub name: &'static str,
+    /// Base kind to load with.
+    pub base: BaseKind,
+    /// The document.
+    pub xml: String,
+    /// Text the one warning must contain, e.g. "`odd`".
+    pub culprit: &'static str,
+    /// Whether [`lunar_model::InertiaPolicy::Strict`] refuses it (an inertia finding).
+    pub inertia: bool,
+}
+
+/// Non-physical but harmless descriptions: they load with exactly one warning.
+pub fn warned() -> Vec<Warned> {
+    let none = String::new;
+    // a 50 g point mass whose `ixz` is 1.4e-20: eigenvalues ±1.4e-20
+    let speck = r#"<inertial><origin xyz="0 0 -0.2"/><mass value="0.05"/><inertia ixx="0" ixy="0" ixz="1.4e-20" iyy="0" iyz="0" izz="0"/></inertial>"#;
+    vec![
+        Warned {
+            name: "triangle_inequality_violated",
+            base: BaseKind::Fixed,
+            xml: robot(
+                &[
+                    ("base", none()),
+                    ("odd", inertial(1.0, "0 0 0", [0.1, 0.1, 0.3])),
+                ],
+                &[joint("j", "revolute", "base", "odd", "0 0 0", "1 0 0")],
+            ),
+            culprit: "`odd`",
+            inertia: true,
+        },
+        Warned {
+            name: "triangle_inequality_violated_on_a_floating_root",
+            base: BaseKind::Floating,
+            xml: robot(&[("trunk", inertial(1.0, "0 0 0", [0.1, 0.1, 0.3]))], &[]),
+            culprit: "`trunk`",
+            inertia: true,
+        },
+        Warned {
+            name: "cad_inertia_80_percent_off_the_triangle_inequality",
+            base: BaseKind::Floating,
+            xml: robot(
+                &[
+                    ("trunk", solid()),
+                    ("thigh", inertial(1.0, "0 0 -0.1", [0.001, 0.001, 0.0036])),
+                ],
+                &[joint("hip", "revolute", "trunk", "thigh", "0 0 0", "0 1 0")],
+            ),
+            culprit: "`thigh`",
+            inertia: true,
+        },
+        Warned {
+            name: "point_mass_with_a_rounding_product_of_inertia",
+            base: BaseKind::Fixed,
+            xml: robot(
+                &[("base", none()), ("bob", speck.to_string())],
+                &[joint("swing", "revolute", "base", "bob", "0 0 0", "1 0 0")],
+            ),
+            culprit: "`bob`",
+            inertia: true,
+        },
+        Warned {
+            name: "unbounded_written_as_1e16",
+            base: BaseKind::Fixed,
+            xml: robot(
+                &[("base", none()), ("slider", solid())],
+                &[String::from(
+                    r#"<joint name="rail" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="1 0 0"/><limit lower="-1e16" upper="1" effort="1" velocity="1"/></joint>"#,
+                )],
+            ),
+            culprit: "`rail`",
+            inertia: false,
+        },
+        Warned {
+            name: "absurd_prismatic_limit",
+            base: BaseKind::Fixed,
+            xml: robot(
+                &[("base", none()), ("slider", solid())],
+                &[String::from(
+                    r#"<joint name="rail" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="1 0 0"/><limit lower="-1e8" upper="1" effort="1" velocity="1"/></joint>"#,
+                )],
+            ),
+            culprit: "`rail`",
+            inertia: false,
         },
     ]
 }
