@@ -1,6 +1,7 @@
 //! Every newly accepted URDF edge case (mass 0, point masses, PSD tensors on the boundary:
 //! `crates/model/tests/common/edge_cases.rs`) gives finite forward dynamics that agree with
-//! CRBA and RNEA: `M·ABA(q, v, τ) + nle = τ` and `RNEA(q, v, ABA) = τ`.
+//! CRBA and RNEA: `M·ABA(q, v, τ) + nle = τ` and `RNEA(q, v, ABA) = τ`; so does every case
+//! accepted with a warning (issue 27: non-physical but harmless inertias, ±1e16 limits).
 
 mod common;
 #[path = "../../model/tests/common/edge_cases.rs"]
@@ -14,7 +15,14 @@ use nalgebra::DVector;
 #[test]
 fn accepted_edge_cases_satisfy_the_dynamics_identities() {
     let mut r = rng(12);
-    for case in edge_cases::accepted() {
+    let warned = edge_cases::warned()
+        .into_iter()
+        .map(|w| edge_cases::Accepted {
+            name: w.name,
+            base: w.base,
+            xml: w.xml,
+        });
+    for case in edge_cases::accepted().into_iter().chain(warned) {
         let model = Model::from_urdf_str(&case.xml, case.base)
             .unwrap_or_else(|e| panic!("{}: {e}", case.name))
             .model;

@@ -233,6 +233,12 @@ pub enum ModelWarning {
         /// The joint.
         joint: String,
     },
+    /// A joint whose `<axis>` element is repeated identically (urdfdom reads the first); the
+    /// repeat is ignored.
+    DuplicateAxis {
+        /// The joint.
+        joint: String,
+    },
     /// A position limit beyond ±[`MAX_MAGNITUDE`](crate::MAX_MAGNITUDE) (files write
     /// "unbounded" as ±1e16): treated as ±∞.
     UnboundedLimit {
@@ -269,6 +275,12 @@ impl fmt::Display for ModelWarning {
             ),
             ModelWarning::MissingLimit { joint } => {
                 write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
+            }
+            ModelWarning::DuplicateAxis { joint } => {
+                write!(
+                    f,
+                    "joint `{joint}` repeats its <axis>: the repeat is ignored"
+                )
             }
             ModelWarning::UnboundedLimit { joint, what, value } => write!(
                 f,

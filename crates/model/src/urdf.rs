@@ -1,4 +1,4 @@
-//! URDF → [`Model<f64>`] (parsing by `urdf-rs` 0.10 after removing `<material>` elements,
+//! URDF → [`Model<f64>`] (parsing by `urdf-rs` 0.10 after removing `<visual>` and `<material>`,
 //! then validation, fixed-link merging and coordinate layout).
 //!
 //! Conventions, following the URDF XML spec (<http://wiki.ros.org/urdf/XML>):
@@ -17,9 +17,10 @@
 //!   indefinite beyond it is an error naming its most indefinite link. A joint whose ABA pivot
 //!   is zero (it moves no inertia along its motion) is an error naming it and the links it
 //!   moves ([`crate::pivot`]).
-//! - `<material>` elements (colour, texture) never enter the model; they are removed before
-//!   parsing, so what urdfdom accepts in them (a `<texture>` without `filename`, unknown tags)
-//!   loads.
+//! - `<visual>` and `<material>` elements never enter the model; they are removed before
+//!   parsing, so what urdfdom accepts in them (a `<texture>` without `filename`, unknown tags, a
+//!   malformed visual urdfdom drops) loads. A joint's `<axis>` repeated identically loads with a
+//!   [`ModelWarning::DuplicateAxis`] (urdfdom reads the first); two different ones are an error.
 //! - Cylinders and capsules are along the shape's z axis; `<box size>` is full extents.
 //!
 //! Limits: `continuous` joints get ±∞ positions. A `velocity` or `effort` of 0 (what urdf-rs
@@ -447,16 +448,22 @@ fn unreachable_type(j: &urdf_rs::Joint) -> Result<JointType<f64>, ModelError> {
     })
 }
 
-fn parse(xml: &str, origin: Option<&Path>) -> Result<urdf_rs::Robot, ModelError> {
+fn parse(
+    xml: &str,
+    origin: Option<&Path>,
+) -> Result<(urdf_rs::Robot, Vec<ModelWarning>), ModelError> {
     let parse_err = |message: String| ModelError::Parse {
         origin: origin.map(Path::to_path_buf),
         message,
     };
-    let stripped = without_materials(xml);
-    let xml = stripped.as_deref().unwrap_or(xml);
+    let pre = preprocess(xml).map_err(|e| match e {
+        ModelError::Parse { message, .. } => parse_err(message),
+        e => e,
+    })?;
+    let xml = pre.xml.as_deref().unwrap_or(xml);
     // urdf-rs is not documented to be panic-free on arbitrary input; contain it.
     match std::panic::catch_unwind(|| urdf_rs::read_from_string(xml)) {
-        Ok(Ok(robot)) => Ok(robot),
+        Ok(Ok(robot)) => Ok((robot, pre.warnings)),
         Ok(Err(e)) => Err(parse_err(e.to_string())),
         Err(_) => Err(parse_err(
             "the URDF parser panicked on this input".to_string(),
@@ -464,50 +471,129 @@ fn parse(xml: &str, origin: Option<&Path>) -> Result<urdf_rs::Robot, ModelError>
     }
 }
 
-/// The document without its `<material>` elements (robot-level and inside `<visual>`), which
-/// the model never uses and urdf-rs parses more strictly than urdfdom (it requires a
-/// `<texture filename>`). `None` when there are none, or when the XML does not tokenize (then
-/// urdf-rs reports the error on the original text).
-fn without_materials(xml: &str) -> Option<String> {
-    use quick_xml::events::Event;
+/// What [`preprocess`] removed: the text left, and the warnings to report.
+struct Preprocessed {
+    /// The document to hand to urdf-rs (`None`: unchanged).
+    xml: Option<String>,
+    warnings: Vec<ModelWarning>,
+}
+
+/// Removes what urdf-rs parses more strictly than urdfdom and the model never uses:
+/// `<visual>` elements (urdfdom drops a malformed one; urdf-rs fails, e.g. on a `<texture>`
+/// without `filename`) and robot-level `<material>` elements; and a repeated `<axis>` of a
+/// joint when it repeats the first one exactly (urdfdom reads the first; urdf-rs fails on the
+/// duplicate), with a warning. A joint with two different axes is an error naming it. When
+/// the XML does not tokenize the document is left unchanged and urdf-rs reports the error.
+fn preprocess(xml: &str) -> Result<Preprocessed, ModelError> {
+    use quick_xml::events::{BytesStart, Event};
+    let unchanged = || Preprocessed {
+        xml: None,
+        warnings: Vec::new(),
+    };
+    let name_of = |e: &BytesStart| -> String {
+        e.try_get_attribute("name")
+            .ok()
+            .flatten()
+            .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
+            .unwrap_or_default()
+    };
     let mut reader = quick_xml::Reader::from_str(xml);
     let mut cuts: Vec<(usize, usize)> = Vec::new();
-    let mut open: Option<(usize, usize)> = None; // (start offset, nesting depth)
+    let mut warnings = Vec::new();
+    let mut depth = 0usize; // element depth: <robot> is 1
+    let mut open: Option<(usize, usize)> = None; // element being cut: (start offset, depth)
+    let mut joint: Option<(String, Option<String>)> = None; // robot-level joint: (name, first axis)
     loop {
-        let before = usize::try_from(reader.buffer_position()).ok()?;
-        let event = reader.read_event().ok()?;
-        let after = usize::try_from(reader.buffer_position()).ok()?;
-        let is_material = |name: &[u8]| name == b"material";
-        match (&event, &mut open) {
-            (Event::Eof, _) => break,
-            (Event::Start(e), None) if is_material(e.local_name().as_ref()) => {
-                open = Some((before, 1));
-            }
-            (Event::Empty(e), None) if is_material(e.local_name().as_ref()) => {
-                cuts.push((before, after));
-            }
-            (Event::Start(_), Some((_, depth))) => *depth += 1,
-            (Event::End(_), Some((start, depth))) => {
-                *depth -= 1;
-                if *depth == 0 {
-                    cuts.push((*start, after));
+        let Ok(before) = usize::try_from(reader.buffer_position()) else {
+            return Ok(unchanged());
+        };
+        let Ok(event) = reader.read_event() else {
+            return Ok(unchanged());
+        };
+        let Ok(after) = usize::try_from(reader.buffer_position()) else {
+            return Ok(unchanged());
+        };
+        let (start, empty) = match &event {
+            Event::Eof => break,
+            Event::Start(e) => (Some(e), false),
+            Event::Empty(e) => (Some(e), true),
+            Event::End(_) => {
+                if open.is_some_and(|(_, d)| d == depth) {
+                    cuts.push((open.map_or(before, |o| o.0), after));
                     open = None;
                 }
+                if depth == 2 {
+                    joint = None;
+                }
+                depth = depth.saturating_sub(1);
+                continue;
             }
-            _ => {}
+            _ => continue,
+        };
+        let Some(e) = start else { continue };
+        let d = depth + 1;
+        if !empty {
+            depth = d;
+        }
+        if open.is_some() {
+            continue;
+        }
+        let tag = e.local_name();
+        let tag = tag.as_ref();
+        let cut = tag == b"visual" || (tag == b"material" && d == 2);
+        if d == 2 && tag == b"joint" && !empty {
+            joint = Some((name_of(e), None));
+        }
+        if d == 3 && tag == b"axis" {
+            if let Some((name, first)) = &mut joint {
+                let text = xml.get(before..after).unwrap_or_default().to_string();
+                match first {
+                    None => *first = Some(text),
+                    Some(f) if *f == text => {
+                        warnings.push(ModelWarning::DuplicateAxis {
+                            joint: name.clone(),
+                        });
+                        if empty {
+                            cuts.push((before, after));
+                        } else {
+                            open = Some((before, d));
+                        }
+                    }
+                    Some(_) => {
+                        return Err(ModelError::Parse {
+                            origin: None,
+                            message: format!("joint `{name}` has two different <axis> elements"),
+                        });
+                    }
+                }
+            }
+            continue;
+        }
+        if cut {
+            if empty {
+                cuts.push((before, after));
+            } else {
+                open = Some((before, d));
+            }
         }
     }
     if cuts.is_empty() || open.is_some() {
-        return None;
+        return Ok(Preprocessed {
+            xml: None,
+            warnings,
+        });
     }
     let mut out = String::with_capacity(xml.len());
     let mut at = 0;
     for (s, e) in cuts {
-        out.push_str(xml.get(at..s)?);
+        out.push_str(xml.get(at..s).unwrap_or_default());
         at = e;
     }
-    out.push_str(xml.get(at..)?);
-    Some(out)
+    out.push_str(xml.get(at..).unwrap_or_default());
+    Ok(Preprocessed {
+        xml: Some(out),
+        warnings,
+    })
 }
 
 fn load(
@@ -517,8 +603,7 @@ fn load(
     origin: Option<&Path>,
     policy: InertiaPolicy,
 ) -> Result<Loaded, ModelError> {
-    let robot = parse(xml, origin)?;
-    let mut warnings = Vec::new();
+    let (robot, mut warnings) = parse(xml, origin)?;
     let links = &robot.links;
     let joints = &robot.joints;
     if links.is_empty() {

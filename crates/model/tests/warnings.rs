@@ -255,3 +255,39 @@ fn texture_without_filename_in_a_visual_material_loads() {
         Err(ModelError::Parse { .. })
     ));
 }
+
+/// urdfdom drops a malformed `<visual>` (racecar_differential.urdf: a mesh scale of four
+/// numbers); the model never uses visuals, so it loads here too.
+#[test]
+fn malformed_visual_loads() {
+    let xml = robot(
+        &[(
+            "chassis",
+            solid()
+                + r#"<visual><geometry><mesh filename="c.stl" scale="1 1 1 1"/></geometry><material name="blue"/></visual>"#,
+        )],
+        &[],
+    );
+    let l = Model::from_urdf_str(&xml, BaseKind::Floating).unwrap_or_else(|e| panic!("{e}"));
+    assert!(l.warnings.is_empty(), "{:?}", l.warnings);
+}
+
+/// spirit40newer.urdf repeats `<axis xyz="0 1 0"/>` in one joint: urdf-rs failed ("duplicate
+/// field `axis`"); urdfdom reads the first. An identical repeat warns; different axes are an
+/// error naming the joint.
+#[test]
+fn repeated_axis_warns_and_conflicting_axes_are_named() {
+    let j = r#"<joint name="knee" type="revolute"><axis xyz="0 1 0"/><parent link="thigh"/><child link="shin"/><axis xyz="0 1 0"/><limit lower="0" upper="3" effort="1" velocity="1"/></joint>"#;
+    let xml = robot(&[("thigh", solid()), ("shin", solid())], &[j.to_string()]);
+    let l = Model::from_urdf_str(&xml, BaseKind::Floating).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        l.warnings,
+        vec![ModelWarning::DuplicateAxis {
+            joint: "knee".into()
+        }]
+    );
+    let bad = xml.replacen(r#"<axis xyz="0 1 0"/>"#, r#"<axis xyz="1 0 0"/>"#, 1);
+    let e = Model::from_urdf_str(&bad, BaseKind::Floating).unwrap_err();
+    assert!(matches!(e, ModelError::Parse { .. }), "{e:?}");
+    assert!(e.to_string().contains("`knee`"), "{e}");
+}
