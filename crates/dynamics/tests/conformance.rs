@@ -226,8 +226,10 @@ fn every_description_pinocchio_builds_loads_here_unless_singular() {
     }
     println!("refusals by cause: {refusals:?}");
     assert!(problems.is_empty(), "{}", problems.join("\n"));
-    // Before issue 27 (main at bd59723), the same run refused 26 of the 90 descriptions
-    // Pinocchio builds (see the book's model chapter for the table).
+    // Before issue 27 (main at bd59723) the same run refused 30 of the 90 descriptions
+    // Pinocchio builds: these 18, 10 for the triangle inequality and 2 more Parse errors (a
+    // robot-level <material> urdf-rs cannot parse in racecar.urdf, a repeated <axis> in
+    // spirit40newer.urdf).
     let expected: BTreeMap<String, usize> = [
         ("ZeroJointInertia", 14),
         ("LimitOrder", 1),
