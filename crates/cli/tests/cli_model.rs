@@ -250,3 +250,107 @@ fn unknown_flag_is_rejected_by_the_parser() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--bogus"));
 }
+
+/// Issue 27: a floating trunk whose moments break the triangle inequality loads with one
+/// warning, on stderr and in `inspect --json`; `--inertia strict` refuses it naming the link.
+#[test]
+fn non_physical_inertia_warns_once_and_strict_refuses_it() {
+    let xml = urdf_with(
+        r#"<link name="odd_trunk"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.3" ixy="0" ixz="0" iyz="0"/></inertial></link>"#,
+    );
+    let p = tmp_file("triangle.urdf", &xml);
+    let out = run(&["model", "inspect", p.to_str().unwrap(), "--json"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert_eq!(err.matches("warning:").count(), 1, "{err}");
+    assert!(err.contains("`odd_trunk`"), "{err}");
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let w = j["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].as_str().unwrap().contains("`odd_trunk`"), "{w:?}");
+    let strict = run(&[
+        "model",
+        "inspect",
+        p.to_str().unwrap(),
+        "--inertia",
+        "strict",
+    ]);
+    assert_fails_naming(&strict, "odd_trunk");
+    let repaired = run(&[
+        "model",
+        "inspect",
+        p.to_str().unwrap(),
+        "--inertia",
+        "repair",
+    ]);
+    assert!(String::from_utf8_lossy(&repaired.stderr).contains("repaired to"));
+}
+
+/// `model dynamics` rejected an `a` field and printed no RNEA; it now returns
+/// τ = RNEA(q, v, a), equal to Pinocchio's.
+#[test]
+fn dynamics_with_a_prints_rnea_matching_pinocchio() {
+    let fixture: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(repo("tests/fixtures/pinocchio_a1.json")).unwrap(),
+    )
+    .unwrap();
+    let g = (-fixture["gravity"][2].as_f64().unwrap()).to_string();
+    let st = &fixture["states"][0];
+    let state = serde_json::json!({"q": st["q"], "v": st["v"], "tau": st["tau"], "a": st["a"]});
+    let p = tmp_file("state_a.json", &state.to_string());
+    let a1 = repo("assets/a1/a1.urdf");
+    let args = [
+        "model",
+        "dynamics",
+        a1.to_str().unwrap(),
+        "--state",
+        p.to_str().unwrap(),
+        "--gravity",
+        &g,
+    ];
+    let out = run(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = |v: &serde_json::Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let e = rel_err(&f(&j["tau_rnea"]), &f(&st["rnea"]));
+    assert!(e <= 1e-9, "rnea rel err {e:e}");
+    // without `a` there is no RNEA in the output
+    let p0 = tmp_file(
+        "state_no_a.json",
+        &serde_json::json!({"q": st["q"], "v": st["v"], "tau": st["tau"]}).to_string(),
+    );
+    let out = run(&[
+        "model",
+        "dynamics",
+        a1.to_str().unwrap(),
+        "--state",
+        p0.to_str().unwrap(),
+    ]);
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(j.get("tau_rnea").is_none());
+}
+
+#[test]
+fn wrong_length_acceleration_is_named() {
+    let q = format!("[0,0,0.3,0,0,0,1,{}]", zeros(12));
+    dynamics_fails(
+        "short_a.json",
+        &format!(
+            r#"{{"q": {q}, "v": [{}], "tau": [{}], "a": [{}]}}"#,
+            zeros(18),
+            zeros(18),
+            zeros(5)
+        ),
+        "a has length 5",
+    );
+}

@@ -4,7 +4,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Subcommand, ValueEnum};
-use lunar_model::{BaseKind, JointType, LUNAR_GRAVITY, LoadOptions, Model, Shape};
+use lunar_model::{
+    BaseKind, InertiaPolicy, JointType, LUNAR_GRAVITY, LoadOptions, Loaded, Model, Shape,
+};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -25,12 +27,18 @@ pub enum ModelCommand {
         /// `root/rest-without-the-package-name`).
         #[arg(long)]
         package_root: Option<PathBuf>,
+        /// What to do with a non-physical but harmless inertia (triangle inequality broken,
+        /// tiny negative eigenvalue): load it with a warning, refuse it, or repair it.
+        #[arg(long, value_enum, default_value_t = Inertia::Warn)]
+        inertia: Inertia,
     },
-    /// Mass matrix, nonlinear effects, ABA accelerations and energy at a state {q, v, tau}.
+    /// Mass matrix, nonlinear effects, ABA accelerations and energy at a state {q, v, tau}, and
+    /// the RNEA torques when the state also has an acceleration `a`.
     Dynamics {
         /// The URDF file.
         urdf: PathBuf,
-        /// JSON file with `q` (nq), `v` (nv) and `tau` (nv); our coordinate order.
+        /// JSON file with `q` (nq), `v` (nv), `tau` (nv) and optionally `a` (nv); our
+        /// coordinate order.
         #[arg(long)]
         state: PathBuf,
         /// Floating or fixed base.
@@ -39,6 +47,10 @@ pub enum ModelCommand {
         /// Gravity magnitude along −z (m/s²); default lunar.
         #[arg(long, default_value_t = LUNAR_GRAVITY, allow_negative_numbers = true)]
         gravity: f64,
+        /// What to do with a non-physical but harmless inertia (triangle inequality broken,
+        /// tiny negative eigenvalue): load it with a warning, refuse it, or repair it.
+        #[arg(long, value_enum, default_value_t = Inertia::Warn)]
+        inertia: Inertia,
     },
     /// Analytic ABA derivatives ∂q̈/∂q, ∂q̈/∂v, ∂q̈/∂τ at a state {q, v, tau} (JSON; nv×nv, rows
     /// = q̈ in our coordinate order, ∂/∂q columns in the free-flyer tangent space).
@@ -54,6 +66,10 @@ pub enum ModelCommand {
         /// Gravity magnitude along −z (m/s²); default lunar.
         #[arg(long, default_value_t = LUNAR_GRAVITY, allow_negative_numbers = true)]
         gravity: f64,
+        /// What to do with a non-physical but harmless inertia (triangle inequality broken,
+        /// tiny negative eigenvalue): load it with a warning, refuse it, or repair it.
+        #[arg(long, value_enum, default_value_t = Inertia::Warn)]
+        inertia: Inertia,
     },
 }
 
@@ -64,6 +80,27 @@ pub enum Base {
     Floating,
     /// Welded to the world.
     Fixed,
+}
+
+/// The inertia policy, as chosen on the command line ([`InertiaPolicy`]).
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Inertia {
+    /// Load as written, with a warning.
+    Warn,
+    /// Refuse, naming the link and the moments.
+    Strict,
+    /// Project onto the nearest physical tensor, with a warning.
+    Repair,
+}
+
+impl From<Inertia> for InertiaPolicy {
+    fn from(i: Inertia) -> Self {
+        match i {
+            Inertia::Warn => InertiaPolicy::Warn,
+            Inertia::Strict => InertiaPolicy::Strict,
+            Inertia::Repair => InertiaPolicy::Repair,
+        }
+    }
 }
 
 impl From<Base> for BaseKind {
@@ -83,31 +120,39 @@ pub fn run(cmd: ModelCommand) -> Result<()> {
             json,
             base,
             package_root,
-        } => inspect(&urdf, json, base.into(), package_root),
+            inertia,
+        } => {
+            let options = LoadOptions {
+                package_root,
+                inertia: inertia.into(),
+            };
+            inspect(&urdf, json, base.into(), &options)
+        }
         ModelCommand::Dynamics {
             urdf,
             state,
             base,
             gravity,
-        } => dynamics(&urdf, &state, base.into(), gravity),
+            inertia,
+        } => dynamics(&urdf, &state, base.into(), gravity, inertia.into()),
         ModelCommand::Derivatives {
             urdf,
             state,
             base,
             gravity,
-        } => derivatives(&urdf, &state, base.into(), gravity),
+            inertia,
+        } => derivatives(&urdf, &state, base.into(), gravity, inertia.into()),
     }
 }
 
-/// Load a URDF, printing its warnings to stderr.
-pub fn load(urdf: &Path, base: BaseKind, package_root: Option<PathBuf>) -> Result<Model<f64>> {
-    let options = LoadOptions { package_root };
-    let loaded = Model::from_urdf_file_with(urdf, base, &options)
+/// Load a URDF, printing each of its warnings once to stderr.
+pub fn load(urdf: &Path, base: BaseKind, options: &LoadOptions) -> Result<Loaded> {
+    let loaded = Model::from_urdf_file_with(urdf, base, options)
         .with_context(|| format!("cannot load URDF {}", urdf.display()))?;
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }
-    Ok(loaded.model)
+    Ok(loaded)
 }
 
 #[derive(Debug, Serialize)]
@@ -148,6 +193,8 @@ struct InspectJson {
     links: Vec<String>,
     joints: Vec<JointJson>,
     collision_shapes: Vec<ShapeJson>,
+    /// The loader's warnings, one line each (as printed on stderr).
+    warnings: Vec<String>,
 }
 
 fn finite(x: f64) -> Option<f64> {
@@ -173,7 +220,8 @@ fn describe_shape(s: &Shape<f64>) -> String {
     }
 }
 
-fn inspect_json(model: &Model<f64>) -> InspectJson {
+fn inspect_json(loaded: &Loaded) -> InspectJson {
+    let model = &loaded.model;
     let mut joints = Vec::new();
     let mut shapes = Vec::new();
     for body in &model.bodies {
@@ -223,12 +271,13 @@ fn inspect_json(model: &Model<f64>) -> InspectJson {
         links: model.frames.iter().map(|f| f.name.clone()).collect(),
         joints,
         collision_shapes: shapes,
+        warnings: loaded.warnings.iter().map(ToString::to_string).collect(),
     }
 }
 
-fn inspect(urdf: &Path, json: bool, base: BaseKind, package_root: Option<PathBuf>) -> Result<()> {
-    let model = load(urdf, base, package_root)?;
-    let info = inspect_json(&model);
+fn inspect(urdf: &Path, json: bool, base: BaseKind, options: &LoadOptions) -> Result<()> {
+    let loaded = load(urdf, base, options)?;
+    let info = inspect_json(&loaded);
     if json {
         println!("{}", serde_json::to_string_pretty(&info)?);
         return Ok(());
@@ -273,6 +322,9 @@ struct StateJson {
     q: Vec<Option<f64>>,
     v: Vec<Option<f64>>,
     tau: Vec<Option<f64>>,
+    /// Joint accelerations for RNEA (optional).
+    #[serde(default)]
+    a: Option<Vec<Option<f64>>>,
 }
 
 fn nan_for_null(x: &[Option<f64>]) -> Vec<f64> {
@@ -285,6 +337,7 @@ struct State {
     q: Vec<f64>,
     v: Vec<f64>,
     tau: Vec<f64>,
+    a: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Serialize)]
@@ -300,6 +353,9 @@ struct DynamicsJson {
     mass_matrix: Vec<Vec<f64>>,
     nonlinear_effects: Vec<f64>,
     qdd_aba: Vec<f64>,
+    /// τ = RNEA(q, v, a), when the state has `a`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tau_rnea: Option<Vec<f64>>,
     energy: EnergyJson,
 }
 
@@ -309,37 +365,81 @@ fn model_and_state(
     state: &Path,
     base: BaseKind,
     gravity: f64,
+    inertia: InertiaPolicy,
 ) -> Result<(Model<f64>, State)> {
     if !gravity.is_finite() {
         bail!("--gravity must be finite, got {gravity}");
     }
-    let model = load(urdf, base, None)?.with_gravity(Vector3::new(0.0, 0.0, -gravity));
+    let options = LoadOptions {
+        inertia,
+        ..LoadOptions::default()
+    };
+    let model = load(urdf, base, &options)?
+        .model
+        .with_gravity(Vector3::new(0.0, 0.0, -gravity));
     let text = std::fs::read_to_string(state)
         .with_context(|| format!("cannot read state file {}", state.display()))?;
     let text = text
         .replace("-Infinity", "null")
         .replace("Infinity", "null")
         .replace("NaN", "null");
-    let s: StateJson = serde_json::from_str(&text)
-        .with_context(|| format!("state file {} is not {{q, v, tau}} JSON", state.display()))?;
+    let s: StateJson = serde_json::from_str(&text).with_context(|| {
+        format!(
+            "state file {} is not {{q, v, tau[, a]}} JSON",
+            state.display()
+        )
+    })?;
     let s = State {
         q: nan_for_null(&s.q),
         v: nan_for_null(&s.v),
         tau: nan_for_null(&s.tau),
+        a: s.a.as_deref().map(nan_for_null),
     };
     lunar_dynamics::check_state(&model, &s.q, &s.v, &s.tau)
         .with_context(|| format!("bad state in {}", state.display()))?;
+    if let Some(a) = &s.a {
+        if a.len() != model.nv {
+            bail!(
+                "bad state in {}: a has length {}, expected {}",
+                state.display(),
+                a.len(),
+                model.nv
+            );
+        }
+        if let Some(i) = a.iter().position(|x| !x.is_finite()) {
+            bail!(
+                "bad state in {}: a[{i}] is not finite ({})",
+                state.display(),
+                a[i]
+            );
+        }
+    }
     Ok((model, s))
 }
 
-fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
-    let (model, s) = model_and_state(urdf, state, base, gravity)?;
+fn dynamics(
+    urdf: &Path,
+    state: &Path,
+    base: BaseKind,
+    gravity: f64,
+    inertia: InertiaPolicy,
+) -> Result<()> {
+    let (model, s) = model_and_state(urdf, state, base, gravity, inertia)?;
     let mut data = lunar_dynamics::Data::new(&model);
     let m = lunar_dynamics::crba(&model, &mut data, &s.q)?.clone();
     let nle = lunar_dynamics::nonlinear_effects(&model, &mut data, &s.q, &s.v)?.clone();
     let qdd = lunar_dynamics::aba(&model, &mut data, &s.q, &s.v, &s.tau, &[])?.clone();
     let kinetic = lunar_dynamics::kinetic_energy(&model, &mut data, &s.q, &s.v)?;
     let potential = lunar_dynamics::potential_energy(&model, &mut data, &s.q)?;
+    let tau_rnea = match &s.a {
+        Some(a) => Some(
+            lunar_dynamics::rnea(&model, &mut data, &s.q, &s.v, a, &[])?
+                .iter()
+                .copied()
+                .collect(),
+        ),
+        None => None,
+    };
     let out = DynamicsJson {
         joint_names: model.joint_names.clone(),
         mass_matrix: (0..model.nv)
@@ -347,6 +447,7 @@ fn dynamics(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<(
             .collect(),
         nonlinear_effects: nle.iter().copied().collect(),
         qdd_aba: qdd.iter().copied().collect(),
+        tau_rnea,
         energy: EnergyJson {
             kinetic,
             potential,
@@ -372,8 +473,14 @@ fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn derivatives(urdf: &Path, state: &Path, base: BaseKind, gravity: f64) -> Result<()> {
-    let (model, s) = model_and_state(urdf, state, base, gravity)?;
+fn derivatives(
+    urdf: &Path,
+    state: &Path,
+    base: BaseKind,
+    gravity: f64,
+    inertia: InertiaPolicy,
+) -> Result<()> {
+    let (model, s) = model_and_state(urdf, state, base, gravity, inertia)?;
     let mut data = lunar_dynamics::Data::new(&model);
     let mut dd = lunar_dynamics::DerivativesData::new(&model);
     lunar_dynamics::aba_derivatives(&model, &mut data, &mut dd, &s.q, &s.v, &s.tau)
