@@ -23,7 +23,7 @@ const TOL: f64 = 1e-9;
 /// Descriptions Pinocchio builds that we refuse on purpose, with the cause and why: Pinocchio
 /// (urdfdom) drops a `<collision>` it cannot parse and ignores joint limits, while our
 /// collisions drive the contact model and a lower limit above the upper one is a defect.
-const DELIBERATE: [(&str, &str, &str); 4] = [
+const DELIBERATE: [(&str, &str, &str); 3] = [
     (
         "pybullet_data/cube_no_rotation.urdf",
         "LimitOrder",
@@ -38,11 +38,6 @@ const DELIBERATE: [(&str, &str, &str); 4] = [
         "pybullet_data/toys/concave_box.urdf",
         "Parse",
         "collision <cdf> (a pybullet extension); massless, singular in Pinocchio too",
-    ),
-    (
-        "pybullet_data/racecar/racecar_differential.urdf",
-        "Parse",
-        "collision mesh scale of four numbers, which Pinocchio drops",
     ),
 ];
 
@@ -227,13 +222,13 @@ fn every_description_pinocchio_builds_loads_here_unless_singular() {
     println!("refusals by cause: {refusals:?}");
     assert!(problems.is_empty(), "{}", problems.join("\n"));
     // Before issue 27 (main at bd59723) the same run refused 30 of the 90 descriptions
-    // Pinocchio builds: these 18, 10 for the triangle inequality and 2 more Parse errors (a
+    // Pinocchio builds: these 17, 10 for the triangle inequality and 3 more Parse errors (a
     // robot-level <material> urdf-rs cannot parse in racecar.urdf, a repeated <axis> in
-    // spirit40newer.urdf).
+    // spirit40newer.urdf, a collision mesh scale of four numbers in racecar_differential.urdf).
     let expected: BTreeMap<String, usize> = [
         ("ZeroJointInertia", 14),
         ("LimitOrder", 1),
-        ("Parse", 3),
+        ("Parse", 2),
         ("Parse (Pinocchio too)", 5),
         ("NoLinks (Pinocchio too)", 1),
         ("UnsupportedJoint (Pinocchio too)", 1),

@@ -233,6 +233,14 @@ pub enum ModelWarning {
         /// The joint.
         joint: String,
     },
+    /// A `<collision>` whose `<mesh scale>` is not three numbers (urdfdom drops such a
+    /// collision): left out of the contact model.
+    MalformedCollision {
+        /// The link declaring it.
+        link: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// A joint whose `<axis>` element is repeated identically (urdfdom reads the first); the
     /// repeat is ignored.
     DuplicateAxis {
@@ -275,6 +283,9 @@ impl fmt::Display for ModelWarning {
             ),
             ModelWarning::MissingLimit { joint } => {
                 write!(f, "joint `{joint}` has no <limit>: treated as unbounded")
+            }
+            ModelWarning::MalformedCollision { link, reason } => {
+                write!(f, "link `{link}`: a <collision> left out: {reason}")
             }
             ModelWarning::DuplicateAxis { joint } => {
                 write!(

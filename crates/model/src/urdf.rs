@@ -482,8 +482,10 @@ struct Preprocessed {
 /// `<visual>` elements (urdfdom drops a malformed one; urdf-rs fails, e.g. on a `<texture>`
 /// without `filename`) and robot-level `<material>` elements; and a repeated `<axis>` of a
 /// joint when it repeats the first one exactly (urdfdom reads the first; urdf-rs fails on the
-/// duplicate), with a warning. A joint with two different axes is an error naming it. When
-/// the XML does not tokenize the document is left unchanged and urdf-rs reports the error.
+/// duplicate), with a warning; and a `<collision>` whose `<mesh scale>` is not three numbers
+/// (urdfdom drops it; urdf-rs fails), with a warning naming the link. A joint with two
+/// different axes is an error naming it. When the XML does not tokenize the document is left
+/// unchanged and urdf-rs reports the error.
 fn preprocess(xml: &str) -> Result<Preprocessed, ModelError> {
     use quick_xml::events::{BytesStart, Event};
     let unchanged = || Preprocessed {
@@ -503,6 +505,8 @@ fn preprocess(xml: &str) -> Result<Preprocessed, ModelError> {
     let mut depth = 0usize; // element depth: <robot> is 1
     let mut open: Option<(usize, usize)> = None; // element being cut: (start offset, depth)
     let mut joint: Option<(String, Option<String>)> = None; // robot-level joint: (name, first axis)
+    let mut link = String::new(); // the robot-level link being read
+    let mut collision: Option<(usize, Option<String>)> = None; // (start offset, what is malformed)
     loop {
         let Ok(before) = usize::try_from(reader.buffer_position()) else {
             return Ok(unchanged());
@@ -518,6 +522,17 @@ fn preprocess(xml: &str) -> Result<Preprocessed, ModelError> {
             Event::Start(e) => (Some(e), false),
             Event::Empty(e) => (Some(e), true),
             Event::End(_) => {
+                if depth == 3
+                    && let Some((start, bad)) = collision.take()
+                    && let Some(reason) = bad
+                    && open.is_none()
+                {
+                    cuts.push((start, after));
+                    warnings.push(ModelWarning::MalformedCollision {
+                        link: link.clone(),
+                        reason,
+                    });
+                }
                 if open.is_some_and(|(_, d)| d == depth) {
                     cuts.push((open.map_or(before, |o| o.0), after));
                     open = None;
@@ -543,6 +558,26 @@ fn preprocess(xml: &str) -> Result<Preprocessed, ModelError> {
         let cut = tag == b"visual" || (tag == b"material" && d == 2);
         if d == 2 && tag == b"joint" && !empty {
             joint = Some((name_of(e), None));
+        }
+        if d == 2 && tag == b"link" {
+            link = name_of(e);
+        }
+        if d == 3 && tag == b"collision" && !empty {
+            collision = Some((before, None));
+        }
+        if tag == b"mesh"
+            && let Some((_, bad @ None)) = &mut collision
+            && let Ok(Some(a)) = e.try_get_attribute("scale")
+        {
+            let text = a
+                .unescape_value()
+                .map(|v| v.into_owned())
+                .unwrap_or_default();
+            let n = text.split_whitespace().count();
+            let numbers = text.split_whitespace().all(|x| x.parse::<f64>().is_ok());
+            if n != 3 || !numbers {
+                *bad = Some(format!("mesh scale `{text}` is not three numbers"));
+            }
         }
         if d == 3 && tag == b"axis" {
             if let Some((name, first)) = &mut joint {

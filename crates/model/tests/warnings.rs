@@ -291,3 +291,25 @@ fn repeated_axis_warns_and_conflicting_axes_are_named() {
     assert!(matches!(e, ModelError::Parse { .. }), "{e:?}");
     assert!(e.to_string().contains("`knee`"), "{e}");
 }
+
+/// racecar_differential.urdf gives a collision `<mesh scale="1 1 1 1">`: urdf-rs failed on the
+/// whole file; urdfdom drops that collision. It is left out with a warning naming the link,
+/// and the link's other collisions stay.
+#[test]
+fn collision_with_a_malformed_mesh_scale_is_left_out_with_a_warning() {
+    let bad =
+        r#"<collision><geometry><mesh filename="m.stl" scale="1 1 1 1"/></geometry></collision>"#;
+    let good = r#"<collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>"#;
+    let body = format!("{}{bad}{good}", solid());
+    let xml = robot(&[("chassis", body)], &[]);
+    let l = Model::from_urdf_str(&xml, BaseKind::Floating).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        l.warnings,
+        vec![ModelWarning::MalformedCollision {
+            link: "chassis".into(),
+            reason: "mesh scale `1 1 1 1` is not three numbers".into(),
+        }]
+    );
+    assert_eq!(l.model.bodies[0].collisions.len(), 1, "the box stays");
+    assert!(l.warnings[0].to_string().contains("`chassis`"));
+}
