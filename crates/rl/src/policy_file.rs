@@ -135,6 +135,16 @@ pub fn write_policy(path: &Path, actors: &[&Mlp], meta: &PolicyMeta) -> Result<(
         .enumerate()
         .flat_map(|(k, m)| actor_tensors(k, m))
         .collect();
+    write_tensors(path, &tensors, metadata(actors[0], meta))
+}
+
+/// Write f32 `tensors` (name, shape, little-endian bytes) and `meta` to `path` as safetensors
+/// with a sorted header (atomically): the same contents give the same bytes.
+pub(crate) fn write_tensors(
+    path: &Path,
+    tensors: &[(String, Vec<usize>, Vec<u8>)],
+    meta: HashMap<String, String>,
+) -> Result<(), RlError> {
     let views = tensors
         .iter()
         .map(|(name, shape, bytes)| {
@@ -144,8 +154,7 @@ pub fn write_policy(path: &Path, actors: &[&Mlp], meta: &PolicyMeta) -> Result<(
         })
         .collect::<Result<Vec<_>, _>>()?;
     let bad = |reason: String| bad(path, "header", reason);
-    let bytes = safetensors::serialize(views, Some(metadata(actors[0], meta)))
-        .map_err(|e| bad(e.to_string()))?;
+    let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| bad(e.to_string()))?;
     write_atomic(path, &sorted_header(bytes).map_err(bad)?)
 }
 
@@ -295,7 +304,7 @@ fn metadata(actor: &Mlp, meta: &PolicyMeta) -> HashMap<String, String> {
 
 /// The same file with its JSON header's keys sorted (the crate writes the metadata map in
 /// hash order); the header keeps its length, so the data offsets stay valid.
-pub(crate) fn sorted_header(mut bytes: Vec<u8>) -> Result<Vec<u8>, String> {
+fn sorted_header(mut bytes: Vec<u8>) -> Result<Vec<u8>, String> {
     let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
     let header: serde_json::Value =
         serde_json::from_slice(&bytes[8..8 + n]).map_err(|e| e.to_string())?;

@@ -12,14 +12,12 @@
 //! `tasks`, `obs_dim`, `act_dim`, `hidden_sizes`, `activation` (`relu`), `normalize_obs`,
 //! `obs_clip`, `action` (the formula), `algo` (`ppo`), `trained_steps`, `config_toml`.
 
-use crate::checkpoint::write_atomic;
 use crate::config::{Algo, TrainConfig};
 use crate::error::RlError;
 use crate::obs_norm::ObsNorm;
-use crate::policy_file::{actor_tensors, bad, le_bytes, read_actor, read_f32, sorted_header};
+use crate::policy_file::{actor_tensors, bad, le_bytes, read_actor, read_f32, write_tensors};
 use crate::ppo::PpoPolicy;
-use safetensors::tensor::TensorView;
-use safetensors::{Dtype, SafeTensors};
+use safetensors::SafeTensors;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -71,14 +69,6 @@ pub fn write_ppo_policy(
             le_bytes(p.norm.scale()),
         ));
     }
-    let views = tensors
-        .iter()
-        .map(|(name, shape, bytes)| {
-            TensorView::new(Dtype::F32, shape.clone(), bytes)
-                .map(|view| (name.as_str(), view))
-                .map_err(|e| bad(path, name.as_str(), e.to_string()))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
     let pairs = [
         ("format", PPO_FORMAT.to_string()),
         ("format_version", PPO_FORMAT_VERSION.to_string()),
@@ -101,9 +91,7 @@ pub fn write_ppo_policy(
         ("config_toml", config.to_toml()),
     ];
     let meta: HashMap<String, String> = pairs.into_iter().map(|(k, v)| (k.into(), v)).collect();
-    let badh = |reason: String| bad(path, "header", reason);
-    let bytes = safetensors::serialize(views, Some(meta)).map_err(|e| badh(e.to_string()))?;
-    write_atomic(path, &sorted_header(bytes).map_err(badh)?)
+    write_tensors(path, &tensors, meta)
 }
 
 /// Whether the policy file at `path` is a PPO one (its `format` key).

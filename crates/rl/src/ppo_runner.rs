@@ -23,7 +23,10 @@ use crate::evaluate::{EVAL_MAX_STEPS, eval_episodes};
 use crate::ppo::{Ppo, PpoStats};
 use crate::rng::{Rng, mix_seed};
 use crate::rollout::Rollout;
-use crate::train::{CHECKPOINT_FILE, LOG_FILE, LOG_HEADER, Progress, TIMING_FILE, TrainSummary};
+use crate::train::{
+    CHECKPOINT_FILE, LOG_FILE, LOG_HEADER, Progress, TIMING_FILE, TrainSummary, append, cut_log,
+    refuse_existing_run, start_run_dir,
+};
 use crate::trainer::penalized_reward;
 use lunar_env::{Env, VecEnv};
 use std::fmt::Write as _;
@@ -369,20 +372,6 @@ impl PpoRunner {
     }
 }
 
-fn append(path: &Path, text: &str) -> Result<(), RlError> {
-    use std::io::Write as _;
-    if text.is_empty() {
-        return Ok(());
-    }
-    let mut f = std::fs::OpenOptions::new()
-        .append(true)
-        .create(true)
-        .open(path)
-        .map_err(|e| RlError::io(path, e))?;
-    f.write_all(text.as_bytes())
-        .map_err(|e| RlError::io(path, e))
-}
-
 /// Train PPO for `config.total_steps` steps in `out_dir`, or continue the run there when
 /// `resume` (module doc). Calls `progress` after every iteration. Nothing in `out_dir` is
 /// touched before the config, the tasks and (on resume) the checkpoint have been checked.
@@ -399,33 +388,12 @@ pub fn train_ppo(
     let mut run = if resume {
         let payload = checkpoint::load_file(&ckpt)?;
         let run = PpoRunner::from_checkpoint(config, factory, &payload, &ckpt)?;
-        let len = std::fs::metadata(&log_path).map(|m| m.len()).unwrap_or(0);
-        if len < run.log_bytes {
-            return Err(RlError::CorruptCheckpoint {
-                path: log_path.display().to_string(),
-                reason: format!(
-                    "log has {len} bytes, the checkpoint recorded {}",
-                    run.log_bytes
-                ),
-            });
-        }
-        let f = std::fs::OpenOptions::new()
-            .write(true)
-            .open(&log_path)
-            .map_err(|e| RlError::io(&log_path, e))?;
-        f.set_len(run.log_bytes)
-            .map_err(|e| RlError::io(&log_path, e))?;
+        cut_log(&log_path, run.log_bytes)?;
         run
     } else {
-        if ckpt.exists() || out_dir.join(crate::POLICY_FILE).exists() {
-            return Err(RlError::RunExists(out_dir.display().to_string()));
-        }
+        refuse_existing_run(out_dir)?;
         let run = PpoRunner::new(config, factory)?;
-        std::fs::create_dir_all(out_dir).map_err(|e| RlError::io(out_dir, e))?;
-        checkpoint::write_atomic(&out_dir.join("config.toml"), config.to_toml().as_bytes())?;
-        std::fs::write(&log_path, "").map_err(|e| RlError::io(&log_path, e))?;
-        std::fs::write(&timing_path, "step,charts/sps,wall_seconds\n")
-            .map_err(|e| RlError::io(&timing_path, e))?;
+        start_run_dir(config, out_dir)?;
         run
     };
     let names: Vec<&'static str> = run.envs.iter().map(|e| e.name()).collect();

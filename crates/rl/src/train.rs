@@ -83,7 +83,8 @@ pub struct TrainSummary {
     pub wall_seconds: f64,
 }
 
-fn append(path: &Path, text: &str) -> Result<(), RlError> {
+/// Append `text` to the file at `path` (created if missing).
+pub(crate) fn append(path: &Path, text: &str) -> Result<(), RlError> {
     if text.is_empty() {
         return Ok(());
     }
@@ -94,6 +95,40 @@ fn append(path: &Path, text: &str) -> Result<(), RlError> {
         .map_err(|e| RlError::io(path, e))?;
     f.write_all(text.as_bytes())
         .map_err(|e| RlError::io(path, e))
+}
+
+/// On resume: cut `log.csv` back to the `bytes` the checkpoint recorded (an error if it is
+/// shorter: the log and the checkpoint are not of the same run).
+pub(crate) fn cut_log(log_path: &Path, bytes: u64) -> Result<(), RlError> {
+    let len = std::fs::metadata(log_path).map(|m| m.len()).unwrap_or(0);
+    if len < bytes {
+        return Err(RlError::CorruptCheckpoint {
+            path: log_path.display().to_string(),
+            reason: format!("log has {len} bytes, the checkpoint recorded {bytes}"),
+        });
+    }
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(log_path)
+        .map_err(|e| RlError::io(log_path, e))?;
+    f.set_len(bytes).map_err(|e| RlError::io(log_path, e))
+}
+
+/// A new run: refuse a directory that already holds one (its checkpoint or policy file).
+pub(crate) fn refuse_existing_run(out_dir: &Path) -> Result<(), RlError> {
+    if out_dir.join(CHECKPOINT_FILE).exists() || out_dir.join(crate::POLICY_FILE).exists() {
+        return Err(RlError::RunExists(out_dir.display().to_string()));
+    }
+    Ok(())
+}
+
+/// Create the run directory with `config.toml`, an empty `log.csv` and `timing.csv`'s header.
+pub(crate) fn start_run_dir(config: &TrainConfig, out_dir: &Path) -> Result<(), RlError> {
+    std::fs::create_dir_all(out_dir).map_err(|e| RlError::io(out_dir, e))?;
+    checkpoint::write_atomic(&out_dir.join("config.toml"), config.to_toml().as_bytes())?;
+    let (log, timing) = (out_dir.join(LOG_FILE), out_dir.join(TIMING_FILE));
+    std::fs::write(&log, "").map_err(|e| RlError::io(&log, e))?;
+    std::fs::write(&timing, "step,charts/sps,wall_seconds\n").map_err(|e| RlError::io(&timing, e))
 }
 
 /// Train for `config.total_steps` environment steps in `out_dir`, or continue the run there
@@ -118,39 +153,18 @@ pub fn train(
     if resume {
         let payload = checkpoint::load_file(&ckpt)?;
         tr = Trainer::from_checkpoint(config, factory, &payload, &ckpt)?;
-        let len = std::fs::metadata(&log_path).map(|m| m.len()).unwrap_or(0);
-        if len < tr.log_bytes {
-            return Err(RlError::CorruptCheckpoint {
-                path: log_path.display().to_string(),
-                reason: format!(
-                    "log has {len} bytes, the checkpoint recorded {}",
-                    tr.log_bytes
-                ),
-            });
-        }
         best = BestPolicy::resume(
             config.keep_best_per_task,
             tr.num_tasks(),
             &log_prefix(&log_path, tr.log_bytes)?,
             &out_dir.join(crate::BEST_POLICY_FILE),
         )?;
-        let f = std::fs::OpenOptions::new()
-            .write(true)
-            .open(&log_path)
-            .map_err(|e| RlError::io(&log_path, e))?;
-        f.set_len(tr.log_bytes)
-            .map_err(|e| RlError::io(&log_path, e))?;
+        cut_log(&log_path, tr.log_bytes)?;
     } else {
-        if ckpt.exists() || out_dir.join(crate::POLICY_FILE).exists() {
-            return Err(RlError::RunExists(out_dir.display().to_string()));
-        }
+        refuse_existing_run(out_dir)?;
         tr = Trainer::new(config, factory)?;
         best = BestPolicy::new(config.keep_best_per_task, tr.num_tasks());
-        std::fs::create_dir_all(out_dir).map_err(|e| RlError::io(out_dir, e))?;
-        checkpoint::write_atomic(&out_dir.join("config.toml"), config.to_toml().as_bytes())?;
-        std::fs::write(&log_path, "").map_err(|e| RlError::io(&log_path, e))?;
-        std::fs::write(&timing_path, "step,charts/sps,wall_seconds\n")
-            .map_err(|e| RlError::io(&timing_path, e))?;
+        start_run_dir(config, out_dir)?;
     }
     let start = Instant::now();
     let start_step = tr.step;
