@@ -24,6 +24,10 @@ fn throughput_measures_every_row_in_one_run() {
         "3",
         "--sac-steps",
         "5",
+        "--sac-num-envs",
+        "2",
+        "--sac-updates",
+        "1",
         "--ppo-iterations",
         "1",
         "--json",
@@ -38,17 +42,25 @@ fn throughput_measures_every_row_in_one_run() {
     let names: Vec<&str> = rows.iter().map(|x| x["name"].as_str().unwrap()).collect();
     assert_eq!(
         names,
-        ["env_single", "env_batched", "sac_v1_recipe", "ppo_recipe"]
+        [
+            "env_single",
+            "env_batched",
+            "sac_v1_recipe",
+            "sac_v1_batched",
+            "ppo_recipe"
+        ]
     );
     let rate = |i: usize| rows[i]["steps_per_second"].as_f64().unwrap();
-    for i in 0..4 {
+    for i in 0..5 {
         assert!(rate(i) > 0.0 && rate(i).is_finite(), "{}", rows[i]);
     }
     assert_eq!(rows[0]["steps"], 20);
     assert_eq!(rows[1]["steps"], 60);
     assert_eq!(rows[2]["steps"], 5);
+    // whole rounds of 2 environments: 6 steps
+    assert_eq!(rows[3]["steps"], 6);
     // one PPO iteration of ppo-plane.toml: 16 envs × 64 steps
-    assert_eq!(rows[3]["steps"], 1024);
+    assert_eq!(rows[4]["steps"], 1024);
     let ratio = r["batched_over_single"].as_f64().unwrap();
     assert!((ratio - rate(1) / rate(0)).abs() < 1e-9 * ratio);
 }
@@ -57,4 +69,6 @@ fn throughput_measures_every_row_in_one_run() {
 fn throughput_refuses_zero_counts() {
     let out = bench(&["--env-steps", "0"]);
     assert_fails_naming(&out, "--env-steps");
+    let out = bench(&["--sac-updates", "0"]);
+    assert_fails_naming(&out, "--sac-updates");
 }

@@ -18,14 +18,26 @@ pub struct Acting {
 impl Acting {
     /// Buffers for `actor`.
     pub fn new(actor: &Mlp, act_dim: usize, log_std_min: f32, log_std_max: f32) -> Self {
+        Self::with_batch(actor, act_dim, 1, log_std_min, log_std_max)
+    }
+
+    /// Buffers for `actor` acting on `batch` observations at once (one matrix product).
+    pub fn with_batch(
+        actor: &Mlp,
+        act_dim: usize,
+        batch: usize,
+        log_std_min: f32,
+        log_std_max: f32,
+    ) -> Self {
         Self {
-            cache: actor.cache(1),
-            head: GaussianHead::new(act_dim, 1, log_std_min, log_std_max),
+            cache: actor.cache(batch),
+            head: GaussianHead::new(act_dim, batch, log_std_min, log_std_max),
         }
     }
 
-    /// Action for one observation: tanh(μ) when `deterministic`, else a sample (draws from
-    /// `rng`). Writes `act_dim` values into `action`.
+    /// Actions for the buffers' batch of observations (`obs`: batch × obs_dim): tanh(μ) when
+    /// `deterministic`, else samples (draws batch × act_dim normals from `rng`). Writes
+    /// batch × `act_dim` values into `action`.
     pub fn act(
         &mut self,
         actor: &Mlp,

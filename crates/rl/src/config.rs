@@ -254,7 +254,8 @@ pub struct TrainConfig {
     /// delay"), so the actor follows a critic that has caught up with the last policy change.
     /// 1 (default): every update, as the paper.
     pub actor_every: u64,
-    /// Gradient steps per environment step once learning started.
+    /// Gradient steps per environment step once learning started (with `num_envs` > 1: per
+    /// round of `num_envs` steps).
     pub updates_per_step: u32,
     /// Minibatch size.
     pub batch_size: usize,
@@ -329,8 +330,11 @@ pub struct TrainConfig {
     pub keep_best_per_task: bool,
     /// Algorithm 2 settings.
     pub multitask: MultitaskConfig,
-    /// Environments stepped together per task (a [`lunar_env::VecEnv`]): PPO's batch width.
-    /// 1 (default): one environment, as the paper's SAC.
+    /// Environments stepped together per task (a [`lunar_env::VecEnv`]): PPO's batch width;
+    /// for SAC, each round steps the current task's `num_envs` environments (one batched
+    /// action), stores their transitions and takes `updates_per_step` gradient steps, so the
+    /// update-to-data ratio is `updates_per_step / num_envs`. 1 (default): one environment,
+    /// one step at a time, as the paper's SAC.
     #[serde(skip_serializing_if = "is_one")]
     pub num_envs: usize,
     /// PPO's settings (`algo = "ppo"`).
@@ -568,12 +572,6 @@ impl TrainConfig {
             return Err(RlError::config(
                 "num_envs",
                 format!("must be in 1..={MAX_ENVS}, got {}", self.num_envs),
-            ));
-        }
-        if self.algo.is_sac() && self.num_envs != 1 {
-            return Err(RlError::config(
-                "num_envs",
-                "SAC steps one environment per task (num_envs = 1); batched environments are PPO's",
             ));
         }
         if self.algo == Algo::Ppo {

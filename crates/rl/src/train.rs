@@ -189,18 +189,16 @@ pub fn train(
     let best_path = out_dir.join(crate::BEST_POLICY_FILE);
     let mut saved_at = None;
     while tr.step < config.total_steps {
+        let before = tr.step;
         let ended = tr.step_once()?;
-        if config.keep_best
-            && tr.step.is_multiple_of(config.eval_every)
-            && best.offer(tr.step, &tr.last_eval, &tr.agents)
-        {
+        if config.keep_best && tr.evaluated && best.offer(tr.step, &tr.last_eval, &tr.agents) {
             best.write(&best_path, &tr.policy_meta())?;
         }
         if ended {
             append(&log_path, &tr.take_log())?;
             progress(&snapshot(&tr, config.total_steps, sps(&tr)));
         }
-        if config.checkpoint_every > 0 && tr.step.is_multiple_of(config.checkpoint_every) {
+        if crate::trainer::crossed(before, tr.step, config.checkpoint_every) {
             save(&mut tr)?;
             saved_at = Some(tr.step);
         }

@@ -3,6 +3,7 @@
 //! task switches every R episodes, loss logs, periodic evaluation).
 
 use crate::agent::Agent;
+use crate::common::Acting;
 use crate::config::TrainConfig;
 use crate::env_factory::EnvFactory;
 use crate::error::RlError;
@@ -10,7 +11,7 @@ use crate::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE, TaskEval, eval_episodes, q
 use crate::replay::{Batch, ReplayBuffer};
 use crate::rng::{Rng, mix_seed};
 use crate::train::LOG_HEADER;
-use lunar_env::{Env, InfoEntry};
+use lunar_env::{Env, InfoEntry, VecEnv};
 use std::fmt::Write as _;
 
 /// The learner's whole state; [`train`] wraps it with files. Public so that tests and tools
@@ -56,6 +57,22 @@ pub struct Trainer {
     pub last_eval: Vec<Option<f64>>,
     pub(crate) log: String,
     pub(crate) log_bytes: u64,
+    /// With `num_envs` > 1: one batch of environments per task (empty otherwise).
+    pub(crate) vec_envs: Vec<VecEnv>,
+    /// Batched acting buffers of a round (`num_envs` > 1).
+    pub(crate) round_acting: Option<Acting>,
+    /// A round's observations before its step and its actions (num_envs × obs / act).
+    pub(crate) round_obs: Vec<f32>,
+    pub(crate) round_actions: Vec<f32>,
+    /// Actions of every batched environment's current episode (task, env): what resume replays.
+    pub(crate) histories: Vec<Vec<Vec<f32>>>,
+    /// The last step (or round) ran training's evaluation.
+    pub evaluated: bool,
+}
+
+/// `every` > 0 and a multiple of it lies in (`before`, `after`].
+pub(crate) fn crossed(before: u64, after: u64, every: u64) -> bool {
+    every > 0 && before / every != after / every
 }
 
 impl std::fmt::Debug for Trainer {
@@ -129,6 +146,23 @@ impl Trainer {
         let agents = (0..n)
             .map(|k| Agent::new(config, o, a, &mut Rng::new(mix_seed(seed, 100 + k as u64))))
             .collect::<Result<Vec<_>, _>>()?;
+        let nb = config.num_envs;
+        let mut vec_envs = Vec::new();
+        if nb > 1 {
+            for k in 0..n {
+                let batch = (0..nb)
+                    .map(|_| factory.make(k))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let mut v = VecEnv::new(batch, mix_seed(seed, 1_000 + k as u64))?;
+                v.reset()?;
+                vec_envs.push(v);
+            }
+        }
+        let round_acting = (nb > 1).then(|| {
+            let actor = agents[0].actor();
+            let (lmin, lmax) = (config.log_std_min as f32, config.log_std_max as f32);
+            Acting::with_batch(actor, a, nb, lmin, lmax)
+        });
         let nbuf = if config.multitask.shared_buffer { 1 } else { n };
         let buffers = (0..nbuf)
             .map(|_| ReplayBuffer::new(o, a, config.buffer_size))
@@ -180,6 +214,12 @@ impl Trainer {
             last_eval: vec![None; n],
             log: String::from(LOG_HEADER),
             log_bytes: 0,
+            vec_envs,
+            round_acting,
+            round_obs: vec![0.0; nb * o],
+            round_actions: vec![0.0; nb * a],
+            histories: vec![vec![Vec::new(); if nb > 1 { nb } else { 0 }]; n],
+            evaluated: false,
         })
     }
 
@@ -203,9 +243,12 @@ impl Trainer {
         self.envs[self.task].name()
     }
 
-    /// Diagnostics of the current environment's last step.
+    /// Diagnostics of the current environment's last step (a batch's first environment).
     pub fn info(&self) -> &[InfoEntry] {
-        self.envs[self.task].info()
+        match self.vec_envs.get(self.task) {
+            Some(v) => v.env(0).info(),
+            None => self.envs[self.task].info(),
+        }
     }
 
     pub(crate) fn buffer_index(&self, task: usize) -> usize {
@@ -248,11 +291,17 @@ impl Trainer {
         s
     }
 
-    /// One environment step of the current task, its gradient steps, and any episode end,
-    /// loss log or evaluation that falls on it. Returns true when an episode ended.
+    /// One environment step of the current task (with `num_envs` > 1: one round of the
+    /// current task's batch), its gradient steps, and any episode end, loss log or evaluation
+    /// that falls on it. Returns true when an episode ended.
     pub fn step_once(&mut self) -> Result<bool, RlError> {
+        self.evaluated = false;
+        if self.config.num_envs > 1 {
+            return self.step_round();
+        }
         let t = self.task;
         let a = self.act_dim;
+        let before = self.step;
         if self.needs_reset {
             self.episode_seed = mix_seed(self.config.seed, 1_000_000 + self.episodes);
             self.envs[t].reset(self.episode_seed, &mut self.obs)?;
@@ -289,41 +338,116 @@ impl Trainer {
             self.episode_actions.len() as u64,
             self.episode_len * a as u64
         );
-
-        if self.step > self.config.learning_starts
-            && self.buffers[b].len() >= self.config.batch_size
-        {
-            if self.updates == 0 && self.config.critic_init_return {
-                self.offset_critics();
-            }
-            let actor_on = self.step > self.config.actor_starts;
-            for _ in 0..self.config.updates_per_step {
-                let update_actor = actor_on && self.updates.is_multiple_of(self.config.actor_every);
-                self.buffers[b].sample(&mut self.update_rng, &mut self.batch);
-                let losses = self.agents[t].update(&self.batch, &mut self.update_rng, update_actor);
-                for (s, (_, v)) in self.loss_sums.iter_mut().zip(losses) {
-                    *s += v;
-                }
-                self.loss_count += 1;
-                self.updates += 1;
-            }
-        }
-
+        self.learn(t, b);
         let ended = tr.terminated || tr.truncated;
         if ended {
-            let (ret, len) = (self.episode_return, self.episode_len);
-            self.log_row(t, "charts/episode_return", ret);
-            self.log_row(t, "charts/episode_length", len as f64);
-            self.last_episode_return = Some(ret);
-            self.episodes += 1;
-            self.episodes_in_task += 1;
+            self.end_episode(t, self.episode_return, self.episode_len);
             self.needs_reset = true;
-            if self.episodes_in_task >= self.config.multitask.switch_every_episodes {
-                self.episodes_in_task = 0;
-                self.task = (self.task + 1) % self.num_tasks();
+            self.maybe_switch_task();
+        }
+        self.log_and_evaluate(t, before)?;
+        Ok(ended)
+    }
+
+    /// One round with `num_envs` > 1: the current task's batch acts at once (one matrix
+    /// product; uniform warm-up actions before `learning_starts`), steps in parallel, stores
+    /// every transition (an ended episode's with its final observation), then the same
+    /// gradient steps, episode ends, logs and evaluation as a single step.
+    fn step_round(&mut self) -> Result<bool, RlError> {
+        let (t, o, a, n) = (self.task, self.obs_dim, self.act_dim, self.config.num_envs);
+        let before = self.step;
+        self.round_obs.copy_from_slice(self.vec_envs[t].obs());
+        if self.step < self.config.learning_starts {
+            let k = self.config.warmup_action_scale as f32;
+            for x in &mut self.round_actions {
+                *x = k * self.act_rng.uniform_f32(-1.0, 1.0);
+            }
+        } else if let Some(acting) = &mut self.round_acting {
+            let actor = self.agents[t].actor();
+            acting.act(
+                actor,
+                &self.round_obs,
+                &mut self.act_rng,
+                false,
+                &mut self.round_actions,
+            );
+        }
+        self.vec_envs[t].step(&self.round_actions)?;
+        let b = self.buffer_index(t);
+        let mut ended = false;
+        for i in 0..n {
+            let act = &self.round_actions[i * a..(i + 1) * a];
+            let venv = &self.vec_envs[t];
+            let reward = penalized_reward(&self.config, venv.rewards()[i], act);
+            self.buffers[b].push(
+                &self.round_obs[i * o..(i + 1) * o],
+                act,
+                reward as f32,
+                &venv.final_obs()[i * o..(i + 1) * o],
+                venv.terminated()[i],
+                t as u32,
+            );
+            if venv.done(i) {
+                let (ret, len) = (venv.ended_return(i), venv.ended_length(i));
+                self.histories[t][i].clear();
+                self.end_episode(t, ret, len);
+                ended = true;
+            } else {
+                self.histories[t][i].extend_from_slice(act);
             }
         }
-        if self.step.is_multiple_of(self.config.log_every) && self.loss_count > 0 {
+        self.step += n as u64;
+        self.learn(t, b);
+        if ended {
+            self.maybe_switch_task();
+        }
+        self.log_and_evaluate(t, before)?;
+        Ok(ended)
+    }
+
+    /// Task `t`'s gradient steps on buffer `b` once learning started.
+    fn learn(&mut self, t: usize, b: usize) {
+        if self.step <= self.config.learning_starts
+            || self.buffers[b].len() < self.config.batch_size
+        {
+            return;
+        }
+        if self.updates == 0 && self.config.critic_init_return {
+            self.offset_critics();
+        }
+        let actor_on = self.step > self.config.actor_starts;
+        for _ in 0..self.config.updates_per_step {
+            let update_actor = actor_on && self.updates.is_multiple_of(self.config.actor_every);
+            self.buffers[b].sample(&mut self.update_rng, &mut self.batch);
+            let losses = self.agents[t].update(&self.batch, &mut self.update_rng, update_actor);
+            for (s, (_, v)) in self.loss_sums.iter_mut().zip(losses) {
+                *s += v;
+            }
+            self.loss_count += 1;
+            self.updates += 1;
+        }
+    }
+
+    /// Log an episode of task `t` that ended with return `ret` after `len` steps.
+    fn end_episode(&mut self, t: usize, ret: f64, len: u64) {
+        self.log_row(t, "charts/episode_return", ret);
+        self.log_row(t, "charts/episode_length", len as f64);
+        self.last_episode_return = Some(ret);
+        self.episodes += 1;
+        self.episodes_in_task += 1;
+    }
+
+    /// Algorithm 2's alternation: the next task after R episodes of this one.
+    fn maybe_switch_task(&mut self) {
+        if self.episodes_in_task >= self.config.multitask.switch_every_episodes {
+            self.episodes_in_task = 0;
+            self.task = (self.task + 1) % self.num_tasks();
+        }
+    }
+
+    /// The loss log and the evaluation whose period a multiple of falls in (`before`, step].
+    fn log_and_evaluate(&mut self, t: usize, before: u64) -> Result<(), RlError> {
+        if crossed(before, self.step, self.config.log_every) && self.loss_count > 0 {
             let c = self.loss_count as f64;
             for i in 0..5 {
                 let (k, v) = (self.loss_keys[i], self.loss_sums[i] / c);
@@ -332,7 +456,8 @@ impl Trainer {
             self.loss_sums = [0.0; 5];
             self.loss_count = 0;
         }
-        if self.config.eval_every > 0 && self.step.is_multiple_of(self.config.eval_every) {
+        if crossed(before, self.step, self.config.eval_every) {
+            self.evaluated = true;
             for k in 0..self.num_tasks() {
                 let r = eval_episodes(
                     &self.agents[k],
@@ -356,7 +481,7 @@ impl Trainer {
                 }
             }
         }
-        Ok(ended)
+        Ok(())
     }
 
     /// Evaluate every task's agent now (deterministic, `episodes` episodes each).

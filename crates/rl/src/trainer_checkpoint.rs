@@ -51,6 +51,14 @@ impl Trainer {
         for b in &self.buffers {
             b.save(&mut w);
         }
+        // num_envs > 1: every batched environment's episode count and current episode's
+        // actions (nothing for one environment: its payload is as before)
+        for (k, venv) in self.vec_envs.iter().enumerate() {
+            for i in 0..venv.num_envs() {
+                w.u64(venv.episodes(i));
+                w.f32s(&self.histories[k][i]);
+            }
+        }
         w.buf
     }
 
@@ -72,6 +80,7 @@ impl Trainer {
         let mut tr = Trainer::new(config, factory)?;
         let (n, o, a) = read_dims(&mut r).map_err(corrupt)?;
         check_dims(&tr, n, o, a)?;
+        let mut episodes_at = Vec::new();
         (|| -> Result<(), String> {
             tr.step = r.u64()?;
             for ag in &mut tr.agents {
@@ -118,6 +127,20 @@ impl Trainer {
             for b in &mut tr.buffers {
                 b.load_into(&mut r)?;
             }
+            for k in 0..tr.vec_envs.len() {
+                for i in 0..tr.config.num_envs {
+                    let e = r.u64()?;
+                    let h = r.f32_vec()?;
+                    if !h.len().is_multiple_of(a) {
+                        return Err(format!(
+                            "task {k} env {i}: action record of {} values",
+                            h.len()
+                        ));
+                    }
+                    episodes_at.push((k, i, e));
+                    tr.histories[k][i] = h;
+                }
+            }
             if !r.finished() {
                 return Err("trailing bytes after the payload".into());
             }
@@ -125,6 +148,11 @@ impl Trainer {
         })()
         .map_err(corrupt)?;
         tr.log.clear();
+        for (k, i, e) in episodes_at {
+            tr.vec_envs[k]
+                .restore(i, e, &tr.histories[k][i])
+                .map_err(|err| RlError::NonDeterministicEnv(format!("task {k}: {err}")))?;
+        }
         // Bring the environment back to the middle of the interrupted episode.
         if !tr.needs_reset {
             let t = tr.task;

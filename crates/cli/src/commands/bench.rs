@@ -1,6 +1,7 @@
 //! `lunar-leap bench throughput`: control steps per second of the plane task (one environment
 //! on one thread; a batch on every core) and end-to-end training steps per second of the
-//! learners on their recipes (SAC v1 as the 3M-DRL headline, PPO as `ppo-plane.toml`), all
+//! learners on their recipes (SAC v1 as the 3M-DRL headline, the same on 16 batched
+//! environments with 4 updates per round, PPO as `ppo-plane.toml`), all
 //! measured in the same process so that the ratios mean something on any machine.
 //!
 //! The recipes are read from `assets/train/` (run from the repository root). Training is timed
@@ -34,6 +35,13 @@ pub struct ThroughputArgs {
     /// SAC steps timed after its warm-up.
     #[arg(long, default_value_t = 1000)]
     pub sac_steps: u64,
+    /// Environments of the batched SAC measurement.
+    #[arg(long, default_value_t = 16)]
+    pub sac_num_envs: usize,
+    /// Gradient steps per round of the batched SAC measurement (update-to-data ratio
+    /// sac_updates / sac_num_envs).
+    #[arg(long, default_value_t = 4)]
+    pub sac_updates: u32,
     /// PPO iterations timed.
     #[arg(long, default_value_t = 10)]
     pub ppo_iterations: u64,
@@ -70,6 +78,8 @@ struct Report {
     batched_over_single: f64,
     /// PPO end to end / SAC v1 end to end.
     ppo_over_sac: f64,
+    /// SAC v1 on batched environments / SAC v1 as the recipe.
+    sac_batched_over_sac: f64,
 }
 
 /// Run the `bench` subcommand.
@@ -122,8 +132,14 @@ fn env_rate(cfg: &TrainConfig, n: usize, steps: usize, threads: usize) -> Result
     })
 }
 
-fn sac_rate(path: &Path, steps: u64) -> Result<Row> {
+/// SAC v1 on the recipe's plane task, `num_envs` environments and `updates` gradient steps
+/// per round (the recipe: 1 and its own `updates_per_step`).
+fn sac_rate(path: &Path, steps: u64, batch: Option<(usize, u32)>) -> Result<Row> {
     let mut cfg = load(path)?;
+    if let Some((n, u)) = batch {
+        cfg.num_envs = n;
+        cfg.updates_per_step = u;
+    }
     cfg.task = "plane".into();
     cfg.eval_every = 0;
     cfg.keep_best = false;
@@ -139,16 +155,22 @@ fn sac_rate(path: &Path, steps: u64) -> Result<Row> {
     while tr.step < cfg.learning_starts {
         tr.step_once()?;
     }
-    let t = Instant::now();
+    let (start, t) = (tr.step, Instant::now());
     while tr.step < cfg.total_steps {
         tr.step_once()?;
     }
     let seconds = t.elapsed().as_secs_f64();
+    let steps = tr.step - start; // whole rounds of num_envs
     Ok(Row {
-        name: "sac_v1_recipe",
+        name: if batch.is_some() {
+            "sac_v1_batched"
+        } else {
+            "sac_v1_recipe"
+        },
         what: format!(
-            "SAC v1, {} (plane), 1 env, {} update(s) per step, one actor step per {}",
+            "SAC v1, {} (plane), {} env(s), {} update(s) per round, one actor step per {}",
             path.display(),
+            cfg.num_envs,
             cfg.updates_per_step,
             cfg.actor_every
         ),
@@ -190,21 +212,34 @@ fn ppo_rate(path: &Path, iterations: u64) -> Result<Row> {
 }
 
 fn throughput(args: &ThroughputArgs) -> Result<()> {
-    if args.env_steps == 0 || args.num_envs == 0 || args.sac_steps == 0 || args.ppo_iterations == 0
-    {
-        bail!("--env-steps, --num-envs, --sac-steps and --ppo-iterations must be > 0");
+    let counts = [
+        ("--env-steps", args.env_steps as u64),
+        ("--num-envs", args.num_envs as u64),
+        ("--sac-steps", args.sac_steps),
+        ("--sac-num-envs", args.sac_num_envs as u64),
+        ("--sac-updates", args.sac_updates as u64),
+        ("--ppo-iterations", args.ppo_iterations),
+    ];
+    if let Some((flag, _)) = counts.iter().find(|(_, n)| *n == 0) {
+        bail!("{flag} must be > 0");
     }
     let cores = rayon::current_num_threads();
     let ppo_cfg = load(&args.ppo_config)?;
     let single = env_rate(&ppo_cfg, 1, args.env_steps, 1)?;
     let batched = env_rate(&ppo_cfg, args.num_envs, args.env_steps, cores)?;
-    let sac = sac_rate(&args.sac_config, args.sac_steps)?;
+    let sac = sac_rate(&args.sac_config, args.sac_steps, None)?;
+    let sac_n = sac_rate(
+        &args.sac_config,
+        args.sac_steps,
+        Some((args.sac_num_envs, args.sac_updates)),
+    )?;
     let ppo = ppo_rate(&args.ppo_config, args.ppo_iterations)?;
     let report = Report {
         cores,
         batched_over_single: batched.steps_per_second / single.steps_per_second,
         ppo_over_sac: ppo.steps_per_second / sac.steps_per_second,
-        rows: vec![single, batched, sac, ppo],
+        sac_batched_over_sac: sac_n.steps_per_second / sac.steps_per_second,
+        rows: vec![single, batched, sac, sac_n, ppo],
     };
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(p) = &args.out {
@@ -226,8 +261,9 @@ fn throughput(args: &ThroughputArgs) -> Result<()> {
         );
     }
     println!(
-        "\nbatched / single: {:.2}×   PPO / SAC v1 end to end: {:.1}×   ({cores} threads)",
-        report.batched_over_single, report.ppo_over_sac
+        "\nbatched / single: {:.2}×   SAC v1 batched / recipe: {:.2}×   PPO / SAC v1: {:.1}×   \
+         ({cores} threads)",
+        report.batched_over_single, report.sac_batched_over_sac, report.ppo_over_sac
     );
     Ok(())
 }
