@@ -20,6 +20,8 @@ fn throughput_measures_every_row_in_one_run() {
     let out = bench(&[
         "--env-steps",
         "20",
+        "--repeats",
+        "3",
         "--num-envs",
         "3",
         "--sac-steps",
@@ -61,8 +63,14 @@ fn throughput_measures_every_row_in_one_run() {
     assert_eq!(rows[3]["steps"], 6);
     // one PPO iteration of ppo-plane.toml: 16 envs × 64 steps
     assert_eq!(rows[4]["steps"], 1024);
+    // the ratio is the median pair's, within the pairs' range
     let ratio = r["batched_over_single"].as_f64().unwrap();
-    assert!((ratio - rate(1) / rate(0)).abs() < 1e-9 * ratio);
+    let range = r["batched_over_single_range"].as_array().unwrap();
+    let (lo, hi) = (range[0].as_f64().unwrap(), range[1].as_f64().unwrap());
+    assert!(
+        lo > 0.0 && lo <= ratio && ratio <= hi,
+        "{ratio} in [{lo}, {hi}]"
+    );
 }
 
 #[test]

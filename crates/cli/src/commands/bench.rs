@@ -29,6 +29,11 @@ pub struct ThroughputArgs {
     /// Control steps per environment in the environment measurements.
     #[arg(long, default_value_t = 2000)]
     pub env_steps: usize,
+    /// The environment measurements alternate single and batched this many times; the rates
+    /// are their medians, the ratio the median of each back-to-back pair's (a shared host's
+    /// speed drifts between measurements).
+    #[arg(long, default_value_t = 5)]
+    pub repeats: usize,
     /// Environments of the batched measurement.
     #[arg(long, default_value_t = 16)]
     pub num_envs: usize,
@@ -74,8 +79,11 @@ struct Row {
 struct Report {
     cores: usize,
     rows: Vec<Row>,
-    /// Batched environments / one environment.
+    /// Batched environments / one environment: the median of the back-to-back pairs' ratios
+    /// (robust to the machine's speed drifting between measurements).
     batched_over_single: f64,
+    /// The smallest and largest pair ratio.
+    batched_over_single_range: [f64; 2],
     /// PPO end to end / SAC v1 end to end.
     ppo_over_sac: f64,
     /// SAC v1 on batched environments / SAC v1 as the recipe.
@@ -211,9 +219,19 @@ fn ppo_rate(path: &Path, iterations: u64) -> Result<Row> {
     })
 }
 
+/// The row of median rate among `rows` (at least one), labelled with how many were taken.
+fn median(mut rows: Vec<Row>) -> Row {
+    rows.sort_by(|a, b| a.steps_per_second.total_cmp(&b.steps_per_second));
+    let n = rows.len();
+    let mut m = rows.swap_remove(n / 2);
+    m.what = format!("{}; median of {n}", m.what);
+    m
+}
+
 fn throughput(args: &ThroughputArgs) -> Result<()> {
     let counts = [
         ("--env-steps", args.env_steps as u64),
+        ("--repeats", args.repeats as u64),
         ("--num-envs", args.num_envs as u64),
         ("--sac-steps", args.sac_steps),
         ("--sac-num-envs", args.sac_num_envs as u64),
@@ -225,8 +243,16 @@ fn throughput(args: &ThroughputArgs) -> Result<()> {
     }
     let cores = rayon::current_num_threads();
     let ppo_cfg = load(&args.ppo_config)?;
-    let single = env_rate(&ppo_cfg, 1, args.env_steps, 1)?;
-    let batched = env_rate(&ppo_cfg, args.num_envs, args.env_steps, cores)?;
+    let (mut singles, mut batches, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..args.repeats {
+        let s = env_rate(&ppo_cfg, 1, args.env_steps, 1)?;
+        let b = env_rate(&ppo_cfg, args.num_envs, args.env_steps, cores)?;
+        ratios.push(b.steps_per_second / s.steps_per_second);
+        singles.push(s);
+        batches.push(b);
+    }
+    ratios.sort_by(f64::total_cmp);
+    let (single, batched) = (median(singles), median(batches));
     let sac = sac_rate(&args.sac_config, args.sac_steps, None)?;
     let sac_n = sac_rate(
         &args.sac_config,
@@ -236,7 +262,8 @@ fn throughput(args: &ThroughputArgs) -> Result<()> {
     let ppo = ppo_rate(&args.ppo_config, args.ppo_iterations)?;
     let report = Report {
         cores,
-        batched_over_single: batched.steps_per_second / single.steps_per_second,
+        batched_over_single: ratios[ratios.len() / 2],
+        batched_over_single_range: [ratios[0], ratios[ratios.len() - 1]],
         ppo_over_sac: ppo.steps_per_second / sac.steps_per_second,
         sac_batched_over_sac: sac_n.steps_per_second / sac.steps_per_second,
         rows: vec![single, batched, sac, sac_n, ppo],
@@ -261,9 +288,13 @@ fn throughput(args: &ThroughputArgs) -> Result<()> {
         );
     }
     println!(
-        "\nbatched / single: {:.2}×   SAC v1 batched / recipe: {:.2}×   PPO / SAC v1: {:.1}×   \
-         ({cores} threads)",
-        report.batched_over_single, report.sac_batched_over_sac, report.ppo_over_sac
+        "\nbatched / single: {:.2}× (pairs {:.2}–{:.2}×)   SAC v1 batched / recipe: {:.2}×   \
+         PPO / SAC v1: {:.1}×   ({cores} threads)",
+        report.batched_over_single,
+        report.batched_over_single_range[0],
+        report.batched_over_single_range[1],
+        report.sac_batched_over_sac,
+        report.ppo_over_sac
     );
     Ok(())
 }
