@@ -7,7 +7,7 @@ use lunar_rl::evaluate::{EVAL_MAX_STEPS, eval_episodes};
 use lunar_rl::rng::Rng;
 use lunar_rl::rollout::Rollout;
 use lunar_rl::{
-    Algo, FnFactory, PendulumTasks, PpoRunner, TaskPolicy, TrainConfig, Trainer, load_policy, train,
+    FnFactory, PendulumTasks, PpoRunner, TaskPolicy, TrainConfig, Trainer, load_policy, train,
 };
 use std::path::Path;
 
@@ -229,14 +229,11 @@ fn ppo_config_refusals_name_the_field() {
                 ..base.clone()
             },
         ),
-        (
-            "num_envs",
-            TrainConfig {
-                algo: Algo::V1,
-                num_envs: 4,
-                ..base.clone()
-            },
-        ),
+        ("ppo.clip", {
+            let mut c = base.clone();
+            c.ppo.clip = 0.0;
+            c
+        }),
         ("ppo.rollout_steps", {
             let mut c = base.clone();
             c.ppo.rollout_steps = 0;
