@@ -28,6 +28,7 @@ use crate::train::{
     refuse_existing_run, start_run_dir,
 };
 use crate::trainer::penalized_reward;
+use crate::trainer_checkpoint::{read_batches, restore_batches, save_batches};
 use lunar_env::{Env, VecEnv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -46,7 +47,7 @@ pub struct PpoRunner {
     actions: Vec<f32>,
     raw_obs: Vec<f32>,
     /// Actions of every environment's current episode (task, env): what resume replays.
-    history: Vec<Vec<Vec<f32>>>,
+    histories: Vec<Vec<Vec<f32>>>,
     act_rng: Rng,
     update_rng: Rng,
     /// Environment steps done (all tasks).
@@ -127,7 +128,7 @@ impl PpoRunner {
             rollouts: (0..tasks).map(|_| Rollout::new(t, n, o, a)).collect(),
             actions: vec![0.0; n * a],
             raw_obs: vec![0.0; t * n * o],
-            history: vec![vec![Vec::new(); n]; tasks],
+            histories: vec![vec![Vec::new(); n]; tasks],
             act_rng: Rng::new(mix_seed(config.seed, 2)),
             update_rng: Rng::new(mix_seed(config.seed, 3)),
             step: 0,
@@ -208,10 +209,10 @@ impl PpoRunner {
                     self.log_row(k, "charts/episode_return", ret);
                     self.log_row(k, "charts/episode_length", len as f64);
                     self.last_episode_return = Some(ret);
-                    self.history[k][i].clear();
+                    self.histories[k][i].clear();
                     ended += 1;
                 } else {
-                    self.history[k][i].extend_from_slice(act);
+                    self.histories[k][i].extend_from_slice(act);
                 }
             }
         }
@@ -288,12 +289,7 @@ impl PpoRunner {
         w.rng(&self.act_rng.state());
         w.rng(&self.update_rng.state());
         self.ppo.save(&mut w);
-        for (k, venv) in self.envs.iter().enumerate() {
-            for i in 0..venv.num_envs() {
-                w.u64(venv.episodes(i));
-                w.f32s(&self.history[k][i]);
-            }
-        }
+        save_batches(&mut w, &self.envs, &self.histories);
         w.buf
     }
 
@@ -325,7 +321,7 @@ impl PpoRunner {
                 "tasks / obs / act sizes ({n}, {o}, {a}) differ from the environments'"
             )));
         }
-        let mut episodes_at = Vec::new();
+        let mut episodes = Vec::new();
         (|| -> Result<(), String> {
             run.step = r.u64()?;
             run.iteration = r.u64()?;
@@ -342,20 +338,7 @@ impl PpoRunner {
             run.act_rng = Rng::from_state(&r.rng()?);
             run.update_rng = Rng::from_state(&r.rng()?);
             run.ppo.load(&mut r)?;
-            for k in 0..run.num_tasks() {
-                for i in 0..run.config.num_envs {
-                    let e = r.u64()?;
-                    let h = r.f32_vec()?;
-                    if !h.len().is_multiple_of(a) {
-                        return Err(format!(
-                            "task {k} env {i}: action record of {} values",
-                            h.len()
-                        ));
-                    }
-                    episodes_at.push((k, i, e));
-                    run.history[k][i] = h;
-                }
-            }
+            episodes = read_batches(&mut r, &mut run.histories, a)?;
             if !r.finished() {
                 return Err("trailing bytes after the payload".into());
             }
@@ -363,11 +346,7 @@ impl PpoRunner {
         })()
         .map_err(corrupt)?;
         run.log.clear();
-        for (k, i, e) in episodes_at {
-            run.envs[k]
-                .restore(i, e, &run.history[k][i])
-                .map_err(|err| RlError::NonDeterministicEnv(format!("task {k}: {err}")))?;
-        }
+        restore_batches(&mut run.envs, &episodes, &run.histories)?;
         Ok(run)
     }
 }

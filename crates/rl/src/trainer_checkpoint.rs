@@ -8,6 +8,7 @@ use crate::env_factory::EnvFactory;
 use crate::error::RlError;
 use crate::rng::Rng;
 use crate::trainer::Trainer;
+use lunar_env::VecEnv;
 use std::path::Path;
 
 impl Trainer {
@@ -51,14 +52,9 @@ impl Trainer {
         for b in &self.buffers {
             b.save(&mut w);
         }
-        // num_envs > 1: every batched environment's episode count and current episode's
-        // actions (nothing for one environment: its payload is as before)
-        for (k, venv) in self.vec_envs.iter().enumerate() {
-            for i in 0..venv.num_envs() {
-                w.u64(venv.episodes(i));
-                w.f32s(&self.histories[k][i]);
-            }
-        }
+        // num_envs > 1: every batched environment's state (nothing for one environment: its
+        // payload is as before)
+        save_batches(&mut w, &self.vec_envs, &self.histories);
         w.buf
     }
 
@@ -80,7 +76,7 @@ impl Trainer {
         let mut tr = Trainer::new(config, factory)?;
         let (n, o, a) = read_dims(&mut r).map_err(corrupt)?;
         check_dims(&tr, n, o, a)?;
-        let mut episodes_at = Vec::new();
+        let mut episodes = Vec::new();
         (|| -> Result<(), String> {
             tr.step = r.u64()?;
             for ag in &mut tr.agents {
@@ -127,20 +123,7 @@ impl Trainer {
             for b in &mut tr.buffers {
                 b.load_into(&mut r)?;
             }
-            for k in 0..tr.vec_envs.len() {
-                for i in 0..tr.config.num_envs {
-                    let e = r.u64()?;
-                    let h = r.f32_vec()?;
-                    if !h.len().is_multiple_of(a) {
-                        return Err(format!(
-                            "task {k} env {i}: action record of {} values",
-                            h.len()
-                        ));
-                    }
-                    episodes_at.push((k, i, e));
-                    tr.histories[k][i] = h;
-                }
-            }
+            episodes = read_batches(&mut r, &mut tr.histories, a)?;
             if !r.finished() {
                 return Err("trailing bytes after the payload".into());
             }
@@ -148,11 +131,7 @@ impl Trainer {
         })()
         .map_err(corrupt)?;
         tr.log.clear();
-        for (k, i, e) in episodes_at {
-            tr.vec_envs[k]
-                .restore(i, e, &tr.histories[k][i])
-                .map_err(|err| RlError::NonDeterministicEnv(format!("task {k}: {err}")))?;
-        }
+        restore_batches(&mut tr.vec_envs, &episodes, &tr.histories)?;
         // Bring the environment back to the middle of the interrupted episode.
         if !tr.needs_reset {
             let t = tr.task;
@@ -230,6 +209,57 @@ pub(crate) fn compare_configs(saved: &TrainConfig, given: &TrainConfig) -> Resul
                     given: gv.to_string(),
                 });
             }
+        }
+    }
+    Ok(())
+}
+
+/// Every batched environment's episode count and the actions of its current episode
+/// (`histories`: task × environment), what [`restore_batches`] replays.
+pub(crate) fn save_batches(w: &mut Writer, envs: &[VecEnv], histories: &[Vec<Vec<f32>>]) {
+    for (venv, hist) in envs.iter().zip(histories) {
+        for (i, h) in hist.iter().enumerate() {
+            w.u64(venv.episodes(i));
+            w.f32s(h);
+        }
+    }
+}
+
+/// Read what [`save_batches`] wrote into `histories` (sized task × environment already);
+/// returns the episode counts in the same order.
+pub(crate) fn read_batches(
+    r: &mut Reader,
+    histories: &mut [Vec<Vec<f32>>],
+    act_dim: usize,
+) -> Result<Vec<Vec<u64>>, String> {
+    let mut episodes = Vec::with_capacity(histories.len());
+    for (k, hist) in histories.iter_mut().enumerate() {
+        let mut counts = Vec::with_capacity(hist.len());
+        for (i, h) in hist.iter_mut().enumerate() {
+            counts.push(r.u64()?);
+            *h = r.f32_vec()?;
+            if !h.len().is_multiple_of(act_dim) {
+                return Err(format!(
+                    "task {k} env {i}: action record of {} values",
+                    h.len()
+                ));
+            }
+        }
+        episodes.push(counts);
+    }
+    Ok(episodes)
+}
+
+/// Bring every batched environment back into its episode by replaying its actions.
+pub(crate) fn restore_batches(
+    envs: &mut [VecEnv],
+    episodes: &[Vec<u64>],
+    histories: &[Vec<Vec<f32>>],
+) -> Result<(), RlError> {
+    for (k, ((venv, counts), hist)) in envs.iter_mut().zip(episodes).zip(histories).enumerate() {
+        for (i, (&e, h)) in counts.iter().zip(hist).enumerate() {
+            venv.restore(i, e, h)
+                .map_err(|err| RlError::NonDeterministicEnv(format!("task {k}: {err}")))?;
         }
     }
     Ok(())
