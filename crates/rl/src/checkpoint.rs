@@ -46,6 +46,11 @@ impl Writer {
     pub fn f64(&mut self, x: f64) {
         self.u64(x.to_bits());
     }
+    /// Optional f64 field: a presence flag (u64), then the value (0 when absent).
+    pub fn opt_f64(&mut self, x: Option<f64>) {
+        self.u64(x.is_some() as u64);
+        self.f64(x.unwrap_or(0.0));
+    }
     /// f32 field (bit pattern).
     pub fn f32(&mut self, x: f32) {
         self.buf.extend_from_slice(&x.to_le_bytes());
@@ -105,6 +110,12 @@ impl<'a> Reader<'a> {
     /// f64 field.
     pub fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))
+    }
+    /// Optional f64 field (see `Writer::opt_f64`).
+    pub fn opt_f64(&mut self) -> Result<Option<f64>, String> {
+        let some = self.u64()? != 0;
+        let v = self.f64()?;
+        Ok(some.then_some(v))
     }
     /// f32 field.
     pub fn f32(&mut self) -> Result<f32, String> {

@@ -280,11 +280,9 @@ impl PpoRunner {
         w.u64(self.iteration);
         w.u64(self.episodes);
         w.u64(self.log_bytes);
-        w.u64(self.last_episode_return.is_some() as u64);
-        w.f64(self.last_episode_return.unwrap_or(0.0));
+        w.opt_f64(self.last_episode_return);
         for e in &self.last_eval {
-            w.u64(e.is_some() as u64);
-            w.f64(e.unwrap_or(0.0));
+            w.opt_f64(*e);
         }
         w.rng(&self.act_rng.state());
         w.rng(&self.update_rng.state());
@@ -327,13 +325,9 @@ impl PpoRunner {
             run.iteration = r.u64()?;
             run.episodes = r.u64()?;
             run.log_bytes = r.u64()?;
-            let some = r.u64()? != 0;
-            let v = r.f64()?;
-            run.last_episode_return = some.then_some(v);
+            run.last_episode_return = r.opt_f64()?;
             for e in &mut run.last_eval {
-                let some = r.u64()? != 0;
-                let v = r.f64()?;
-                *e = some.then_some(v);
+                *e = r.opt_f64()?;
             }
             run.act_rng = Rng::from_state(&r.rng()?);
             run.update_rng = Rng::from_state(&r.rng()?);

@@ -39,11 +39,9 @@ impl Trainer {
             w.f64(s);
         }
         w.u64(self.loss_count);
-        w.u64(self.last_episode_return.is_some() as u64);
-        w.f64(self.last_episode_return.unwrap_or(0.0));
+        w.opt_f64(self.last_episode_return);
         for e in &self.last_eval {
-            w.u64(e.is_some() as u64);
-            w.f64(e.unwrap_or(0.0));
+            w.opt_f64(*e);
         }
         w.u64(self.log_bytes);
         w.rng(&self.act_rng.state());
@@ -102,13 +100,9 @@ impl Trainer {
                 *s = r.f64()?;
             }
             tr.loss_count = r.u64()?;
-            let some = r.u64()? != 0;
-            let v = r.f64()?;
-            tr.last_episode_return = some.then_some(v);
+            tr.last_episode_return = r.opt_f64()?;
             for e in &mut tr.last_eval {
-                let some = r.u64()? != 0;
-                let v = r.f64()?;
-                *e = some.then_some(v);
+                *e = r.opt_f64()?;
             }
             tr.log_bytes = r.u64()?;
             tr.act_rng = Rng::from_state(&r.rng()?);
