@@ -241,6 +241,14 @@ pub enum ModelWarning {
         /// What is wrong.
         reason: String,
     },
+    /// A `<visual>` left out of [`Loaded::visuals`](crate::Loaded::visuals) (malformed, or a
+    /// size ≤ 0), or kept with nothing to draw (a mesh file missing or unreadable).
+    Visual {
+        /// The link declaring it.
+        link: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// A joint whose `<axis>` element is repeated identically (urdfdom reads the first); the
     /// repeat is ignored.
     DuplicateAxis {
@@ -286,6 +294,9 @@ impl fmt::Display for ModelWarning {
             }
             ModelWarning::MalformedCollision { link, reason } => {
                 write!(f, "link `{link}`: a <collision> left out: {reason}")
+            }
+            ModelWarning::Visual { link, reason } => {
+                write!(f, "link `{link}`: <visual>: {reason}")
             }
             ModelWarning::DuplicateAxis { joint } => {
                 write!(

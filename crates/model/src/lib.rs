@@ -16,6 +16,7 @@ pub mod pivot;
 pub mod random;
 pub mod scalar;
 pub mod urdf;
+pub mod visual;
 
 pub use error::{ModelError, ModelWarning};
 pub use model::{
@@ -27,3 +28,4 @@ pub use physical::{INERTIA_TOLERANCE, InertiaPolicy};
 pub use random::{RandomTreeOptions, random_tree_urdf};
 pub use scalar::Scalar;
 pub use urdf::{LoadOptions, Loaded, MAX_MAGNITUDE, MAX_NAMED};
+pub use visual::Visual;

@@ -19,7 +19,9 @@
 //!   moves ([`crate::pivot`]).
 //! - `<visual>` and `<material>` elements never enter the model; they are removed before
 //!   parsing, so what urdfdom accepts in them (a `<texture>` without `filename`, unknown tags, a
-//!   malformed visual urdfdom drops) loads. A joint's `<axis>` repeated identically loads with a
+//!   malformed visual urdfdom drops) loads. The visual geometry is read by its own pass
+//!   ([`crate::visual`], into [`Loaded::visuals`]): a non-finite origin or size is an error
+//!   naming the link, a malformed or zero-size visual a [`ModelWarning::Visual`]. A joint's `<axis>` repeated identically loads with a
 //!   [`ModelWarning::DuplicateAxis`] (urdfdom reads the first); two different ones are an error.
 //! - Cylinders and capsules are along the shape's z axis; `<box size>` is full extents.
 //!
@@ -51,6 +53,7 @@ use crate::physical::{
     nearest_physical, principal,
 };
 use crate::pivot::first_zero_pivot;
+use crate::visual::{Visual, parse_visuals};
 
 /// A loaded model together with the non-fatal findings of the loader.
 #[derive(Clone, Debug)]
@@ -59,6 +62,9 @@ pub struct Loaded {
     pub model: Model<f64>,
     /// Warnings (missing mesh files, missing limits, ...), in discovery order.
     pub warnings: Vec<ModelWarning>,
+    /// Every link's `<visual>` geometry, in document order ([`crate::visual`]); never used by
+    /// the dynamics.
+    pub visuals: Vec<Visual>,
 }
 
 /// Loader options beyond the base kind.
@@ -127,7 +133,7 @@ fn v3(a: &[f64; 3]) -> Vector3<f64> {
 pub const MAX_MAGNITUDE: f64 = 1e4;
 
 /// Every value is finite and at most [`MAX_MAGNITUDE`] in magnitude.
-fn check_finite(
+pub(crate) fn check_finite(
     values: &[f64],
     element: impl FnOnce() -> String,
     what: &'static str,
@@ -639,6 +645,7 @@ fn load(
     policy: InertiaPolicy,
 ) -> Result<Loaded, ModelError> {
     let (robot, mut warnings) = parse(xml, origin)?;
+    let visuals = parse_visuals(xml, paths, &mut warnings)?;
     let links = &robot.links;
     let joints = &robot.joints;
     if links.is_empty() {
@@ -911,7 +918,11 @@ fn load(
             subtree: named(subtree),
         });
     }
-    Ok(Loaded { model, warnings })
+    Ok(Loaded {
+        model,
+        warnings,
+        visuals,
+    })
 }
 
 #[cfg(test)]

@@ -118,7 +118,18 @@ fn a1_matches_shared_reference() {
         reference.display()
     );
     let r = Model::from_urdf_file(&reference, BaseKind::Floating).unwrap();
-    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    // its visual meshes are not beside it: a visual warning each, nothing else
+    let (visual, other): (Vec<_>, Vec<_>) = r
+        .warnings
+        .iter()
+        .partition(|w| matches!(w, lunar_model::ModelWarning::Visual { .. }));
+    assert!(other.is_empty(), "{other:?}");
+    let meshes = r
+        .visuals
+        .iter()
+        .filter(|v| matches!(v.shape, lunar_model::Shape::Mesh { .. }))
+        .count();
+    assert_eq!((visual.len(), meshes), (13, 13), "{visual:?}");
     let r = r.model;
     let m = a1(BaseKind::Floating);
     assert_eq!((m.nq, m.nv, m.nbodies()), (r.nq, r.nv, r.nbodies()));

@@ -257,7 +257,7 @@ fn texture_without_filename_in_a_visual_material_loads() {
 }
 
 /// urdfdom drops a malformed `<visual>` (racecar_differential.urdf: a mesh scale of four
-/// numbers); the model never uses visuals, so it loads here too.
+/// numbers); it loads here too, the visual left out with a warning naming the link.
 #[test]
 fn malformed_visual_loads() {
     let xml = robot(
@@ -269,7 +269,13 @@ fn malformed_visual_loads() {
         &[],
     );
     let l = Model::from_urdf_str(&xml, BaseKind::Floating).unwrap_or_else(|e| panic!("{e}"));
-    assert!(l.warnings.is_empty(), "{:?}", l.warnings);
+    assert!(
+        matches!(&l.warnings[..], [ModelWarning::Visual { link, reason }]
+            if link == "chassis" && reason.contains("mesh scale")),
+        "{:?}",
+        l.warnings
+    );
+    assert!(l.visuals.is_empty(), "{:?}", l.visuals);
 }
 
 /// spirit40newer.urdf repeats `<axis xyz="0 1 0"/>` in one joint: urdf-rs failed ("duplicate
