@@ -10,6 +10,10 @@
 //! and each pose's time under it. Prints a JSON summary (image size, each snapshot's time,
 //! lowest point and trunk position).
 //!
+//! `--gif`: an animated GIF of the same side view instead (`--gif-fps` frames per second of
+//! episode time, played in real time, 720 px wide by default), one pose per frame from the
+//! start to the last moment.
+//!
 //! Default moments (no `--times`): for each of the first two jumps the squat (the prior
 //! passes main point 2), the rise (halfway from liftoff to apex), the apex, the descent
 //! (halfway from apex to touchdown) and the touchdown; see
@@ -20,7 +24,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use lunar_dynamics::{Data, forward_kinematics_placements};
-use lunar_env::{JumpEnv, JumpSettings, Task, time_for_jumps};
+use lunar_env::{JumpEnv, JumpSettings, Stage, Task, time_for_jumps};
+use lunar_mptg::MainPoints;
 use lunar_rl::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE};
 use lunar_rl::{Policy, load_policy, load_policy_from, run_episode};
 use serde::Serialize;
@@ -28,7 +33,7 @@ use serde::Serialize;
 use crate::commands::eval::{EVAL_JUMPS, check_sizes, jump_tasks};
 use crate::commands::rollout::TaskArg;
 use crate::render::project::{lowest_z, robot_outlines, terrain_box_outline};
-use crate::render::strip::{Scene, Snapshot, StripStyle, draw_strip};
+use crate::render::strip::{Scene, Snapshot, StripStyle, draw_animation, draw_strip};
 use crate::render::times::{
     CROWD_GAP, DEFAULT_JUMPS, Ending, Moment, default_moments, drop_crowded, parse_times, pick,
 };
@@ -72,10 +77,20 @@ pub struct RenderArgs {
     /// task's defaults, as `rollout --settings`.
     #[arg(long, conflicts_with = "run")]
     pub settings: Option<PathBuf>,
-    /// Image width (px); the height follows at equal aspect.
-    #[arg(long, default_value_t = StripStyle::default().width)]
-    pub width: u32,
+    /// Image width (px; default 2400, or 720 with --gif); the height follows at equal aspect.
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Write an animated GIF (to --out) of the side view instead: every frame from the start
+    /// to the last moment (`--times`' last, or the default moments' last), one pose each.
+    #[arg(long)]
+    pub gif: bool,
+    /// With --gif: frames per second of episode time (played in real time).
+    #[arg(long, default_value_t = 20.0, requires = "gif")]
+    pub gif_fps: f64,
 }
+
+/// Default width of a --gif animation (px).
+const GIF_WIDTH: u32 = 720;
 
 /// One snapshot in the printed summary.
 #[derive(Debug, Clone, Serialize)]
@@ -102,42 +117,78 @@ struct Report {
     /// Episode time of the last frame simulated (s), and why it stopped.
     episode_end_s: f64,
     ending: String,
+    /// With --gif: the animation's frames (and no snapshots).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gif_frames: Option<usize>,
     snapshots: Vec<SnapshotReport>,
 }
 
 /// One observed control step of the rollout.
-struct Frame {
+pub(crate) struct Frame {
     /// Episode time (s).
-    t: f64,
+    pub t: f64,
     /// Prior clock time τ (s).
-    tau: f64,
+    pub tau: f64,
     /// Configuration (nq).
-    q: Vec<f64>,
+    pub q: Vec<f64>,
+    /// Jump stage after the step.
+    pub stage: Stage,
+    /// Active contacts of the last physics step: world point (m) and force on the robot (N),
+    /// `[px, py, pz, fx, fy, fz]` each.
+    pub contacts: Vec<[f64; 6]>,
 }
 
 /// The acting policy: a trained run's task `k`, or zero (MPTG alone).
-enum Actor {
+pub(crate) enum Actor {
     Run(Box<Policy>, usize),
     Zero,
 }
 
+/// Where a rollout's settings and actor come from: a run (its config, last or best policy)
+/// or MPTG alone on the task's defaults or a settings file merged onto them; then, for either,
+/// other main points, and (`mptg_only`) the run's settings with a zero residual.
+pub(crate) struct Source<'a> {
+    pub run: Option<&'a Path>,
+    pub best: bool,
+    pub settings: Option<&'a Path>,
+    pub main_points: Option<&'a Path>,
+    pub mptg_only: bool,
+}
+
 /// The task's settings, actor and a label for the title.
-fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)> {
-    let Some(run) = &args.run else {
-        if args.best {
-            bail!("--best picks a run's best policy: it needs --run, not --policy mptg");
+pub(crate) fn setup(src: &Source, task: Task) -> Result<(JumpSettings, Actor, String)> {
+    let (mut settings, mut actor, mut who) = match src.run {
+        Some(run) => run_setup(run, src.best, task)?,
+        None if src.best => {
+            bail!("--best picks a run's best policy: it needs --run, not MPTG alone")
         }
-        let settings = match &args.settings {
-            Some(p) => {
-                let text = std::fs::read_to_string(p)
-                    .with_context(|| format!("cannot read {}", p.display()))?;
-                JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
-            }
-            None => JumpSettings::for_task(task),
-        };
-        return Ok((settings, Actor::Zero, "MPTG alone".into()));
+        None => {
+            let settings = match src.settings {
+                Some(p) => {
+                    let text = std::fs::read_to_string(p)
+                        .with_context(|| format!("cannot read {}", p.display()))?;
+                    JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
+                }
+                None => JumpSettings::for_task(task),
+            };
+            (settings, Actor::Zero, "MPTG alone".to_string())
+        }
     };
-    let policy = if args.best {
+    if src.mptg_only && matches!(actor, Actor::Run(..)) {
+        actor = Actor::Zero;
+        who = format!("MPTG alone on the settings of {who}");
+    }
+    if let Some(p) = src.main_points {
+        settings.main_points = MainPoints::from_toml_file(p)
+            .with_context(|| format!("main points {}", p.display()))?;
+        who = format!("{who}, main points {}", short_path(p));
+    }
+    Ok((settings, actor, who))
+}
+
+/// A run's settings for `task`, its (last or best) policy and a label.
+fn run_setup(run: &Path, best: bool, task: Task) -> Result<(JumpSettings, Actor, String)> {
+    let policy = if best {
         let path = run.join(lunar_rl::BEST_POLICY_FILE);
         load_policy_from(&path).with_context(|| format!("best policy {}", path.display()))?
     } else {
@@ -164,7 +215,7 @@ fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)>
     let label = format!(
         "{} ({} policy, {} steps)",
         short_path(run),
-        if args.best { "best" } else { "last" },
+        if best { "best" } else { "last" },
         policy.task_steps[k]
     );
     Ok((settings, Actor::Run(Box::new(policy), k), label))
@@ -172,7 +223,7 @@ fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)>
 
 /// At most the last [`TITLE_PATH_PARTS`] components of `path`, so that a title fits its strip
 /// (`…/` marks the cut).
-fn short_path(path: &Path) -> String {
+pub(crate) fn short_path(path: &Path) -> String {
     let parts: Vec<_> = path.components().collect();
     if parts.len() <= TITLE_PATH_PARTS {
         return path.display().to_string();
@@ -181,11 +232,13 @@ fn short_path(path: &Path) -> String {
     format!("…/{}", tail.display())
 }
 
-/// Runs the episode, recording every frame until `stop` (after a step) or its end.
+/// Runs the episode, recording every frame until `stop` (after a step), `jumps` jumps or its
+/// end.
 fn rollout(
     env: &mut JumpEnv,
     actor: &mut Actor,
     seed: u64,
+    jumps: usize,
     mut stop: impl FnMut(&JumpEnv) -> bool,
 ) -> Result<(Vec<Frame>, Ending)> {
     let mut frames: Vec<Frame> = Vec::new();
@@ -204,12 +257,22 @@ fn rollout(
                 t: e.time(),
                 tau: e.clock().tau(),
                 q: e.world().q().as_slice().to_vec(),
+                stage: e.stage(),
+                contacts: e
+                    .world()
+                    .contacts()
+                    .iter()
+                    .map(|c| {
+                        let (p, f) = (c.point, c.force);
+                        [p.x, p.y, p.z, f.x, f.y, f.z]
+                    })
+                    .collect(),
             });
             if view.is_none() {
                 return false;
             }
             stopped = stop(e);
-            jumps_done = e.tracker().jumps().len() >= EVAL_JUMPS;
+            jumps_done = e.tracker().jumps().len() >= jumps;
             stopped || jumps_done
         },
     )?;
@@ -218,7 +281,7 @@ fn rollout(
     } else if stopped {
         Ending::Stopped
     } else if jumps_done {
-        Ending::Jumps(EVAL_JUMPS)
+        Ending::Jumps(jumps)
     } else {
         Ending::Limit
     };
@@ -243,8 +306,43 @@ fn seed_name(seed: u64) -> String {
     }
 }
 
-/// The episode of a render: the env after it, its frames, how it ended, the moments to draw
-/// and who acted.
+/// A recorded episode: the env after it, its frames, how it ended and who acted.
+pub(crate) struct Recorded {
+    pub env: JumpEnv,
+    pub frames: Vec<Frame>,
+    pub ending: Ending,
+    pub who: String,
+}
+
+/// Builds the task as eval does (time limit long enough for `jumps` jumps, even with a
+/// touchdown clock holding each cycle) and runs episode `seed` until `stop`, `jumps` jumps or
+/// its end: the one rollout of `render` and `replay`.
+pub(crate) fn record(
+    src: &Source,
+    task: Task,
+    seed: u64,
+    jumps: usize,
+    stop: impl FnMut(&JumpEnv) -> bool,
+) -> Result<Recorded> {
+    let (mut settings, mut actor, who) = setup(src, task)?;
+    let probe = JumpEnv::new(settings.clone()).context("cannot build the task")?;
+    if let Actor::Run(p, _) = &actor {
+        check_sizes(&probe, p)?;
+    }
+    settings.time_limit = settings
+        .time_limit
+        .max(time_for_jumps(jumps, probe.mptg().period()));
+    let mut env = JumpEnv::new(settings).context("cannot build the task")?;
+    let (frames, ending) = rollout(&mut env, &mut actor, seed, jumps, stop)?;
+    Ok(Recorded {
+        env,
+        frames,
+        ending,
+        who,
+    })
+}
+
+/// The episode of a render: the recorded rollout and the moments to draw.
 struct Episode {
     env: JumpEnv,
     frames: Vec<Frame>,
@@ -253,35 +351,38 @@ struct Episode {
     who: String,
 }
 
-/// Builds the task as eval does, runs the episode until the last requested time (or the
-/// default moments' jumps) and finds the moments.
+/// Runs the episode until the last requested time (or the default moments' jumps) and finds
+/// the moments.
 fn simulate(args: &RenderArgs, task: Task, times: Option<&[f64]>) -> Result<Episode> {
-    let (mut settings, mut actor, who) = setup(args, task)?;
-    let probe = JumpEnv::new(settings.clone()).context("cannot build the task")?;
-    if let Actor::Run(p, _) = &actor {
-        check_sizes(&probe, p)?;
-    }
-    // as eval: long enough for its jumps, even with a touchdown clock holding each cycle
-    settings.time_limit = settings
-        .time_limit
-        .max(time_for_jumps(EVAL_JUMPS, probe.mptg().period()));
-    let points = settings.main_points.clone();
-    let mut env = JumpEnv::new(settings).context("cannot build the task")?;
-    let (frames, ending) = match times {
+    let src = Source {
+        run: args.run.as_deref(),
+        best: args.best,
+        settings: args.settings.as_deref(),
+        main_points: None,
+        mptg_only: false,
+    };
+    let rec = match times {
         Some(ts) => {
             let last = ts.last().copied().unwrap_or(0.0);
-            rollout(&mut env, &mut actor, args.seed, |e| e.time() >= last)?
+            record(&src, task, args.seed, EVAL_JUMPS, |e| e.time() >= last)?
         }
-        None => rollout(&mut env, &mut actor, args.seed, |e| {
+        None => record(&src, task, args.seed, EVAL_JUMPS, |e| {
             e.tracker().jumps().len() >= DEFAULT_JUMPS
         })?,
     };
+    let Recorded {
+        env,
+        frames,
+        ending,
+        who,
+    } = rec;
     let frame_t: Vec<f64> = frames.iter().map(|f| f.t).collect();
     let moments = match times {
         Some(ts) => pick(&frame_t, ts, ending)?,
         None => {
             let tau: Vec<f64> = frames.iter().map(|f| f.tau).collect();
-            default_moments(&frame_t, &tau, &points, env.tracker().jumps(), ending)?
+            let points = &env.settings().main_points;
+            default_moments(&frame_t, &tau, points, env.tracker().jumps(), ending)?
         }
     };
     Ok(Episode {
@@ -324,28 +425,73 @@ fn poses(ep: &Episode) -> Result<(Vec<Snapshot>, Vec<SnapshotReport>, usize)> {
     Ok((kept(snapshots, &keep), kept(reports, &keep), last))
 }
 
+/// One pose per `step`-th frame from the start to frame `last`, labelled with its time and
+/// stage: the frames of a --gif animation.
+fn animation_frames(ep: &Episode, last: usize, step: usize) -> Result<Vec<Snapshot>> {
+    let model = ep.env.world().model();
+    let mut data = Data::new(model);
+    let mut out = Vec::new();
+    for f in ep.frames[..=last].iter().step_by(step) {
+        forward_kinematics_placements(model, &mut data, &f.q)
+            .context("forward kinematics of a recorded frame")?;
+        out.push(Snapshot {
+            outlines: robot_outlines(model, &data),
+            trunk_y: data.world_from_body[0].translation.y,
+            label: vec![format!("t = {:.2} s, {}", f.t, f.stage)],
+        });
+    }
+    Ok(out)
+}
+
 /// Run `lunar-leap render`.
 pub fn run(args: RenderArgs) -> Result<()> {
     let task = match args.task {
         TaskArg::Plane => Task::Plane,
         TaskArg::Platform => Task::Platform,
     };
-    let style = StripStyle {
-        width: args.width,
-        ..StripStyle::default()
+    let style = if args.gif {
+        StripStyle::animation(args.width.unwrap_or(GIF_WIDTH))
+    } else {
+        StripStyle {
+            width: args.width.unwrap_or(StripStyle::default().width),
+            ..StripStyle::default()
+        }
     };
     style.validate()?;
+    let gif_step = if args.gif {
+        let dt = JumpSettings::for_task(task).control_dt;
+        if !(args.gif_fps.is_finite() && args.gif_fps > 0.0 && args.gif_fps <= 1.0 / dt) {
+            bail!(
+                "--gif-fps {} must be > 0 and at most the control rate {} Hz",
+                args.gif_fps,
+                1.0 / dt
+            );
+        }
+        Some(((1.0 / (args.gif_fps * dt)).round() as usize).max(1))
+    } else {
+        None
+    };
     let times = args.times.as_deref().map(parse_times).transpose()?;
     let ep = simulate(&args, task, times.as_deref())?;
-    let (snapshots, reports, last_frame) = poses(&ep)?;
+    let (mut snapshots, mut reports, last_frame) = poses(&ep)?;
+    let mut delay_ms = 0;
+    if let Some(step) = gif_step {
+        snapshots = animation_frames(&ep, last_frame, step)?;
+        reports.clear();
+        delay_ms = (1000.0 * step as f64 * ep.env.settings().control_dt).round() as u32;
+    }
     let terrain = &ep.env.world().settings().terrain;
     let scene = Scene {
-        title: format!(
-            "{}, {} task, seed {}: side view of the collision shapes",
-            ep.who,
-            task.name(),
-            seed_name(args.seed)
-        ),
+        title: if args.gif {
+            format!("{}, {} task:", ep.who, task.name())
+        } else {
+            format!(
+                "{}, {} task, seed {}: side view of the collision shapes",
+                ep.who,
+                task.name(),
+                seed_name(args.seed)
+            )
+        },
         snapshots,
         ground: terrain.ground,
         boxes: terrain
@@ -361,7 +507,11 @@ pub fn run(args: RenderArgs) -> Result<()> {
     if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         crate::commands::common::create_dir(dir)?;
     }
-    let info = draw_strip(&args.out, &scene, &style)?;
+    let info = if args.gif {
+        draw_animation(&args.out, &scene, &style, delay_ms)?
+    } else {
+        draw_strip(&args.out, &scene, &style)?
+    };
     let report = Report {
         out: args.out.display().to_string(),
         task: task.name().into(),
@@ -371,6 +521,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
         height_px: info.size.1,
         episode_end_s: ep.frames.last().map_or(0.0, |f| f.t),
         ending: ep.ending.name().into(),
+        gif_frames: args.gif.then_some(scene.snapshots.len()),
         snapshots: reports,
     };
     println!("{}", serde_json::to_string_pretty(&report)?);

@@ -3,8 +3,11 @@
 //!
 //! - [`project`]: collision shapes at world placements → x–z outlines (pure geometry);
 //! - [`times`]: the requested moments checked against the episode, and the default moments;
-//! - [`strip`]: the outlines, terrain and time labels drawn on one world-scale PNG strip.
+//! - [`strip`]: the outlines, terrain and time labels drawn on one world-scale PNG strip, or
+//!   one pose per frame of an animation;
+//! - [`animation`]: those frames encoded as an animated GIF.
 
+pub mod animation;
 pub mod project;
 pub mod strip;
 pub mod times;

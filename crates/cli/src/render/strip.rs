@@ -12,6 +12,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::plot::register_font;
+use crate::render::animation::write_gif;
 use crate::render::project::{Outline, Point2};
 
 /// The strip's look: sizes in pixels, paddings in metres.
@@ -60,6 +61,22 @@ impl Default for StripStyle {
 }
 
 impl StripStyle {
+    /// The look of an animation frame `width` px wide (a README-sized GIF): fonts and margins
+    /// at about a third of the strip's.
+    pub fn animation(width: u32) -> Self {
+        StripStyle {
+            width,
+            title_font: 16,
+            axis_font: 16,
+            label_font: 16,
+            margin: 8,
+            title_area: 30,
+            x_label_area: 44,
+            y_label_area: 56,
+            ..StripStyle::default()
+        }
+    }
+
     /// Checks the sizes leave a plot area and the paddings are finite and ≥ 0.
     pub fn validate(&self) -> Result<()> {
         let used = 2 * self.margin + self.y_label_area;
@@ -369,25 +386,31 @@ fn draw_terrain(chart: &mut Chart, scene: &Scene, lay: &Layout) -> Result<()> {
     Ok(())
 }
 
+/// A snapshot's outlines in colour `c` (the far side paler).
+fn draw_pose(chart: &mut Chart, s: &Snapshot, c: RGBColor) -> Result<()> {
+    for o in &s.outlines {
+        let far = o.depth > s.trunk_y + 1e-3;
+        let (fill, edge) = if far {
+            (pale(c, 0.7), pale(c, 0.4))
+        } else {
+            (pale(c, 0.35), c)
+        };
+        polygon(
+            chart,
+            o.points.iter().map(|p| (p[0], p[1])).collect(),
+            fill,
+            edge,
+        )?;
+    }
+    Ok(())
+}
+
 /// Each snapshot's outlines (far side paler) and label, in its colour along time.
 fn draw_poses(chart: &mut Chart, scene: &Scene, lay: &Layout, style: &StripStyle) -> Result<()> {
     let n = scene.snapshots.len();
     for (i, s) in scene.snapshots.iter().enumerate() {
         let c = ramp(i, n);
-        for o in &s.outlines {
-            let far = o.depth > s.trunk_y + 1e-3;
-            let (fill, edge) = if far {
-                (pale(c, 0.7), pale(c, 0.4))
-            } else {
-                (pale(c, 0.35), c)
-            };
-            polygon(
-                chart,
-                o.points.iter().map(|p| (p[0], p[1])).collect(),
-                fill,
-                edge,
-            )?;
-        }
+        draw_pose(chart, s, c)?;
         let l = &lay.labels[i];
         let line_h = l.h / s.label.len().max(1) as f64;
         for (k, line) in s.label.iter().enumerate() {
@@ -404,50 +427,129 @@ fn draw_poses(chart: &mut Chart, scene: &Scene, lay: &Layout, style: &StripStyle
     Ok(())
 }
 
+/// Clears `root`, writes `title` over it and draws the axes of the window of `lay`.
+fn chart_on<'a, 'b>(
+    root: &'a DrawingArea<BitMapBackend<'b>, plotters::coord::Shift>,
+    title: &str,
+    lay: &Layout,
+    style: &StripStyle,
+) -> Result<Chart<'a, 'b>> {
+    root.fill(&WHITE)?;
+    root.draw(&Text::new(
+        title.to_string(),
+        ((style.width / 2) as i32, style.margin as i32),
+        ("sans-serif", style.title_font)
+            .into_font()
+            .into_text_style(root)
+            .pos(Pos::new(HPos::Center, VPos::Top)),
+    ))?;
+    let mut chart = ChartBuilder::on(root)
+        .margin(style.margin)
+        .margin_top(style.margin + style.title_area)
+        .x_label_area_size(style.x_label_area)
+        .y_label_area_size(style.y_label_area)
+        .build_cartesian_2d(lay.x.0..lay.x.1, lay.z.0..lay.z.1)?;
+    chart
+        .configure_mesh()
+        .x_desc("x (m)")
+        .y_desc("z (m)")
+        .axis_desc_style(("sans-serif", style.axis_font))
+        .label_style(("sans-serif", style.axis_font))
+        .light_line_style(WHITE)
+        .bold_line_style(RGBColor(225, 225, 225))
+        .draw()?;
+    Ok(chart)
+}
+
+/// What was drawn on `chart` at the window of `lay`.
+fn info(chart: &Chart, lay: &Layout) -> StripInfo {
+    let (pw, ph) = chart.plotting_area().dim_in_pixel();
+    StripInfo {
+        size: lay.size,
+        px_per_m_x: pw as f64 / (lay.x.1 - lay.x.0),
+        px_per_m_z: ph as f64 / (lay.z.1 - lay.z.0),
+    }
+}
+
 /// Draws `scene` into the PNG file `path`; the image is `style.width` px wide and as high as
 /// the scene needs at equal aspect.
 pub fn draw_strip(path: &Path, scene: &Scene, style: &StripStyle) -> Result<StripInfo> {
     style.validate()?;
     register_font();
     let lay = layout(scene, style)?;
-    let ((x0, x1), (z0, z1)) = (lay.x, lay.z);
     let root = BitMapBackend::new(path, lay.size).into_drawing_area();
     let draw = || -> Result<StripInfo> {
-        root.fill(&WHITE)?;
-        root.draw(&Text::new(
-            scene.title.clone(),
-            ((style.width / 2) as i32, style.margin as i32),
-            ("sans-serif", style.title_font)
-                .into_font()
-                .into_text_style(&root)
-                .pos(Pos::new(HPos::Center, VPos::Top)),
-        ))?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(style.margin)
-            .margin_top(style.margin + style.title_area)
-            .x_label_area_size(style.x_label_area)
-            .y_label_area_size(style.y_label_area)
-            .build_cartesian_2d(x0..x1, z0..z1)?;
-        chart
-            .configure_mesh()
-            .x_desc("x (m)")
-            .y_desc("z (m)")
-            .axis_desc_style(("sans-serif", style.axis_font))
-            .label_style(("sans-serif", style.axis_font))
-            .light_line_style(WHITE)
-            .bold_line_style(RGBColor(225, 225, 225))
-            .draw()?;
+        let mut chart = chart_on(&root, &scene.title, &lay, style)?;
         draw_terrain(&mut chart, scene, &lay)?;
         draw_poses(&mut chart, scene, &lay, style)?;
-        let (pw, ph) = chart.plotting_area().dim_in_pixel();
+        let drawn = info(&chart, &lay);
         root.present()?;
-        Ok(StripInfo {
-            size: lay.size,
-            px_per_m_x: pw as f64 / (x1 - x0),
-            px_per_m_z: ph as f64 / (z1 - z0),
-        })
+        Ok(drawn)
     };
     draw().with_context(|| format!("cannot write the strip {}", path.display()))
+}
+
+/// Colour of the animated pose.
+const ANIMATION_POSE: RGBColor = RGBColor(59, 82, 139);
+
+/// The animation's world window: every pose and the path, padded, the ground below, at the
+/// width's scale (equal aspect); no labels under the poses.
+fn animation_layout(scene: &Scene, style: &StripStyle) -> Result<Layout> {
+    let all = || pose_points(scene).chain(scene.path.iter());
+    let (Some((xa, xb)), Some((_, za))) = (span(all(), |p| p[0]), span(all(), |p| p[1])) else {
+        bail!("nothing to draw: the frames have no collision outline");
+    };
+    let (x0, x1) = (xa - style.pad, xb + style.pad);
+    let px_per_m = style.area_width() as f64 / (x1 - x0);
+    let box_top = scene
+        .boxes
+        .iter()
+        .filter_map(|b| span(b.iter(), |p| p[1]))
+        .map(|(_, hi)| hi)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let (z0, z1) = (-style.ground_depth, za.max(box_top) + style.pad);
+    let area_h = ((z1 - z0) * px_per_m).round() as u32;
+    Ok(Layout {
+        x: (x0, x1),
+        z: (z0, z1),
+        labels: Vec::new(),
+        size: (style.width, style.height(area_h)),
+    })
+}
+
+/// Draws `scene` as an animated GIF into `path`: one frame per snapshot, `delay_ms` apart,
+/// each the terrain, the whole path and that one pose, its label after the title; the
+/// window holds every pose.
+pub fn draw_animation(
+    path: &Path,
+    scene: &Scene,
+    style: &StripStyle,
+    delay_ms: u32,
+) -> Result<StripInfo> {
+    style.validate()?;
+    register_font();
+    let lay = animation_layout(scene, style)?;
+    let (w, h) = lay.size;
+    let draw = || -> Result<StripInfo> {
+        let mut frames = Vec::with_capacity(scene.snapshots.len());
+        let mut drawn = None;
+        for s in &scene.snapshots {
+            let mut buf = vec![0u8; 3 * w as usize * h as usize];
+            {
+                let root = BitMapBackend::with_buffer(&mut buf, lay.size).into_drawing_area();
+                let title = format!("{}  {}", scene.title, s.label.join(" "));
+                let mut chart = chart_on(&root, &title, &lay, style)?;
+                draw_terrain(&mut chart, scene, &lay)?;
+                draw_pose(&mut chart, s, ANIMATION_POSE)?;
+                drawn = Some(info(&chart, &lay));
+                root.present()?;
+            }
+            frames.push(buf);
+        }
+        write_gif(path, lay.size, &frames, delay_ms)?;
+        drawn.ok_or_else(|| anyhow!("nothing to draw: no frames"))
+    };
+    draw().with_context(|| format!("cannot write the animation {}", path.display()))
 }
 
 #[cfg(test)]
