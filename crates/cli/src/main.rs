@@ -6,6 +6,7 @@
 mod commands;
 mod plot;
 mod render;
+mod replay;
 mod reward_terms;
 
 use std::process::ExitCode;
@@ -46,6 +47,9 @@ enum Command {
     /// Motion snapshots (Figs. 6, 9, 12, 14): the robot's collision shapes from the side at
     /// chosen moments of one rollout, overlaid on one world-scale strip (PNG).
     Render(commands::render::RenderArgs),
+    /// A self-contained 3D replay page (HTML, opens from file://) of one episode: shapes,
+    /// terrain, stage, contact forces, a time slider and an optional MPTG ghost.
+    Replay(commands::replay::ReplayArgs),
     /// Benchmarks that time us in one run and print the ratios (`throughput`: environment
     /// and training steps per second).
     #[command(subcommand)]
@@ -64,6 +68,7 @@ fn main() -> ExitCode {
         Command::Mptg(cmd) => commands::mptg::run(cmd),
         Command::Rollout(args) => commands::rollout::run(args),
         Command::Render(args) => commands::render::run(args),
+        Command::Replay(args) => commands::replay::run(args),
         Command::Bench(cmd) => commands::bench::run(cmd),
     };
     match result {

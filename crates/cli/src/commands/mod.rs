@@ -7,6 +7,7 @@ pub mod model;
 pub mod mptg;
 pub mod optimize;
 pub mod render;
+pub mod replay;
 pub mod reproduce;
 pub mod rollout;
 pub mod sim;
