@@ -230,3 +230,46 @@ fn the_committed_learned_policy_renders_both_tasks() {
         png_size(&out);
     }
 }
+
+/// `render --gif`: an animated GIF of the side view, 720 px wide, one frame per 50 ms of the
+/// first two jumps, under 1 MB.
+#[test]
+fn gif_animates_the_first_two_jumps() {
+    let out = tmp("mptg.gif");
+    let o = run(&[
+        "render",
+        "--policy",
+        "mptg",
+        "--task",
+        "plane",
+        "--gif",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let report = ok(&o);
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(&bytes[..6], b"GIF89a");
+    let width = u16::from_le_bytes([bytes[6], bytes[7]]);
+    assert_eq!(width, 720);
+    let frames = report["gif_frames"].as_u64().unwrap();
+    let end = report["episode_end_s"].as_f64().unwrap();
+    // 20 fps of episode time, from t = 0 to the second jump's touchdown
+    assert!(
+        frames as f64 >= 20.0 * 0.5 * end,
+        "{frames} frames for {end} s"
+    );
+    assert!(bytes.len() < 1_000_000, "{} bytes", bytes.len());
+    let bad = run(&[
+        "render",
+        "--policy",
+        "mptg",
+        "--task",
+        "plane",
+        "--gif",
+        "--gif-fps",
+        "0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_fails_naming(&bad, "--gif-fps");
+}
