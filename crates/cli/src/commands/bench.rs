@@ -107,7 +107,7 @@ fn load(path: &Path) -> Result<TrainConfig> {
 }
 
 fn plane_envs(cfg: &TrainConfig, n: usize) -> Result<Vec<Box<dyn Env>>> {
-    let settings = crate::commands::train::jump_settings(cfg, lunar_env::Task::Plane, None)?;
+    let settings = lunar_tasks::jump_settings(cfg, lunar_env::Task::Plane, None)?;
     (0..n)
         .map(|_| Ok(Box::new(JumpEnv::new(settings.clone())?) as Box<dyn Env>))
         .collect()
@@ -158,7 +158,7 @@ fn sac_rate(path: &Path, steps: u64, batch: Option<(usize, u32)>) -> Result<Row>
     // the buffer holds what the timed steps fill (sampling touches only that part; the
     // recipe's 1.5e6 would allocate ~0.7 GB for nothing)
     cfg.buffer_size = cfg.buffer_size.min(cfg.total_steps as usize);
-    let factory = crate::commands::train::factory(&cfg, None)?;
+    let factory = lunar_tasks::factory(&cfg, None)?;
     let mut tr = Trainer::new(&cfg, factory.as_ref())?;
     while tr.step < cfg.learning_starts {
         tr.step_once()?;
@@ -192,7 +192,7 @@ fn sac_rate(path: &Path, steps: u64, batch: Option<(usize, u32)>) -> Result<Row>
 fn ppo_rate(path: &Path, iterations: u64) -> Result<Row> {
     let mut cfg = load(path)?;
     cfg.eval_every = 0;
-    let factory = crate::commands::train::factory(&cfg, None)?;
+    let factory = lunar_tasks::factory(&cfg, None)?;
     let mut run = PpoRunner::new(&cfg, factory.as_ref())?;
     run.iterate()?; // warm-up: first products, first resets
     let (start, t) = (run.step, Instant::now());

@@ -283,8 +283,7 @@ fn eval_jump(
     args: &EvalArgs,
     trace: &mut Vec<Sample>,
 ) -> Result<JumpEval> {
-    let mut settings =
-        crate::commands::train::jump_settings(&policy.config, task, Some(&args.run))?;
+    let mut settings = lunar_tasks::jump_settings(&policy.config, task, Some(&args.run))?;
     let probe = JumpEnv::new(settings.clone())?;
     check_sizes(&probe, policy)?;
     // long enough for the requested jumps, even with a touchdown clock holding each cycle

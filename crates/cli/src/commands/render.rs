@@ -160,7 +160,7 @@ fn setup(args: &RenderArgs, task: Task) -> Result<(JumpSettings, Actor, String)>
             task.name()
         );
     };
-    let settings = crate::commands::train::jump_settings(&policy.config, task, Some(run))?;
+    let settings = lunar_tasks::jump_settings(&policy.config, task, Some(run))?;
     let label = format!(
         "{} ({} policy, {} steps)",
         short_path(run),
