@@ -31,7 +31,7 @@ pub use settings::{ActionMode, JumpSettings, PlatformSettings, ResetSettings, Ta
 pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
 pub use state::{N_FEET, N_JOINTS, RobotState};
 pub use trials::{
-    CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials,
-    time_for_jumps,
+    CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, acted_episode, noisy_episode,
+    run_trials, run_trials_with, time_for_jumps,
 };
 pub use vec_env::{VecEnv, episode_seed};

@@ -203,6 +203,19 @@ pub fn noisy_episode(
     seed: u64,
     noise: f64,
     jumps: usize,
+    record: impl FnMut(&JumpEnv, &Transition),
+) -> Result<(JumpMetrics, f64), EnvError> {
+    acted_episode(env, seed, noise, jumps, &mut |_, a| a.fill(0.0), record)
+}
+
+/// [`noisy_episode`] with a policy: `act` maps each observation to the step's action
+/// (normalised, `[-1, 1]` per joint), and the residual noise is added to it.
+pub fn acted_episode(
+    env: &mut JumpEnv,
+    seed: u64,
+    noise: f64,
+    jumps: usize,
+    act: &mut dyn FnMut(&[f32], &mut [f32]),
     mut record: impl FnMut(&JumpEnv, &Transition),
 ) -> Result<(JumpMetrics, f64), EnvError> {
     let mut obs = [0.0f32; OBS_DIM];
@@ -211,13 +224,16 @@ pub fn noisy_episode(
     let mut action = [0.0f32; ACT_DIM];
     let mut ret = 0.0;
     loop {
+        act(&obs, &mut action);
         if noise > 0.0 {
             // the bounds of this step (they shrink in stance with `stance_bound_scale`)
             let bounds: [f64; ACT_DIM] = std::array::from_fn(|j| env.joint_bound(j));
             for (a, b) in action.iter_mut().zip(bounds) {
                 let u = rng.random_range(-noise..=noise);
                 // a joint type frozen at the prior (bound 0) takes no residual
-                *a = if b > 0.0 { (u / b) as f32 } else { 0.0 };
+                if b > 0.0 {
+                    *a += (u / b) as f32;
+                }
             }
         }
         let tr = env.step(&action, &mut obs)?;
@@ -239,6 +255,19 @@ pub fn run_trials(
     jumps: usize,
     seed: u64,
 ) -> Result<TrialsReport, EnvError> {
+    let mut zero = |_: &[f32], a: &mut [f32]| a.fill(0.0);
+    run_trials_with(settings, perturbation, trials, jumps, seed, &mut zero)
+}
+
+/// [`run_trials`] with a policy `act` (as [`acted_episode`]) instead of the prior alone.
+pub fn run_trials_with(
+    settings: &JumpSettings,
+    perturbation: &Perturbation,
+    trials: usize,
+    jumps: usize,
+    seed: u64,
+    act: &mut dyn FnMut(&[f32], &mut [f32]),
+) -> Result<TrialsReport, EnvError> {
     perturbation.validate(settings)?;
     if trials == 0 || jumps == 0 {
         return Err(bad(
@@ -255,7 +284,7 @@ pub fn run_trials(
     let (mut apex, mut distance, mut outcomes) = (Vec::new(), Vec::new(), Vec::new());
     for i in 0..trials as u64 {
         let noise = perturbation.residual_noise;
-        let (m, ret) = noisy_episode(&mut env, seed + i, noise, jumps, |_, _| {})?;
+        let (m, ret) = acted_episode(&mut env, seed + i, noise, jumps, act, |_, _| {})?;
         apex.extend(m.jumps.iter().map(|j| j.apex_height));
         distance.extend(m.jumps.iter().map(|j| j.distance));
         outcomes.push(TrialOutcome {

@@ -1,5 +1,7 @@
-//! `lunar-leap rollout --task plane|platform --policy mptg [--jumps 20] --out DIR`: episodes of
-//! a jump task with the MPTG prior alone, optionally perturbed (`--residual-noise RAD`: a
+//! `lunar-leap rollout --task plane|platform --policy mptg|RUN [--jumps 20] --out DIR`: episodes
+//! of a jump task with the MPTG prior alone (`mptg`) or a trained run's policy (`RUN`, a run
+//! directory: its last policy, `--best` its kept best, on the run's own task settings),
+//! optionally perturbed (`--residual-noise RAD`: a
 //! uniform per-joint residual redrawn every control step; `--friction`, `--kp-scale`,
 //! `--stiffness-scale`) and repeated over `--trials N` seeds (`--seed S`: S, S+1, …; see
 //! `lunar_env::trials`). The first trial is written as
@@ -23,15 +25,18 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use lunar_env::{
-    Env, JumpEnv, JumpSettings, Perturbation, Stage, Task, noisy_episode, run_trials,
+    Env, JumpEnv, JumpSettings, Perturbation, Stage, Task, acted_episode, run_trials_with,
     time_for_jumps,
 };
 use lunar_mptg::{LEGS, MainPoints};
+use lunar_rl::{Policy, load_policy, load_policy_from};
 
 use crate::commands::common;
+use crate::commands::eval::{check_sizes, jump_tasks};
+use crate::commands::train::jump_settings;
 use crate::plot::{Band, Series, line_plot};
 use crate::reward_terms::RewardTerms;
 
@@ -44,11 +49,28 @@ pub enum TaskArg {
     Platform,
 }
 
-/// The policy (only the prior alone for now; trained policies: `lunar-leap eval`).
-#[derive(Debug, Clone, Copy, ValueEnum)]
+/// The policy: the prior alone, or a trained run's.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum PolicyArg {
-    /// MPTG alone: residual 0, target = a_MPTG(t).
+    /// `mptg`: MPTG alone, residual 0, target = a_MPTG(t).
     Mptg,
+    /// A run directory written by `lunar-leap train`: its deterministic (mean) policy.
+    Run(PathBuf),
+}
+
+/// Parses `--policy`: `mptg` or an existing run directory.
+fn parse_policy(s: &str) -> std::result::Result<PolicyArg, String> {
+    if s == "mptg" {
+        return Ok(PolicyArg::Mptg);
+    }
+    let dir = PathBuf::from(s);
+    if dir.is_dir() {
+        Ok(PolicyArg::Run(dir))
+    } else {
+        Err(format!(
+            "`{s}` is neither `mptg` nor a run directory (one written by `lunar-leap train`)"
+        ))
+    }
 }
 
 /// `rollout` arguments.
@@ -57,9 +79,13 @@ pub struct RolloutArgs {
     /// Which task.
     #[arg(long, value_enum)]
     pub task: TaskArg,
-    /// Which policy.
-    #[arg(long, value_enum, default_value_t = PolicyArg::Mptg)]
+    /// Which policy: `mptg` (the prior alone) or a run directory (its trained policy on the
+    /// run's task settings; the residual noise is added to its action).
+    #[arg(long, value_parser = parse_policy, default_value = "mptg")]
     pub policy: PolicyArg,
+    /// With a run directory: its kept best policy (`policy_best.safetensors`), not its last.
+    #[arg(long)]
+    pub best: bool,
     /// Stop after this many jumps.
     #[arg(long, default_value_t = 20)]
     pub jumps: usize,
@@ -67,7 +93,8 @@ pub struct RolloutArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Task settings (TOML, `lunar_env::JumpSettings`) merged onto the task's defaults
-    /// (`JumpSettings::for_task`; `--task` decides the task); default: the task's defaults.
+    /// (`JumpSettings::for_task`; `--task` decides the task); default: the task's defaults
+    /// (a run's own settings with `--policy RUN`, which this flag cannot replace).
     #[arg(long)]
     pub settings: Option<PathBuf>,
     /// Main points (TOML) replacing the settings' ones.
@@ -127,20 +154,62 @@ impl Row {
     }
 }
 
+/// A trained run's policy and the index of `task` among its policies.
+struct RunPolicy {
+    policy: Policy,
+    index: usize,
+}
+
+impl RunPolicy {
+    /// Loads `dir`'s last (or `best`) policy and finds `task` in the run's task set.
+    fn load(dir: &Path, best: bool, task: Task) -> Result<Self> {
+        let policy = if best {
+            let path = dir.join(lunar_rl::BEST_POLICY_FILE);
+            load_policy_from(&path).with_context(|| format!("best policy {}", path.display()))?
+        } else {
+            load_policy(dir).with_context(|| format!("run {}", dir.display()))?
+        };
+        let tasks = jump_tasks(&policy.config.task)?;
+        let Some(index) = tasks.iter().position(|t| *t == task) else {
+            bail!(
+                "run {} was trained on task `{}`, not on `{}`",
+                dir.display(),
+                policy.config.task,
+                task.name()
+            );
+        };
+        Ok(Self { policy, index })
+    }
+}
+
+/// The task settings: `--settings` on the task's defaults, or the run's own.
+fn settings_for(args: &RolloutArgs, task: Task, run: Option<&RunPolicy>) -> Result<JumpSettings> {
+    Ok(match (&args.settings, run, &args.policy) {
+        (Some(_), Some(_), _) => bail!("--settings cannot replace a run's own task settings"),
+        (Some(p), None, _) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("cannot read {}", p.display()))?;
+            JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
+        }
+        (None, Some(r), PolicyArg::Run(dir)) => jump_settings(&r.policy.config, task, Some(dir))?,
+        _ => JumpSettings::for_task(task),
+    })
+}
+
 /// Run `rollout`.
 pub fn run(args: RolloutArgs) -> Result<()> {
     let task = match args.task {
         TaskArg::Plane => Task::Plane,
         TaskArg::Platform => Task::Platform,
     };
-    let mut settings = match &args.settings {
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .with_context(|| format!("cannot read {}", p.display()))?;
-            JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
-        }
-        None => JumpSettings::for_task(task),
+    if args.best && args.policy == PolicyArg::Mptg {
+        bail!("--best needs --policy RUN (a run directory)");
+    }
+    let mut run_policy = match &args.policy {
+        PolicyArg::Mptg => None,
+        PolicyArg::Run(dir) => Some(RunPolicy::load(dir, args.best, task)?),
     };
+    let mut settings = settings_for(&args, task, run_policy.as_ref())?;
     if let Some(p) = &args.main_points {
         settings.main_points = MainPoints::from_toml_file(p)?;
     }
@@ -163,19 +232,38 @@ pub fn run(args: RolloutArgs) -> Result<()> {
     let mut applied = perturbation.apply(&settings);
     applied.time_limit = applied.time_limit.max(time_for_jumps(args.jumps, period));
     let mut env = JumpEnv::new(applied).context("cannot build the task")?;
+    if let Some(r) = &run_policy {
+        check_sizes(&env, &r.policy)?;
+    }
+    let mut act = |obs: &[f32], action: &mut [f32]| match &mut run_policy {
+        Some(r) => r.policy.act(r.index, obs, action),
+        None => action.fill(0.0),
+    };
     let mut rows = Vec::new();
     let mut terms = RewardTerms::default();
-    let (metrics, ret) = noisy_episode(
+    let (metrics, ret) = acted_episode(
         &mut env,
         args.seed,
         args.residual_noise,
         args.jumps,
+        &mut act,
         |env, tr| {
             terms.add(env.stage(), env.info());
             rows.push(Row::of(env, tr.reward));
         },
     )?;
-    let trials = run_trials(&settings, &perturbation, args.trials, args.jumps, args.seed)?;
+    let trials = run_trials_with(
+        &settings,
+        &perturbation,
+        args.trials,
+        args.jumps,
+        args.seed,
+        &mut act,
+    )?;
+    let label = match &args.policy {
+        PolicyArg::Mptg => "MPTG alone".to_string(),
+        PolicyArg::Run(dir) => format!("policy of {}", dir.display()),
+    };
     common::create_dir(&args.out)?;
     write_csv(&args.out.join("trajectory.csv"), &rows)?;
     let mut json = serde_json::to_value(&metrics)?;
@@ -192,10 +280,12 @@ pub fn run(args: RolloutArgs) -> Result<()> {
     json["min_clearance_m"] = trials.min_clearance_m.into();
     json["return"] = trials.mean_return.into();
     json["first_trial_return"] = ret.into();
+    json["policy"] = label.clone().into();
     let path = args.out.join("metrics.json");
     std::fs::write(&path, serde_json::to_string_pretty(&json)?)
         .with_context(|| format!("cannot write {}", path.display()))?;
-    plots(&args.out, &rows, task, args.torque_cycles as f64 * period)?;
+    let window = args.torque_cycles as f64 * period;
+    stage_plots(&args.out, "", &label, &rows, None, task, window)?;
     let jumps = if metrics.jumps.is_empty() {
         "no jump".to_string()
     } else {
@@ -205,7 +295,7 @@ pub fn run(args: RolloutArgs) -> Result<()> {
         )
     };
     println!(
-        "rollout {} (seed {}): {} jumps in {:.2} s{}, {jumps}, return {:.1} → {}",
+        "rollout {} with {label} (seed {}): {} jumps in {:.2} s{}, {jumps}, return {:.1} → {}",
         task.name(),
         args.seed,
         metrics.jumps.len(),
@@ -325,10 +415,6 @@ fn bands(rows: &[Row]) -> Vec<Band> {
         t_prev = r.t;
     }
     out
-}
-
-fn plots(out: &Path, rows: &[Row], task: Task, window: f64) -> Result<()> {
-    stage_plots(out, "", "MPTG alone", rows, None, task, window)
 }
 
 /// The trunk's x–z path (`{prefix}path_xz.png`, with `baseline`'s path beside when given)
