@@ -1,10 +1,12 @@
 //! `lunar-leap eval`: deterministic (mean-action) evaluation of a trained run.
 //!
-//! Prints JSON (and writes `metrics.json` in the run directory) with at least `mean_return`;
+//! Prints JSON (and writes `metrics.json` in `--out`, default the run directory) with at least
+//! `mean_return`;
 //! for the jump tasks also the paper's Table 2 figures (apex height and jump distance over
 //! the jumps, falls) and, on `platform`, Table 3's checkpoints (landed on the platform, jumped
 //! off, kept jumping), each next to the MPTG prior alone (zero residual) on the same episodes.
-//! Plots (PNG, in the run directory): `training_curve.png` (episode and evaluation returns
+//! A committed run (files tracked by git) is read-only: its evaluation needs `--out` elsewhere
+//! (or `--overwrite`). Plots (PNG, beside metrics.json): `training_curve.png` (episode and evaluation returns
 //! from log.csv), `trajectory.png` (first episode: pendulum angle, or trunk x and z) and
 //! `torques.png` (first episode). Everything is computed before anything is written, so a
 //! failing evaluation leaves the run directory as it was.
@@ -56,6 +58,9 @@ pub struct EvalArgs {
     /// Write metrics.json and the plots here (created) instead of the run directory.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Allow writing into a directory holding committed (git-tracked) files.
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 /// Evaluation of one task.
@@ -489,6 +494,8 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     if args.jumps == 0 {
         bail!("--jumps must be > 0");
     }
+    let out = args.out.clone().unwrap_or_else(|| args.run.clone());
+    crate::commands::common::refuse_tracked_dir(&out, args.overwrite)?;
     let mut policy = if args.best {
         let path = args.run.join(lunar_rl::BEST_POLICY_FILE);
         load_policy_from(&path).with_context(|| format!("best policy {}", path.display()))?
@@ -546,7 +553,6 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
         )
     };
 
-    let out = args.out.clone().unwrap_or_else(|| args.run.clone());
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     std::fs::write(out.join("metrics.json"), format!("{json}\n"))
         .with_context(|| format!("cannot write metrics.json in {}", out.display()))?;

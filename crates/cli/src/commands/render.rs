@@ -62,9 +62,12 @@ pub struct RenderArgs {
     /// descent and touchdown of each of the first two jumps.
     #[arg(long, allow_hyphen_values = true)]
     pub times: Option<String>,
-    /// The PNG file to write.
+    /// The PNG file to write (refused inside committed results unless --overwrite).
     #[arg(long)]
     pub out: PathBuf,
+    /// Allow writing a committed (git-tracked) file or into a directory holding them.
+    #[arg(long)]
+    pub overwrite: bool,
     /// Episode seed (reset noise). Default 2^40, `eval`'s first episode.
     #[arg(long, default_value_t = EVAL_SEED_BASE)]
     pub seed: u64,
@@ -335,6 +338,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
         ..StripStyle::default()
     };
     style.validate()?;
+    crate::commands::common::refuse_tracked_file(&args.out, args.overwrite)?;
     let times = args.times.as_deref().map(parse_times).transpose()?;
     let ep = simulate(&args, task, times.as_deref())?;
     let (snapshots, reports, last_frame) = poses(&ep)?;

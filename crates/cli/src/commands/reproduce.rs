@@ -3,20 +3,23 @@
 //! over `--episodes` episodes on seeds the runs never saw (`--seed`, default 1000), each next to
 //! MPTG alone on the same episodes, and prints / writes the paper's Table 2 (plane: jump height
 //! and distance over 20 consecutive jumps, falls) and Table 3 (platform: landed on it, jumped
-//! off, kept jumping) beside the paper's own numbers (`--table`, default
-//! `results/3m-drl/table.md`). Each run's `metrics.json` and figures (trunk paths, torques with
-//! stage bands, training curve) go to its directory, or under `--out`. With `--train` the
-//! seeds are first trained from scratch (`assets/train/3m-drl.toml`, into `runs/3m-drl/seedK`,
-//! resumed when interrupted) and those runs are evaluated instead.
+//! off, kept jumping) beside the paper's own numbers. Everything goes under `--out` (default
+//! `runs/reproduce`): `table.md` (or `--table`), `training_curves.png`, and one directory per
+//! run with its `metrics.json` and figures (trunk paths, torques with stage bands, training
+//! curve); the committed runs are only read (`--overwrite` to write into committed results,
+//! e.g. to refresh `results/3m-drl` itself). With `--train` the seeds are first trained from
+//! scratch (`assets/train/3m-drl.toml`, into `runs/3m-drl/seedK`, resumed when interrupted) and
+//! those runs are evaluated into their own directories (`--out` default `runs/3m-drl`).
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use lunar_env::JumpSummary;
 
+use crate::commands::common::{refuse_tracked_dir, refuse_tracked_file};
 use crate::commands::eval::{EvalArgs, Report, TaskReport, evaluate_run, read_log};
 use crate::commands::train::{TrainArgs, run as train_run};
 use crate::plot::{Series, line_plot};
@@ -42,13 +45,17 @@ pub struct ReproduceArgs {
     /// Evaluate each run's last policy instead of its kept best (`policy_best.safetensors`).
     #[arg(long)]
     pub last: bool,
-    /// Where the tables go.
-    #[arg(long, default_value = "results/3m-drl/table.md")]
-    pub table: PathBuf,
-    /// Write each run's metrics and figures under this directory (one subdirectory per run)
-    /// instead of into the run directories.
+    /// Where the tables go (default: `table.md` in `--out`).
+    #[arg(long)]
+    pub table: Option<PathBuf>,
+    /// Everything written goes under this directory: the table, the training curves, and one
+    /// subdirectory per run with its metrics and figures. Default `runs/reproduce`
+    /// (`runs/3m-drl`, the trained runs' own directories, with `--train`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Allow writing into directories holding committed (git-tracked) files.
+    #[arg(long)]
+    pub overwrite: bool,
     /// Train the seeds from scratch first (into runs/3m-drl/seedK; resumes an interrupted one).
     #[arg(long)]
     pub train: bool,
@@ -65,6 +72,16 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     if args.runs.is_empty() {
         bail!("--runs needs at least one run directory");
     }
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(if args.train {
+            "runs/3m-drl"
+        } else {
+            "runs/reproduce"
+        })
+    });
+    let table = args.table.clone().unwrap_or_else(|| out.join("table.md"));
+    refuse_tracked_dir(&out, args.overwrite)?;
+    refuse_tracked_file(&table, args.overwrite)?;
     let runs: Vec<PathBuf> = if args.train {
         (0..args.runs.len())
             .map(|k| PathBuf::from(format!("runs/3m-drl/seed{k}")))
@@ -100,7 +117,8 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
             jumps: args.jumps,
             no_plots: args.no_plots,
             best: !args.last && dir.join(lunar_rl::BEST_POLICY_FILE).exists(),
-            out: args.out.as_ref().map(|o| o.join(&name)),
+            out: Some(out.join(&name)),
+            overwrite: args.overwrite,
         };
         let report =
             evaluate_run(&eval).with_context(|| format!("evaluating {}", dir.display()))?;
@@ -112,22 +130,22 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
         reports.push((name, eval.best, report));
     }
     if !args.no_plots {
-        curves(&runs, &args)?;
+        curves(&runs, &table)?;
     }
-    let table = tables(&reports, &args);
-    if let Some(parent) = args.table.parent() {
-        std::fs::create_dir_all(parent).ok();
+    let text = tables(&reports, &args);
+    if let Some(parent) = table.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("cannot create {}", parent.display()))?;
     }
-    std::fs::write(&args.table, &table)
-        .with_context(|| format!("cannot write {}", args.table.display()))?;
-    print!("{table}");
-    println!("(written to {})", args.table.display());
+    std::fs::write(&table, &text).with_context(|| format!("cannot write {}", table.display()))?;
+    print!("{text}");
+    println!("(written to {})", table.display());
     Ok(())
 }
 
 /// The training curves of every run (deterministic evaluation return per task against the
-/// environment step; the paper's Fig. 16) in `training_curves.png` beside the table.
-fn curves(runs: &[PathBuf], args: &ReproduceArgs) -> Result<()> {
+/// environment step; the paper's Fig. 16) in `training_curves.png` beside `table`.
+fn curves(runs: &[PathBuf], table: &Path) -> Result<()> {
     let mut series = Vec::new();
     for dir in runs {
         let name = run_name(dir);
@@ -139,7 +157,10 @@ fn curves(runs: &[PathBuf], args: &ReproduceArgs) -> Result<()> {
             });
         }
     }
-    let dir = args.table.parent().unwrap_or(std::path::Path::new("."));
+    let dir = table
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     line_plot(
         &dir.join("training_curves.png"),

@@ -1,0 +1,155 @@
+//! Committed results are read-only to commands: `eval`, `render` and `reproduce` on a committed
+//! run (`results/3m-drl/seed0`…) leave `git status` of `results/` as it was, refuse a `--out`
+//! inside committed results with an error naming it, and write where `--out` (or their
+//! default under `runs/`) says. Needs a git checkout: outside one the tests say so and pass,
+//! except under `CI=true` (CI clones the repository), where they fail.
+
+mod common;
+
+use common::{assert_fails_naming, repo};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn git(dir: &Path, args: &[&str]) -> Option<String> {
+    let out = Command::new("git")
+        .arg("-C")
+        .arg(dir)
+        .args(args)
+        .output()
+        .ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// `git status --porcelain -- results` of the repository, or `None` outside a git checkout
+/// (a failure under CI=true).
+fn results_status() -> Option<String> {
+    let status = git(&repo("."), &["status", "--porcelain", "--", "results"]);
+    if status.is_none() {
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "CI=true but {} is not a git checkout (or git is missing)",
+            repo(".").display()
+        );
+        eprintln!("not a git checkout: the read-only checks need one");
+    }
+    status
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("lunar-cli-ro-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs the binary in `cwd`.
+fn run_in(cwd: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_lunar-leap"))
+        .current_dir(cwd)
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok(o: &Output) {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+const SEED0: &str = "results/3m-drl/seed0";
+
+#[test]
+fn eval_render_reproduce_leave_committed_results_untouched() {
+    let Some(before) = results_status() else {
+        return;
+    };
+    let root = repo(".");
+    let short = ["--episodes", "1", "--jumps", "1"];
+    // eval: the run directory itself is refused (no --out), then --out elsewhere works
+    let mut args = vec!["eval", "--run", SEED0, "--best"];
+    args.extend_from_slice(&short);
+    let o = run_in(&root, &args);
+    assert_fails_naming(&o, SEED0);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--overwrite"));
+    let out = tmp("eval");
+    args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+    ok(&run_in(&root, &args));
+    assert!(out.join("metrics.json").exists() && out.join("training_curve.png").exists());
+    // render: a new file inside committed results is refused; elsewhere it is written
+    let inside = format!("{SEED0}/snapshot.png");
+    let render = |out: &str| {
+        let args = ["render", "--run", SEED0, "--best", "--task", "plane"];
+        run_in(
+            &root,
+            &[&args[..], &["--times", "0.5", "--out", out]].concat(),
+        )
+    };
+    assert_fails_naming(&render(&inside), &inside);
+    assert_fails_naming(
+        &render("results/snapshots/mptg_plane.png"),
+        "results/snapshots/mptg_plane.png",
+    );
+    let png = tmp("render").join("seed0.png");
+    ok(&render(png.to_str().unwrap()));
+    assert!(png.exists());
+    // reproduce, on its defaults (the committed results/3m-drl/seed0..2), from a directory
+    // whose results/ is the repository's: everything goes to its runs/reproduce
+    let cwd = tmp("reproduce");
+    std::os::unix::fs::symlink(repo("results"), cwd.join("results")).unwrap();
+    let args = ["reproduce", "--no-plots", "--episodes", "1", "--jumps", "1"];
+    ok(&run_in(&cwd, &args));
+    let table = cwd.join("runs/reproduce/table.md");
+    assert!(table.exists(), "no {}", table.display());
+    assert!(cwd.join("runs/reproduce/seed2/metrics.json").exists());
+    // into committed results: refused, naming the path, before any evaluation
+    let o = run_in(
+        &root,
+        &["reproduce", "--runs", SEED0, "--out", "results/3m-drl"],
+    );
+    assert_fails_naming(&o, "results/3m-drl");
+    let table = "results/3m-drl/table.md";
+    let o = run_in(&root, &["reproduce", "--runs", SEED0, "--table", table]);
+    assert_fails_naming(&o, table);
+    assert_eq!(results_status().unwrap(), before, "results/ changed");
+}
+
+/// What is refused, in a scratch repository: a directory holding tracked files (and the top
+/// level, which does); not a new directory, even under one, nor an untracked one.
+#[test]
+fn only_committed_paths_are_refused() {
+    let dir = tmp("scratch");
+    if git(&dir, &["init", "-q"]).is_none() {
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "CI=true but git is missing"
+        );
+        return;
+    }
+    std::fs::create_dir_all(dir.join("results/run")).unwrap();
+    std::fs::write(dir.join("results/run/config.toml"), "x = 1\n").unwrap();
+    git(&dir, &["add", "results"]).unwrap();
+    std::fs::create_dir_all(dir.join("scratch")).unwrap();
+    let fixture = repo("tests/fixtures/actor_check");
+    let eval_to = |out: &Path, overwrite: bool| {
+        let mut args = vec!["eval", "--run", fixture.to_str().unwrap(), "--no-plots"];
+        args.extend_from_slice(&["--episodes", "1", "--jumps", "1"]);
+        args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        if overwrite {
+            args.push("--overwrite");
+        }
+        run_in(&dir, &args)
+    };
+    for refused in ["results/run", "results", "."] {
+        let o = eval_to(Path::new(refused), false);
+        assert_fails_naming(&o, refused);
+        assert!(!dir.join(refused).join("metrics.json").exists());
+    }
+    for free in ["runs/a", "scratch", "scratch/b", "results/run/new"] {
+        ok(&eval_to(Path::new(free), false));
+        assert!(dir.join(free).join("metrics.json").exists(), "{free}");
+    }
+    // --overwrite writes into committed results on purpose
+    ok(&eval_to(Path::new("results/run"), true));
+    assert!(dir.join("results/run/metrics.json").exists());
+}
