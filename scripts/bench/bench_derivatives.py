@@ -4,7 +4,7 @@
 Usage (from the repo root)
     pip install -r ../shared/reference/requirements-peers.txt
     python3 scripts/bench/bench_derivatives.py          # builds + runs ours, then Pinocchio, then ours
-    Output: a table on stdout and results/bench_derivatives.json (--json PATH to change).
+    Output: a table on stdout and runs/bench/bench_derivatives.json (--json PATH to change).
 
 Ours
     `cargo run --release -p lunar-dynamics --example derivatives_timing`: one JSON line
@@ -75,7 +75,7 @@ def bench_pinocchio(urdf, n_states, repeats, inner, seed):
     rng = np.random.default_rng(seed)
     states = []
     for _ in range(n_states):
-        q, v, tau = fx.sample_state(rng, cm)
+        q, v, tau, _a = fx.sample_state(rng, cm)
         states.append((cm.q_to_pin(q), cm.v_to_pin(v), cm.v_to_pin(tau)))
     empty = pin.Model()
     edata = empty.createData()
@@ -131,7 +131,7 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--rounds", type=int, default=2, help="Pinocchio rounds, each followed by ours")
     ap.add_argument("--cargo-timeout", type=float, default=1800.0)
-    ap.add_argument("--json", default=os.path.join(REPO, "results", "bench_derivatives.json"))
+    ap.add_argument("--json", default=os.path.join(REPO, "runs", "bench", "bench_derivatives.json"))
     args = ap.parse_args(argv)
 
     # ours, Pinocchio, ours, Pinocchio, ours: both sides see the same spread of machine load

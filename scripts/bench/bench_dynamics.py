@@ -7,7 +7,7 @@ Usage (from the repo root)
     python3 scripts/bench/bench_dynamics.py --urdf assets/a1/a1.urdf --states 1000 --repeats 7
     python3 scripts/bench/bench_dynamics.py --ours-json '{"aba_us":2.1,"rnea_us":1.2,"crba_us":1.0,"fk_us":0.4}'
     python3 scripts/bench/bench_dynamics.py --skip-ours        # Pinocchio side only
-    Output: a table on stdout and results/bench_dynamics.json (--json PATH to change).
+    Output: a table on stdout and runs/bench/bench_dynamics.json (--json PATH to change).
 
 Ours
     `cargo run --release -p lunar-dynamics --example timing`, which prints one JSON line
@@ -166,7 +166,7 @@ def bench_pinocchio(urdf, n_states, repeats, inner, seed):
     rng = np.random.default_rng(seed)
     states = []
     for _ in range(n_states):
-        q, v, tau = fx.sample_state(rng, cm)
+        q, v, tau, _a = fx.sample_state(rng, cm)
         # third slot: tau for ABA, a random acceleration (same distribution) for RNEA
         states.append((cm.q_to_pin(q), cm.v_to_pin(v), cm.v_to_pin(tau)))
 
@@ -229,7 +229,7 @@ def main(argv=None):
     ap.add_argument("--ours-after", type=int, default=1,
                     help="extra runs of ours after the Pinocchio side (min per algorithm is kept)")
     ap.add_argument("--cargo-timeout", type=float, default=1800.0)
-    ap.add_argument("--json", default=os.path.join(REPO, "results", "bench_dynamics.json"))
+    ap.add_argument("--json", default=os.path.join(REPO, "runs", "bench", "bench_dynamics.json"))
     args = ap.parse_args(argv)
 
     if not os.path.exists(args.urdf):

@@ -5,7 +5,7 @@ and print the ratios.
 Usage (from the repo root)
     pip install -r scripts/reference/requirements.txt      # pybullet 3.2.7, mujoco 4.0.1
     python3 scripts/bench/bench_sim.py                     # builds + runs ours, then the peers
-    Output: a table on stdout and results/bench_sim.json (--json PATH to change).
+    Output: a table on stdout and runs/bench/bench_sim.json (--json PATH to change).
 
 The same scene everywhere: OUR assets/a1/a1.urdf, free-floating trunk, a ground plane, lunar
 gravity 1.633 m/s^2, dt 1 ms, standing on four feet at the nominal pose (0, 0.9, -1.8) held by a
@@ -180,7 +180,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--repeats", type=int, default=7)
-    ap.add_argument("--json", default=os.path.join(REPO, "results", "bench_sim.json"))
+    ap.add_argument("--json", default=os.path.join(REPO, "runs", "bench", "bench_sim.json"))
     args = ap.parse_args()
     before = ours(1)
     mj = mujoco_step(args.steps, args.repeats)

@@ -5,7 +5,7 @@ the same run, print the ratios, and compare values where the two models agree.
 Usage (from the repo root)
     pip install -r ../shared/reference/requirements-peers.txt
     python3 scripts/bench/bench_step_derivatives.py      # builds + runs ours, then MuJoCo
-    Output: a table on stdout and results/bench_step_derivatives.json (--json PATH to change).
+    Output: a table on stdout and runs/bench/bench_step_derivatives.json (--json PATH to change).
 
 Scene (as scripts/bench/bench_sim.py): OUR assets/a1/a1.urdf, free-floating trunk, ground plane,
 lunar gravity, dt 1 ms, standing on four feet at (0, 0.9, -1.8) under PD kp 100, kd (1, 2, 2),
@@ -157,7 +157,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--calls", type=int, default=200)
     ap.add_argument("--repeats", type=int, default=40)
-    ap.add_argument("--json", default=os.path.join(REPO, "results", "bench_step_derivatives.json"))
+    ap.add_argument("--json", default=os.path.join(REPO, "runs", "bench", "bench_step_derivatives.json"))
     args = ap.parse_args()
 
     runs = [cargo_json("step_derivatives_timing")]
@@ -209,6 +209,7 @@ def main():
         "ours_runs": runs, "ours_min": ours, "mujoco": mj, "rows": rows,
         "flight_value_errors": errs,
     }
+    os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
     with open(args.json, "w") as fh:
         json.dump(result, fh, indent=2)
         fh.write("\n")

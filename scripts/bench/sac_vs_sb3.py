@@ -6,7 +6,7 @@
    target Qs, automatic α), torch.set_num_threads(1).
 2. A Pendulum-v1 training run of N env steps (acting + updates, learning_starts 1000):
    `lunar-leap train --task pendulum --algo v2` vs `SAC("MlpPolicy", "Pendulum-v1")`.
-Prints JSON and the ratios (ours / SB3; < 1 is faster). Writes results/sac_vs_sb3.json.
+Prints JSON and the ratios (ours / SB3; < 1 is faster). Writes runs/bench/sac_vs_sb3.json (--json PATH).
 
 Needs: pip install stable-baselines3 gymnasium   (PyTorch CPU comes with it)
 Usage: python3 scripts/bench/sac_vs_sb3.py [--steps 4000] [--updates 200]
@@ -94,6 +94,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=4000, help="Pendulum env steps of each training run")
     ap.add_argument("--updates", type=int, default=200, help="timed SB3 gradient steps")
+    ap.add_argument("--json", default=str(ROOT / "runs" / "bench" / "sac_vs_sb3.json"),
+                    help="where the JSON goes (the committed figures: results/bench/)")
     a = ap.parse_args()
     # The machine may be shared: alternate ours and SB3 twice and keep each side's best.
     ours = ours_update()
@@ -130,8 +132,8 @@ def main():
         for r in ours:
             res[f"ratio_update_{r['algo']}_vs_issue_sb3_11ms"] = r["ms_per_update"] / 11.0
     print(json.dumps(res, indent=2))
-    (ROOT / "results").mkdir(exist_ok=True)
-    (ROOT / "results" / "sac_vs_sb3.json").write_text(json.dumps(res, indent=2) + "\n")
+    Path(a.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(a.json).write_text(json.dumps(res, indent=2) + "\n")
     print(f"load average at the end: {os.getloadavg()}")
 
 

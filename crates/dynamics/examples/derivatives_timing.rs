@@ -20,17 +20,27 @@ const STATES: usize = 10;
 const BATCHES: usize = 20;
 const CALLS: usize = 500;
 
+/// `LUNAR_BENCH_SMOKE` set (`scripts/bench/run_all.py --smoke`): a hundredth of `n`, so CI checks
+/// that the benchmark runs, not its speed.
+fn smoke_scaled(n: usize) -> usize {
+    if std::env::var_os("LUNAR_BENCH_SMOKE").is_some() {
+        (n / 100).max(1)
+    } else {
+        n
+    }
+}
+
 fn time_us(mut f: impl FnMut()) -> f64 {
-    for _ in 0..CALLS {
+    for _ in 0..smoke_scaled(CALLS) {
         f();
     }
     let per_call: Vec<f64> = (0..BATCHES)
         .map(|_| {
             let t = Instant::now();
-            for _ in 0..CALLS {
+            for _ in 0..smoke_scaled(CALLS) {
                 f();
             }
-            t.elapsed().as_secs_f64() * 1e6 / CALLS as f64
+            t.elapsed().as_secs_f64() * 1e6 / smoke_scaled(CALLS) as f64
         })
         .collect();
     per_call.into_iter().fold(f64::INFINITY, f64::min)

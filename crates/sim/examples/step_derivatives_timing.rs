@@ -11,6 +11,16 @@ use lunar_model::{BaseKind, Model};
 use lunar_sim::{DropOptions, Integrator, SimSettings, StepDerivatives, drop_world};
 
 const CALLS: usize = 200;
+
+/// `LUNAR_BENCH_SMOKE` set (`scripts/bench/run_all.py --smoke`): a hundredth of `n`, so CI checks
+/// that the benchmark runs, not its speed.
+fn smoke_scaled(n: usize) -> usize {
+    if std::env::var_os("LUNAR_BENCH_SMOKE").is_some() {
+        (n / 100).max(1)
+    } else {
+        n
+    }
+}
 const REPEATS: usize = 40;
 
 fn main() {
@@ -42,7 +52,7 @@ fn main() {
             let mut best = f64::INFINITY;
             for _ in 0..REPEATS {
                 let t = Instant::now();
-                for _ in 0..CALLS {
+                for _ in 0..smoke_scaled(CALLS) {
                     world.set_state(q0.as_slice(), v0.as_slice(), 0.0).unwrap();
                     if derivs {
                         world.step_derivatives(&targets, &mut sd).expect("step");
@@ -50,7 +60,7 @@ fn main() {
                         world.step(&targets).expect("step");
                     }
                 }
-                best = best.min(t.elapsed().as_secs_f64() * 1e6 / CALLS as f64);
+                best = best.min(t.elapsed().as_secs_f64() * 1e6 / smoke_scaled(CALLS) as f64);
             }
             best
         };

@@ -9,6 +9,16 @@ use lunar_model::{BaseKind, Model};
 use lunar_sim::{DropOptions, Integrator, SimSettings, drop_world};
 
 const STEPS: usize = 20_000;
+
+/// `LUNAR_BENCH_SMOKE` set (`scripts/bench/run_all.py --smoke`): a hundredth of `n`, so CI checks
+/// that the benchmark runs, not its speed.
+fn smoke_scaled(n: usize) -> usize {
+    if std::env::var_os("LUNAR_BENCH_SMOKE").is_some() {
+        (n / 100).max(1)
+    } else {
+        n
+    }
+}
 const REPEATS: usize = 7;
 
 fn main() {
@@ -41,10 +51,10 @@ fn main() {
                 .set_state(q0.as_slice(), v0.as_slice(), 2.0)
                 .expect("reset");
             let t = Instant::now();
-            for _ in 0..STEPS {
+            for _ in 0..smoke_scaled(STEPS) {
                 std::hint::black_box(world.step(&targets).expect("step"));
             }
-            best = best.min(t.elapsed().as_secs_f64() / STEPS as f64);
+            best = best.min(t.elapsed().as_secs_f64() / smoke_scaled(STEPS) as f64);
         }
         assert_eq!(world.last_step().feet_in_contact, 4, "still standing");
         out.push(format!("\"{key}\":{:.4}", best * 1e6));
