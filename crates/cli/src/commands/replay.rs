@@ -9,9 +9,9 @@
 //! the contact points and forces ([`crate::replay::scene`]). A ghost is a second
 //! rollout of the same episode on the same clock: MPTG alone on the same settings
 //! (`--ghost mptg`) or with other main points. Prints a JSON summary (bytes, frames, ending).
-//! Refuses to overwrite a file git tracks.
+//! Refuses to write a file git tracks, or into a directory of committed files (`results/`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
@@ -99,34 +99,6 @@ struct GhostReport {
     jumps: usize,
 }
 
-/// Fails when git tracks `path` (a committed file is never overwritten); no git or no
-/// repository is no objection.
-fn refuse_tracked(path: &Path) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let (Some(name), true) = (path.file_name(), dir.is_dir()) else {
-        return Ok(());
-    };
-    let tracked = std::process::Command::new("git")
-        .arg("-C")
-        .arg(dir)
-        .args(["ls-files", "--error-unmatch", "--"])
-        .arg(name)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .status()
-        .is_ok_and(|s| s.success());
-    if tracked {
-        bail!(
-            "--out {} is a file git tracks: write the page elsewhere (runs/, /tmp)",
-            path.display()
-        );
-    }
-    Ok(())
-}
-
 /// Control steps per kept frame for `fps` frames per second.
 fn stride(fps: f64, control_dt: f64) -> Result<usize> {
     if !(fps.is_finite() && fps > 0.0) {
@@ -163,7 +135,8 @@ pub fn run(args: ReplayArgs) -> Result<()> {
         TaskArg::Plane => Task::Plane,
         TaskArg::Platform => Task::Platform,
     };
-    refuse_tracked(&args.out)?;
+    // a page is never committed: no --overwrite
+    crate::commands::common::refuse_tracked_file(&args.out, false)?;
     let src = Source {
         run: args.run.as_deref(),
         best: args.best,
