@@ -356,6 +356,22 @@ impl Policy {
             }
         }
     }
+    /// A sampled action of task `task`'s policy, as its learner samples: SAC's
+    /// tanh(μ + σ ε), PPO's clip(μ + σ ε, −1, 1); ε from the policy's generator ([`Self::seed`]).
+    pub fn act_sampled(&mut self, task: usize, obs: &[f32], action: &mut [f32]) {
+        match &mut self.actors[task] {
+            TaskPolicy::Sac(a) => a.act(obs, &mut self.rng, false, action),
+            TaskPolicy::Ppo(p) => {
+                let mut s = p.scratch(1);
+                let mut noise = vec![0.0; action.len()];
+                p.act_sampled(&mut s, obs, &mut self.rng, &mut noise, action)
+            }
+        }
+    }
+    /// Restart the generator of sampled actions from `seed` (a loaded policy starts at 0).
+    pub fn seed(&mut self, seed: u64) {
+        self.rng = Rng::new(seed);
+    }
 }
 
 /// Load the policies of a policy file (`policy.safetensors`, `policy_best.safetensors`).

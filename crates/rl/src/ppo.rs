@@ -63,6 +63,29 @@ impl PpoPolicy {
             *a = m.clamp(-1.0, 1.0);
         }
     }
+    /// Sampled actions clip(μ(ŝ) + σ ε, −1, 1), ε ~ N(0, 1) from `rng` into `noise`, as the
+    /// learner's rollouts act (`Ppo::act`); shapes as [`Self::act_mean`], `noise` as `action`.
+    pub fn act_sampled(
+        &self,
+        s: &mut PolicyScratch,
+        obs: &[f32],
+        rng: &mut Rng,
+        noise: &mut [f32],
+        action: &mut [f32],
+    ) {
+        self.norm.normalize(obs, s.cache.input_mut());
+        self.mean.forward(&mut s.cache);
+        rng.fill_normal(noise);
+        let a = self.act_dim();
+        for (k, ((out, m), e)) in action
+            .iter_mut()
+            .zip(s.cache.output())
+            .zip(noise.iter())
+            .enumerate()
+        {
+            *out = (m + self.log_std[k % a].exp() * e).clamp(-1.0, 1.0);
+        }
+    }
 }
 
 /// Acting buffers of a [`PpoPolicy`].
