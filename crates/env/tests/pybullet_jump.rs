@@ -38,6 +38,14 @@ const JUMPS: usize = 3;
 const APEX_REL: f64 = 0.01;
 /// Liftoff / touchdown tolerance (s), each from the previous touchdown.
 const TIMING: f64 = 0.015;
+/// Touchdown roll tolerance (rad); measured with the stiff contact ≤ 0.018 rad on both priors.
+const ATT_ROLL: f64 = 0.03;
+/// Touchdown pitch tolerance (rad), the default prior; measured ≤ 0.064 rad (ours −0.255,
+/// −0.189, −0.194 against PyBullet's −0.191, −0.141, −0.151).
+const ATT_PITCH_DEFAULT: f64 = 0.1;
+/// Touchdown pitch tolerance (rad), the splayed prior; measured ≤ 0.223 rad (ours +0.048,
+/// +0.066, +0.064 against PyBullet's +0.271, +0.278, +0.277): the engines' spin gap.
+const ATT_PITCH_SPLAY: f64 = 0.3;
 
 fn fixture() -> Value {
     let path = std::env::var("PYBULLET_JUMP_FIXTURE").unwrap_or_else(|_| FIXTURE.to_string());
@@ -89,14 +97,36 @@ fn settings_of(fx: &Value) -> JumpSettings {
     s
 }
 
+/// The fixture's trunk (roll, pitch) at each touchdown (rad).
+fn fixture_attitudes(fx: &Value) -> Vec<(f64, f64)> {
+    fx["jumps"]
+        .as_array()
+        .expect("fixture: `jumps`")
+        .iter()
+        .map(|j| (num(j, "touchdown_roll"), num(j, "touchdown_pitch")))
+        .collect()
+}
+
+/// (liftoff, touchdown, apex height) per jump, (roll, pitch) per touchdown, the fall time.
+type OurJumps = (Vec<(f64, f64, f64)>, Vec<(f64, f64)>, Option<f64>);
+
 /// Our prior-alone rollout until `n` jumps, a fall or the time limit: the jumps completed
-/// before any fall as (liftoff, touchdown, apex height), and the fall time.
-fn our_jumps(settings: JumpSettings, n: usize) -> (Vec<(f64, f64, f64)>, Option<f64>) {
+/// before any fall as (liftoff, touchdown, apex height), the trunk (roll, pitch) at each
+/// touchdown, and the fall time. The prior alone acts at every physics step whatever the
+/// control period, so the control period is set to one physics step: the state after each
+/// `step` is the touchdown sample's.
+fn our_jumps(mut settings: JumpSettings, n: usize) -> OurJumps {
+    settings.control_dt = settings.sim.dt;
     let mut env = JumpEnv::new(settings).expect("env");
     let mut obs = [0.0f32; OBS_DIM];
     env.reset(0, &mut obs).expect("reset");
+    let mut attitudes = Vec::new();
     loop {
         let tr = env.step(&[0.0; ACT_DIM], &mut obs).expect("step");
+        if env.tracker().jumps().len() > attitudes.len() {
+            let rpy = env.state().rpy;
+            attitudes.push((rpy[0], rpy[1]));
+        }
         if env.tracker().jumps().len() >= n || tr.terminated || tr.truncated {
             break;
         }
@@ -106,7 +136,7 @@ fn our_jumps(settings: JumpSettings, n: usize) -> (Vec<(f64, f64, f64)>, Option<
         .iter()
         .map(|j| (j.liftoff_t, j.touchdown_t, j.apex_height))
         .collect();
-    (jumps, m.fall_t)
+    (jumps, attitudes, m.fall_t)
 }
 
 /// Liftoff and touchdown of each jump measured from the previous touchdown.
@@ -219,7 +249,7 @@ fn splayed_prior_default_contact_stays_within_4_percent_of_pybullet() {
 /// touchdown within `timing` (s) of each from the previous touchdown.
 fn compare(fx: &Value, settings: JumpSettings, apex_rel_tol: f64, timing: f64) {
     let pb = fixture_jumps(fx);
-    let (ours, our_fall) = our_jumps(settings, JUMPS);
+    let (ours, _, our_fall) = our_jumps(settings, JUMPS);
     let (pc_ours, pc_pb) = (per_cycle(&ours), per_cycle(&pb));
     let mut worst = (0.0f64, 0.0f64);
     let mut failures = Vec::new();
@@ -270,4 +300,56 @@ fn compare(fx: &Value, settings: JumpSettings, apex_rel_tol: f64, timing: f64) {
         failures.push(format!("ours: {} jumps (fall at {our_fall:?})", ours.len()));
     }
     assert!(failures.is_empty(), "off PyBullet: {}", failures.join("; "));
+}
+
+/// Our touchdown attitudes against the fixture's: |Δroll| ≤ `roll_tol`, |Δpitch| ≤
+/// `pitch_tol` (rad) at each of the first three touchdowns; prints the measured gaps.
+fn compare_attitude(fx: &Value, settings: JumpSettings, roll_tol: f64, pitch_tol: f64) {
+    let pb = fixture_attitudes(fx);
+    let (_, ours, _) = our_jumps(settings, JUMPS);
+    assert!(
+        pb.len() >= JUMPS && ours.len() >= JUMPS,
+        "touchdowns: PyBullet {}, ours {}",
+        pb.len(),
+        ours.len()
+    );
+    let mut failures = Vec::new();
+    for (k, (o, p)) in ours.iter().zip(&pb).take(JUMPS).enumerate() {
+        let (dr, dp) = (o.0 - p.0, o.1 - p.1);
+        println!(
+            "touchdown {}: roll {:+.3} vs PB {:+.3}, pitch {:+.3} vs PB {:+.3} rad",
+            k + 1,
+            o.0,
+            p.0,
+            o.1,
+            p.1
+        );
+        if dr.abs() > roll_tol || dp.abs() > pitch_tol {
+            failures.push(format!(
+                "touchdown {}: Δroll {dr:+.3}, Δpitch {dp:+.3} rad",
+                k + 1
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "attitude off PyBullet: {}",
+        failures.join("; ")
+    );
+}
+
+/// The trunk attitude at touchdown, the quantity the engines disagree on (issue 26): the
+/// default prior with the stiff contact matched to PyBullet's.
+#[test]
+fn touchdown_attitude_matches_pybullet_with_a_stiff_contact() {
+    let fx = fixture();
+    compare_attitude(&fx, stiff(&fx), ATT_ROLL, ATT_PITCH_DEFAULT);
+}
+
+/// The splayed prior: PyBullet lands nose-down (+0.27 rad), ours with the stiff contact less
+/// so; bounded so the gap cannot grow unnoticed.
+#[test]
+fn splayed_prior_touchdown_attitude_stays_near_pybullet_with_a_stiff_contact() {
+    let fx = read_fixture(SPLAY_FIXTURE);
+    compare_attitude(&fx, stiff(&fx), ATT_ROLL, ATT_PITCH_SPLAY);
 }

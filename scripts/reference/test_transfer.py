@@ -1,0 +1,161 @@
+"""Tests of the transfer harness (scripts/reference/jumping.py, engines.py, transfer.py,
+pybullet_jump.py). Needs the pinned peers (scripts/reference/requirements.txt) and the
+lunar-leap binary (target/release/lunar-leap, or $LUNAR_LEAP) for the prior's table.
+
+    python3 -m unittest -v scripts/reference/test_transfer.py
+"""
+import json
+import math
+import os
+import sys
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import jumping as J  # noqa: E402
+import engines as E  # noqa: E402
+import pybullet_jump  # noqa: E402
+import transfer  # noqa: E402
+
+FIXTURES = os.path.join(J.ROOT, "tests", "fixtures")
+LUNAR_LEAP = os.environ.get("LUNAR_LEAP", os.path.join(J.ROOT, "target", "release", "lunar-leap"))
+SPLAY = os.path.join(J.ROOT, "assets", "mptg", "splay.toml")
+
+
+class MuJoCoModelMatchesPinocchio(unittest.TestCase):
+    """The MuJoCo model built from assets/a1/a1.urdf has Pinocchio's M(q) and g(q)."""
+
+    def test_mass_matrix_and_gravity(self):
+        import mujoco
+        import pinocchio as pin
+        m, _ = E.mujoco_model(J.SETTINGS, "default")
+        d = mujoco.MjData(m)
+        pm = pin.buildModelFromUrdf(J.URDF, pin.JointModelFreeFlyer())
+        pm.gravity.linear = np.array([0.0, 0.0, -J.SETTINGS["gravity"]])
+        pd = pm.createData()
+        names = [f"{leg}_{part}_joint" for leg in J.LEGS for part in J.PARTS]
+        mj_q = [m.joint(n).qposadr[0] for n in names]
+        mj_v = [m.joint(n).dofadr[0] for n in names]
+        pin_q = [pm.joints[pm.getJointId(n)].idx_q for n in names]
+        pin_v = [pm.joints[pm.getJointId(n)].idx_v for n in names]
+        self.assertAlmostEqual(sum(m.body_mass), sum(i.mass for i in pm.inertias), places=9)
+        rng = np.random.default_rng(3)
+        worst_m = worst_g = 0.0
+        for _ in range(20):
+            quat = rng.normal(size=4)
+            quat /= np.linalg.norm(quat)  # (x, y, z, w)
+            pos = rng.normal(size=3)
+            joints = rng.uniform(-1.0, 1.0, size=12)
+            q = np.zeros(pm.nq)
+            q[0:3], q[3:7] = pos, quat
+            q[pin_q] = joints
+            d.qpos[0:3], d.qpos[3:7] = pos, [quat[3], quat[0], quat[1], quat[2]]
+            d.qpos[mj_q] = joints
+            d.qvel[:] = 0.0
+            mujoco.mj_forward(m, d)
+            mm = np.zeros((m.nv, m.nv))
+            mujoco.mj_fullM(m, d, mm)
+            # v_mj = T v_pin: base linear velocity world ← base frame, angular and joints as is
+            t = np.zeros((m.nv, pm.nv))
+            t[0:3, 0:3] = J.quat_matrix(*quat)
+            t[3:6, 3:6] = np.eye(3)
+            for a, b in zip(mj_v, pin_v):
+                t[a, b] = 1.0
+            mp = pin.crba(pm, pd, q)
+            mp = np.triu(mp) + np.triu(mp, 1).T
+            gp = pin.computeGeneralizedGravity(pm, pd, q)
+            worst_m = max(worst_m, np.max(np.abs(t.T @ mm @ t - mp)) / np.max(np.abs(mp)))
+            worst_g = max(worst_g, np.max(np.abs(t.T @ d.qfrc_bias - gp)) / np.max(np.abs(gp)))
+        print(f"MuJoCo vs Pinocchio, 20 states: M rel {worst_m:.1e}, g rel {worst_g:.1e}")
+        self.assertLess(worst_m, 1e-10)
+        self.assertLess(worst_g, 1e-10)
+
+
+class HarnessMatchesOurJumpEnv(unittest.TestCase):
+    """A trace of our JumpEnv (crates/rl/examples/trace_jump.rs) fed to the harness's
+    observation, actor, bound and PD code."""
+
+    def check(self, name, run, policy):
+        worst, n = transfer.check_trace(os.path.join(FIXTURES, "transfer", name),
+                                        os.path.join(J.ROOT, run), os.path.join(J.ROOT, policy))
+        print(f"{name}: {n} control steps, " + ", ".join(f"{k} {v:.1e}" for k, v in worst.items()))
+        self.assertGreater(n, 40)
+        self.assertLessEqual(worst["obs"], 1e-6)
+        self.assertLessEqual(worst["action"], 1e-5)
+        self.assertLessEqual(worst["residual"], 1e-12)
+        self.assertLessEqual(worst["pd"], 1e-9)
+
+    def test_sac_trace(self):
+        self.check("trace_sac_seed0.json", "results/3m-drl/seed0", "results/3m-drl/seed0/policy_best.safetensors")
+
+    def test_ppo_trace(self):
+        self.check("trace_ppo_seed0.json", "results/ppo-plane/seed0", "results/ppo-plane/seed0/policy.safetensors")
+
+    def test_trace_covers_stance_and_flight(self):
+        tr = json.load(open(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json")))
+        contacts = [any(r["state"]["foot_contact"]) for r in tr["steps"]]
+        self.assertTrue(any(contacts) and not all(contacts), "the trace must hold both bound scales")
+
+    def test_a_wrong_observation_is_caught(self):
+        """The check is not vacuous: a swapped velocity scale shows up."""
+        tr = json.load(open(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json")))
+        st = tr["steps"][10]["state"]
+        good = J.observation(st, tr["steps"][10]["tau"], tr["period"], tr["effort"], tr["contact_force"])
+        old = J.LIN_VEL_SCALE
+        try:
+            J.LIN_VEL_SCALE = 1.0
+            bad = J.observation(st, tr["steps"][10]["tau"], tr["period"], tr["effort"], tr["contact_force"])
+        finally:
+            J.LIN_VEL_SCALE = old
+        self.assertGreater(np.max(np.abs(good - bad)), 1e-4)
+
+
+class Tracker(unittest.TestCase):
+    def test_touchdown_attitude_is_recorded(self):
+        t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])
+        t.update(0.0, [0, 0, 0.27], [5, 5, 5, 5])
+        for k in range(1, 200):
+            t.update(k * 0.01, [0.01 * k, 0, 0.27 + 0.5 * math.sin(math.pi * k / 200)], [0, 0, 0, 0])
+        t.update(2.0, [2.0, 0, 0.27], [5, 0, 0, 0], (0.01, 0.3, 0.0))
+        self.assertEqual(len(t.jumps), 1)
+        self.assertEqual((t.jumps[0]["touchdown_roll"], t.jumps[0]["touchdown_pitch"]), (0.01, 0.3))
+
+
+class Regressions(unittest.TestCase):
+    def test_pybullet_jump_20_jumps_time_limit(self):
+        """`pybullet_jump.py --jumps 20` stopped at 16 jumps: its limit (jumps + 2)·T + 10
+        ignored the touchdown clock's hold in flight. The limit must cover 20 cycles as long
+        as the committed fixture's (touchdown to touchdown) plus the first lift-off."""
+        fx = json.load(open(os.path.join(FIXTURES, "jump_pb_splay.json")))
+        period = fx["main_points"]["period"]
+        tds = [j["touchdown_t"] for j in fx["jumps"]]
+        cycle = max(b - a for a, b in zip(tds, tds[1:]))
+        need = tds[0] + 19 * cycle
+        old = (20 + 2) * period + 10.0
+        self.assertLess(old, need, "the fixture no longer shows the bug's cause")
+        self.assertGreaterEqual(pybullet_jump.time_limit(20, period), need)
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class MuJoCoJumps(unittest.TestCase):
+    """MPTG alone's first jump in MuJoCo (elliptic cone) against the PyBullet fixture."""
+
+    def test_first_jump_matches_pybullet(self):
+        prior = J.Prior.from_file(SPLAY, LUNAR_LEAP)
+        _, points = J.read_main_points(SPLAY)
+        e = E.make_engine("mujoco-elliptic", J.SETTINGS)
+        out = J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS)
+        fx = json.load(open(os.path.join(FIXTURES, "jump_pb_splay.json")))["jumps"][0]
+        j = out["jumps"][0]
+        print(f"MuJoCo elliptic jump 1: apex {j['apex_height']:.4f} (PyBullet {fx['apex_height']:.4f}) m, "
+              f"lift-off {j['liftoff_t']:.3f} ({fx['liftoff_t']:.3f}) s, touchdown pitch "
+              f"{j['touchdown_pitch']:+.3f} ({fx['touchdown_pitch']:+.3f}) rad")
+        self.assertLess(abs(j["apex_height"] / fx["apex_height"] - 1.0), 0.05)
+        self.assertLess(abs(j["liftoff_t"] - fx["liftoff_t"]), 0.015)
+        self.assertIsNone(out["plain_fall_t"])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,212 @@
+#!/usr/bin/env python3
+"""Transfer harness: MPTG alone and committed policies of the plane task in PyBullet and MuJoCo,
+with our JumpEnv's observation, residual bounds, PD law, clock and reset (scripts/reference/
+jumping.py; engines in engines.py).
+
+A controller is `mptg` (the run's prior alone) or a policy file. Its run directory's
+config.toml gives the `[env]` settings (action_bound, stance_bound_scale, `[env.reset]` noise)
+and main_points.toml the prior; for `mptg` the first `--run` is used. Engines: `pybullet`,
+`mujoco-default` (pyramidal cone, solref 0.02), `mujoco-elliptic`, `mujoco-stiff` (solref 0.005).
+
+Per jump: apex, distance, lift-off and touchdown times, trunk roll and pitch at touchdown. Per
+episode: survival under our fall rule (more than one penetrating non-foot contact point in a
+physics step) and a plain one (trunk or hip on the ground, |roll| or |pitch| > 90°).
+
+usage:
+    python3 scripts/reference/transfer.py --out runs/transfer/grid.json \\
+        --controllers mptg:results/3m-drl/seed0 results/3m-drl/seed0/policy_best.safetensors ... \\
+        [--engines pybullet mujoco-default mujoco-elliptic mujoco-stiff] [--episodes 10] \\
+        [--jumps 20] [--seed 1000] [--lunar-leap target/release/lunar-leap]
+    python3 scripts/reference/transfer.py --check-trace TRACE.json --run RUN --policy FILE
+        (TRACE from `cargo run --release -p lunar-rl --example trace_jump`)
+    python3 scripts/reference/transfer.py --table runs/transfer/grid.json > table.md
+"""
+import argparse
+import json
+import math
+import os
+import sys
+import time
+import tomllib
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import jumping as J  # noqa: E402
+
+DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0)
+
+
+def run_settings(run):
+    """(env table, main-points file) of a run directory."""
+    with open(os.path.join(run, "config.toml"), "rb") as f:
+        cfg = tomllib.load(f)
+    env = dict(DEFAULT_ENV, **cfg.get("env", {}))
+    return env, os.path.join(run, "main_points.toml")
+
+
+def controller(spec):
+    """`mptg:RUN` or a policy file (its run directory is its folder): (label, run, policy)."""
+    if spec.startswith("mptg:"):
+        run = spec[len("mptg:"):]
+        return "MPTG alone", run, None
+    run = os.path.dirname(spec)
+    return os.path.relpath(spec, J.ROOT) if os.path.isabs(spec) else spec, run, J.Policy(spec)
+
+
+def summarise(episodes, jumps):
+    """Per-cell figures of a list of `run_episode` results."""
+    all_j = [j for e in episodes for j in e["jumps"]]
+    def stat(key):
+        xs = [j[key] for j in all_j]
+        return (float(np.mean(xs)), float(np.std(xs))) if xs else (float("nan"), float("nan"))
+    first = [e["jumps"][0] for e in episodes if e["jumps"]]
+    return dict(
+        episodes=len(episodes),
+        survived_ours=sum(e["survived_ours"] for e in episodes),
+        survived_plain=sum(e["survived_plain"] for e in episodes),
+        jumps_ours=float(np.mean([e["jumps_ours"] for e in episodes])),
+        jumps_plain=float(np.mean([e["jumps_plain"] for e in episodes])),
+        apex=stat("apex_height"), distance=stat("distance"),
+        touchdown_pitch=stat("touchdown_pitch"), touchdown_roll=stat("touchdown_roll"),
+        max_abs_touchdown_pitch=max((abs(j["touchdown_pitch"]) for j in all_j), default=float("nan")),
+        liftoff_1=float(np.mean([j["liftoff_t"] for j in first])) if first else float("nan"),
+        touchdown_1=float(np.mean([j["touchdown_t"] for j in first])) if first else float("nan"),
+        residual_rms=float(np.mean([e["residual_rms"] for e in episodes])),
+        jumps=jumps,
+    )
+
+
+def grid(a):
+    import engines as E
+    out = dict(generator="scripts/reference/transfer.py", argv=sys.argv[1:], jumps=a.jumps,
+               seeds=[a.seed + i for i in range(a.episodes)], versions=versions(), cells=[])
+    priors = {}
+    for spec in a.controllers:
+        label, run, policy = controller(spec)
+        env, mp_file = run_settings(run)
+        if mp_file not in priors:
+            priors[mp_file] = J.Prior.from_file(mp_file, a.lunar_leap, a.table_dt)
+        prior = priors[mp_file]
+        _, points = J.read_main_points(mp_file)
+        hold_at = points[J.PRE_LANDING_POINT]["t"] if len(points) > J.PRE_LANDING_POINT else prior.period
+        bound = (env["action_bound"], env["action_bound_scale"], env["stance_bound_scale"])
+        noise = env.get("reset", {})
+        for eng in a.engines:
+            t0 = time.time()
+            eps = []
+            for i in range(a.episodes):
+                e = E.make_engine(eng, J.SETTINGS)
+                try:
+                    eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
+                                             policy, bound, noise, a.seed + i))
+                finally:
+                    e.close()
+            cell = dict(controller=label, run=run, engine=eng, summary=summarise(eps, a.jumps),
+                        episodes=[{k: v for k, v in ep.items() if k != "jumps"} |
+                                  dict(jumps=[{k: j[k] for k in ("liftoff_t", "touchdown_t", "apex_height",
+                                                                 "distance", "touchdown_roll",
+                                                                 "touchdown_pitch")} for j in ep["jumps"]])
+                                  for ep in eps],
+                        seconds=time.time() - t0)
+            out["cells"].append(cell)
+            s = cell["summary"]
+            print(f"{label:50s} {eng:16s} ours {s['survived_ours']}/{s['episodes']} plain "
+                  f"{s['survived_plain']}/{s['episodes']} jumps {s['jumps_ours']:.1f} apex "
+                  f"{s['apex'][0]:.3f} td pitch {s['touchdown_pitch'][0]:+.3f} ({cell['seconds']:.0f} s)",
+                  flush=True)
+            with open(a.out, "w") as f:
+                json.dump(out, f, indent=None, separators=(",", ":"))
+    return out
+
+
+def versions():
+    import importlib.metadata as md
+    v = {}
+    for pkg in ("pybullet", "mujoco", "numpy"):
+        try:
+            v[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            pass
+    return v
+
+
+def table(data):
+    """Markdown table of a grid JSON."""
+    lines = ["| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps (ours) "
+             "| apex (m) | distance (m) | touchdown pitch (rad) mean / max |abs| | touchdown roll (rad) "
+             "| lift-off 1 (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for c in data["cells"]:
+        s = c["summary"]
+        lines.append(
+            f"| {c['controller']} | {c['engine']} | {s['survived_ours']}/{s['episodes']} | "
+            f"{s['survived_plain']}/{s['episodes']} | {s['jumps_ours']:.1f} | "
+            f"{s['apex'][0]:.3f} ± {s['apex'][1]:.3f} | {s['distance'][0]:.3f} | "
+            f"{s['touchdown_pitch'][0]:+.3f} / {s['max_abs_touchdown_pitch']:.3f} | "
+            f"{s['touchdown_roll'][0]:+.3f} | {s['liftoff_1']:.3f} |")
+    return "\n".join(lines) + "\n"
+
+
+def check_trace(trace_path, run, policy_path):
+    """Max differences of the harness's observation, actor, bounds and PD against a trace of our
+    JumpEnv (dict)."""
+    tr = json.load(open(trace_path))
+    env, mp_file = run_settings(run)
+    policy = J.Policy(policy_path)
+    eff = np.asarray(tr["effort"])
+    s = J.SETTINGS
+    worst = dict(obs=0.0, action=0.0, residual=0.0, pd=0.0)
+    prev_state, prev_tau = None, None
+    for row in tr["steps"]:
+        st = row["state"]
+        if prev_state is not None:
+            obs = J.observation(prev_state, prev_tau, tr["period"], eff, tr["contact_force"])
+            worst["obs"] = max(worst["obs"], float(np.max(np.abs(obs.astype(np.float64) -
+                                                                 np.asarray(row["obs"], dtype=np.float64)))))
+            touching = any(prev_state["foot_contact"])
+            bounds = J.joint_bounds(tr["action_bound"], tr["action_bound_scale"], tr["stance_bound_scale"],
+                                    touching)
+            res = J.residual(row["action"], bounds)
+            worst["residual"] = max(worst["residual"], float(np.max(np.abs(res - np.asarray(row["residual"])))))
+        act = policy.act(np.asarray(row["obs"], dtype=np.float32))
+        worst["action"] = max(worst["action"], float(np.max(np.abs(act.astype(np.float64) -
+                                                                   np.asarray(row["action"])))))
+        pd = J.pd_torque(s["kp"], s["kd"], row["targets"], st["q"], st["qd"], eff)
+        worst["pd"] = max(worst["pd"], float(np.max(np.abs(pd - np.asarray(row["pd_tau"])))))
+        prev_state, prev_tau = st, row["tau"]
+    return worst, len(tr["steps"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--controllers", nargs="+")
+    ap.add_argument("--engines", nargs="+", default=None)
+    ap.add_argument("--episodes", type=int, default=10)
+    ap.add_argument("--jumps", type=int, default=20)
+    ap.add_argument("--seed", type=int, default=1000)
+    ap.add_argument("--table-dt", type=float, default=2.5e-4)
+    ap.add_argument("--lunar-leap", default=None)
+    ap.add_argument("--out")
+    ap.add_argument("--table", help="print the markdown table of a grid JSON")
+    ap.add_argument("--check-trace")
+    ap.add_argument("--run")
+    ap.add_argument("--policy")
+    a = ap.parse_args()
+    if a.table:
+        sys.stdout.write(table(json.load(open(a.table))))
+        return 0
+    if a.check_trace:
+        worst, n = check_trace(a.check_trace, a.run, a.policy)
+        print(f"{n} control steps: " + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
+        return 0
+    if not (a.controllers and a.out):
+        ap.error("--controllers and --out (or --table, --check-trace)")
+    import engines as E
+    a.engines = a.engines or E.ENGINES
+    grid(a)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
