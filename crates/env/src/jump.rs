@@ -59,6 +59,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::env::{Env, InfoEntry, Transition, check_action};
 use crate::error::EnvError;
 use crate::metrics::{JumpMetrics, JumpTracker, TrackSample};
+use crate::randomiser::{EpisodeDraw, Randomiser};
 use crate::reward::{Reward, RewardContext};
 use crate::settings::{ActionMode, JumpSettings, Task, substeps};
 use crate::stage::{Stage, StageMachine, StageSample};
@@ -140,6 +141,8 @@ pub struct JumpEnv {
     power: f64,
     /// The residual the last control step added to the prior (rad, (12)).
     residual: [f64; N_JOINTS],
+    /// Per-episode randomisation (off by default) and its observation delay line.
+    randomiser: Randomiser,
     /// Scratch configuration and velocity for resets (nq), (nv): a reset allocates nothing.
     q_buf: Vec<f64>,
     v_buf: Vec<f64>,
@@ -238,6 +241,7 @@ impl JumpEnv {
             reward_total: 0.0,
             power: 0.0,
             residual: [0.0; N_JOINTS],
+            randomiser: Randomiser::new(settings.randomisation),
             q_buf: vec![0.0; world.model().nq],
             v_buf: vec![0.0; world.model().nv],
             world,
@@ -326,6 +330,11 @@ impl JumpEnv {
     /// `stance_bound_scale` when a foot touches the ground now.
     pub fn joint_bound(&self, j: usize) -> f64 {
         self.type_bound(j) * self.phase_bound_scale()
+    }
+
+    /// This episode's randomisation draws (all 1 / 0 when `[randomisation]` is off).
+    pub fn randomisation(&self) -> EpisodeDraw {
+        self.randomiser.draw()
     }
 
     /// The residual the last control step added to the prior (rad, joint order of
@@ -572,6 +581,18 @@ impl Env for JumpEnv {
     fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         Self::check_obs(obs)?;
         self.active = false;
+        let sim_err = |e: lunar_sim::SimError| EnvError::Sim(e.to_string());
+        if self.randomiser.is_on() {
+            let d = self.randomiser.reset(seed);
+            let c = &self.settings.sim.contact;
+            self.world
+                .set_contact_law(
+                    c.stiffness * d.stiffness_scale,
+                    c.damping * d.damping_scale,
+                    c.friction * d.friction_scale,
+                )
+                .map_err(sim_err)?;
+        }
         let r = self.settings.reset;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut draw = |bound: f64| {
@@ -596,7 +617,6 @@ impl Env for JumpEnv {
                 r.angular_velocity_noise
             });
         }
-        let sim_err = |e: lunar_sim::SimError| EnvError::Sim(e.to_string());
         self.spawn(&pose, roll, pitch).map_err(sim_err)?;
         let settle = (self.settings.settle_time / self.settings.sim.dt).round() as usize;
         let mut info = StepInfo::default();
@@ -623,6 +643,7 @@ impl Env for JumpEnv {
         self.breakdown.fill(0.0);
         self.update_info();
         self.write_obs(obs);
+        self.randomiser.delay(obs, true);
         self.active = true;
         Ok(())
     }
@@ -682,11 +703,19 @@ impl Env for JumpEnv {
                     .tracker
                     .current_ground_left()
                     .unwrap_or(self.ground_left);
+                // randomisation: one pitch-rate kick per flight, at the confirmed lift-off
+                let kick = self.randomiser.pitch_kick();
+                if kick != 0.0
+                    && let Err(e) = self.add_base_velocity(&[0.0, 0.0, 0.0, 0.0, kick, 0.0])
+                {
+                    self.active = false;
+                    return Err(EnvError::Sim(e.to_string()));
+                }
             }
             self.stages.update(&sample);
             if info.nontactile_contacts > self.settings.fall_contacts {
                 self.fell = true;
-                self.tracker.fall(s.t);
+                self.tracker.fall(self.state.t);
                 break;
             }
         }
@@ -709,6 +738,7 @@ impl Env for JumpEnv {
         self.reward_total = reward;
         self.update_info();
         self.write_obs(obs);
+        self.randomiser.delay(obs, false);
         let terminated = self.fell;
         let truncated = !terminated && self.state.t >= self.settings.time_limit - 0.5 * dt;
         if terminated || truncated {

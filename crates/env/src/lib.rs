@@ -8,6 +8,7 @@ pub mod jump;
 pub mod metrics;
 pub mod mutate;
 pub mod pendulum;
+pub mod randomiser;
 pub mod reward;
 pub mod settings;
 pub mod stage;
@@ -23,6 +24,7 @@ pub use metrics::{
 };
 pub use mutate::{TomlMutation, TomlMutationKind, mutate_toml, mutate_toml_with};
 pub use pendulum::Pendulum;
+pub use randomiser::{EpisodeDraw, MAX_OBS_DELAY, RandomisationSettings, Randomiser};
 pub use reward::{
     GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,
     RewardSettings, StageWeights, TermScales,

@@ -24,6 +24,7 @@ use lunar_sim::{ActuationSettings, BoxSpec, JointGains, SimSettings};
 use serde::{Deserialize, Serialize};
 
 use crate::error::EnvError;
+use crate::randomiser::RandomisationSettings;
 use crate::reward::RewardSettings;
 use crate::stage::StageSettings;
 
@@ -205,6 +206,9 @@ pub struct JumpSettings {
     pub platform: PlatformSettings,
     /// Reward and its weights.
     pub reward: RewardSettings,
+    /// Per-episode environment randomisation (contact, friction, a pitch kick per flight,
+    /// observation delay; [`crate::randomiser`]). Default off.
+    pub randomisation: RandomisationSettings,
     /// The simulator: lunar gravity, 1 ms step, contact, PD gains ([`JumpSettings::default`]
     /// sets the jump gains, see [`jump_actuation`]). The terrain is built by the task (the
     /// platform box is added for `platform`).
@@ -254,6 +258,7 @@ impl Default for JumpSettings {
             stages: StageSettings::default(),
             platform: PlatformSettings::default(),
             reward: RewardSettings::default(),
+            randomisation: RandomisationSettings::default(),
             sim: SimSettings {
                 actuation: jump_actuation(),
                 ..SimSettings::default()
@@ -536,6 +541,7 @@ impl JumpSettings {
             }
         }
         self.reward.validate()?;
+        self.randomisation.validate()?;
         Ok(())
     }
 }

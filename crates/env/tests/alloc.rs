@@ -1,7 +1,7 @@
 //! A step of the jump task, of Pendulum and of a [`VecEnv`] of either (autoresets included)
 //! allocates nothing once warmed up, counted by an instrumented global allocator.
 
-use lunar_env::{Env, JumpEnv, JumpSettings, Pendulum, VecEnv};
+use lunar_env::{Env, JumpEnv, JumpSettings, Pendulum, RandomisationSettings, VecEnv};
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 use std::alloc::System;
 
@@ -28,6 +28,24 @@ fn plane(time_limit: f64) -> Box<dyn Env> {
     )
 }
 
+/// The plane with every randomisation on; 1-s episodes reach the lift-off (its pitch kick).
+fn randomised_plane() -> Box<dyn Env> {
+    Box::new(
+        JumpEnv::new(JumpSettings {
+            time_limit: 1.0,
+            randomisation: RandomisationSettings {
+                contact_stiffness_scale: [0.5, 2.0],
+                contact_damping_scale: [0.5, 2.0],
+                friction_scale: [0.8, 1.2],
+                pitch_kick: 0.2,
+                obs_delay: [0, 3],
+            },
+            ..JumpSettings::default()
+        })
+        .unwrap(),
+    )
+}
+
 fn batch_steps_allocate_nothing() {
     // control: the counter does see an allocation
     let region = Region::new(GLOBAL);
@@ -39,9 +57,14 @@ fn batch_steps_allocate_nothing() {
         .num_threads(2)
         .build()
         .unwrap();
-    let cases: [Case; 2] = [
+    let cases: [Case; 3] = [
         // 0.6-s episodes (30 steps): the measured 90 steps hold three autoresets per env
         ("plane", (0..4).map(|_| plane(0.6)).collect(), 90),
+        (
+            "plane randomised",
+            (0..4).map(|_| randomised_plane()).collect(),
+            150,
+        ),
         (
             "pendulum",
             (0..4)

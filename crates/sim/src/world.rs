@@ -243,6 +243,43 @@ impl<T: Scalar> World<T> {
     pub fn actuation_mut(&mut self) -> &mut Actuation<T> {
         &mut self.actuation
     }
+    /// Replaces the contact law's normal stiffness (N/m), Hunt–Crossley damping (N·s/m²) and
+    /// friction coefficient, e.g. per episode under randomisation. Checked as
+    /// [`SimSettings::validate`] checks them; on an error nothing changes.
+    pub fn set_contact_law(
+        &mut self,
+        stiffness: f64,
+        damping: f64,
+        friction: f64,
+    ) -> Result<(), SimError> {
+        let bad = |field: &str, value: f64, reason: &'static str| SimError::InvalidSetting {
+            field: field.to_string(),
+            value: value.to_string(),
+            reason,
+        };
+        if !(stiffness.is_finite() && stiffness > 0.0) {
+            return Err(bad(
+                "contact.stiffness",
+                stiffness,
+                "must be finite and > 0 N/m",
+            ));
+        }
+        if !(damping.is_finite() && damping >= 0.0) {
+            return Err(bad(
+                "contact.damping",
+                damping,
+                "must be finite and >= 0 N·s/m²",
+            ));
+        }
+        if !(friction.is_finite() && friction >= 0.0) {
+            return Err(bad("contact.friction", friction, "must be finite and >= 0"));
+        }
+        let c = &mut self.settings.contact;
+        c.stiffness = stiffness;
+        c.damping = damping;
+        c.friction = friction;
+        Ok(())
+    }
     /// Collision primitives as contact probes.
     pub fn primitives(&self) -> &[Primitive<T>] {
         &self.primitives
