@@ -79,6 +79,11 @@ def strip_visuals(urdf):
     return path
 
 
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
 def lunar_leap_cmd(explicit):
     """The command prefix that runs the lunar-leap CLI: `explicit` (a binary), else cargo."""
     if explicit:

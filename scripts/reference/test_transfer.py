@@ -94,13 +94,13 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
         self.check("trace_ppo_seed0.json", "results/ppo-plane/seed0", "results/ppo-plane/seed0/policy.safetensors")
 
     def test_trace_covers_stance_and_flight(self):
-        tr = json.load(open(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json")))
+        tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json"))
         contacts = [any(r["state"]["foot_contact"]) for r in tr["steps"]]
         self.assertTrue(any(contacts) and not all(contacts), "the trace must hold both bound scales")
 
     def test_a_wrong_observation_is_caught(self):
         """The check is not vacuous: a swapped velocity scale shows up."""
-        tr = json.load(open(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json")))
+        tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json"))
         st = tr["steps"][10]["state"]
         good = J.observation(st, tr["steps"][10]["tau"], tr["period"], tr["effort"], tr["contact_force"])
         old = J.LIN_VEL_SCALE
@@ -128,7 +128,7 @@ class Regressions(unittest.TestCase):
         """`pybullet_jump.py --jumps 20` stopped at 16 jumps: its limit (jumps + 2)·T + 10
         ignored the touchdown clock's hold in flight. The limit must cover 20 cycles as long
         as the committed fixture's (touchdown to touchdown) plus the first lift-off."""
-        fx = json.load(open(os.path.join(FIXTURES, "jump_pb_splay.json")))
+        fx = J.load_json(os.path.join(FIXTURES, "jump_pb_splay.json"))
         period = fx["main_points"]["period"]
         tds = [j["touchdown_t"] for j in fx["jumps"]]
         cycle = max(b - a for a, b in zip(tds, tds[1:]))
@@ -147,7 +147,7 @@ class MuJoCoJumps(unittest.TestCase):
         _, points = J.read_main_points(SPLAY)
         e = E.make_engine("mujoco-elliptic", J.SETTINGS)
         out = J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS)
-        fx = json.load(open(os.path.join(FIXTURES, "jump_pb_splay.json")))["jumps"][0]
+        fx = J.load_json(os.path.join(FIXTURES, "jump_pb_splay.json"))["jumps"][0]
         j = out["jumps"][0]
         print(f"MuJoCo elliptic jump 1: apex {j['apex_height']:.4f} (PyBullet {fx['apex_height']:.4f}) m, "
               f"lift-off {j['liftoff_t']:.3f} ({fx['liftoff_t']:.3f}) s, touchdown pitch "

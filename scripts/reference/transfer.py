@@ -131,17 +131,28 @@ def versions():
     return v
 
 
+def label(controller):
+    """A short name: `MPTG alone`, `SAC seed0 (kept)`, `PPO seed1`, or the path."""
+    parts = controller.replace("\\", "/").split("/")
+    if len(parts) >= 3 and parts[-1].endswith(".safetensors"):
+        run, seed = parts[-3], parts[-2]
+        kind = {"3m-drl": "SAC", "ppo-plane": "PPO"}.get(run, run)
+        kept = " (kept)" if parts[-1].startswith("policy_best") else ""
+        return f"{kind} {seed}{kept}"
+    return controller
+
+
 def table(data):
     """Markdown table of a grid JSON."""
-    lines = ["| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps (ours) "
-             "| apex (m) | distance (m) | touchdown pitch (rad) mean / max |abs| | touchdown roll (rad) "
+    lines = ["| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps: ours / plain "
+             "| apex (m) | distance (m) | touchdown pitch (rad): mean / max abs | touchdown roll (rad) "
              "| lift-off 1 (s) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for c in data["cells"]:
         s = c["summary"]
         lines.append(
-            f"| {c['controller']} | {c['engine']} | {s['survived_ours']}/{s['episodes']} | "
-            f"{s['survived_plain']}/{s['episodes']} | {s['jumps_ours']:.1f} | "
+            f"| {label(c['controller'])} | {c['engine']} | {s['survived_ours']}/{s['episodes']} | "
+            f"{s['survived_plain']}/{s['episodes']} | {s['jumps_ours']:.1f} / {s['jumps_plain']:.1f} | "
             f"{s['apex'][0]:.3f} ± {s['apex'][1]:.3f} | {s['distance'][0]:.3f} | "
             f"{s['touchdown_pitch'][0]:+.3f} / {s['max_abs_touchdown_pitch']:.3f} | "
             f"{s['touchdown_roll'][0]:+.3f} | {s['liftoff_1']:.3f} |")
@@ -151,7 +162,7 @@ def table(data):
 def check_trace(trace_path, run, policy_path):
     """Max differences of the harness's observation, actor, bounds and PD against a trace of our
     JumpEnv (dict)."""
-    tr = json.load(open(trace_path))
+    tr = J.load_json(trace_path)
     env, mp_file = run_settings(run)
     policy = J.Policy(policy_path)
     eff = np.asarray(tr["effort"])
@@ -194,7 +205,7 @@ def main():
     ap.add_argument("--policy")
     a = ap.parse_args()
     if a.table:
-        sys.stdout.write(table(json.load(open(a.table))))
+        sys.stdout.write(table(J.load_json(a.table)))
         return 0
     if a.check_trace:
         worst, n = check_trace(a.check_trace, a.run, a.policy)
