@@ -77,6 +77,9 @@ pub(crate) struct TapeStep {
     pub(crate) tilt: f64,
     /// The step ends a cycle.
     pub(crate) cycle_end: bool,
+    /// The end-of-cycle term (4b) is read at the state after this step (the cycle's last
+    /// step, or the last airborne one before a `stop_at_touchdown`).
+    pub(crate) terminal: bool,
 }
 
 /// Records the world's state as state `i` when `i` is a checkpoint.
@@ -250,7 +253,7 @@ impl Objective {
             lam[i] -= w.apex / cycles * zw * r1[(2, i)];
             lam[3 + i] += w.attitude / n * f / (f + f0) * dtilt[i];
         }
-        if st.cycle_end {
+        if st.terminal {
             let (sw, sv) = (sm.terminal_angular_scale, sm.terminal_linear_scale);
             let c = w.terminal / cycles;
             for i in 0..3 {

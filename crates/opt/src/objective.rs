@@ -23,7 +23,9 @@
 //! with `h_k` the lowest non-foot probe's gap to the ground after step `k`
 //! ([`World::nonfoot_gap`], the box corners of thighs, calves and trunk) and `g` the clearance
 //! goal. The rollout stops at a fall (more than `fall_contacts` non-foot contact points, the
-//! jump tasks' termination), and `F` is the fraction of the horizon it lost (piecewise
+//! jump tasks' termination), or with `rollout.stop_at_touchdown` at the first touchdown
+//! (a single-jump objective; `S` is then read at the last airborne state, away from the
+//! contact step's stiff forces), and `F` is the fraction of the horizon it lost (piecewise
 //! constant: it counts in the SCP's merit, its derivative is zero). Over a scenario set
 //! ([`crate::scenario`]) `J` and every term are the means over the scenarios.
 //!
@@ -570,6 +572,21 @@ impl Objective {
         Ok((q, v))
     }
 
+    /// The end-of-cycle error of eq. (4b) at the state `(q, v)`: tilt plus the scaled trunk
+    /// velocities.
+    fn end_error<S: Scalar>(&self, q: &[S], v: &[S]) -> S {
+        let sm = &self.settings.smoothing;
+        let (sw, sv) = (
+            S::of(sm.terminal_angular_scale),
+            S::of(sm.terminal_linear_scale),
+        );
+        let mut e = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
+        for i in 0..3 {
+            e += sv * sv * v[i] * v[i] + sw * sw * v[3 + i] * v[3 + i];
+        }
+        e
+    }
+
     /// The rollout of scenario `member` in scalar `S`.
     ///
     /// The prior is read at the [`PriorClock`]'s time `τ`, advanced after every physics step
@@ -579,7 +596,10 @@ impl Objective {
     /// holding, the prior is read at the `S`-valued `t_5`, so the held target is point 5
     /// exactly, value and derivative; after a hold `τ = t_5 + m·dt` (mod T) and so
     /// `∂τ/∂t_5 = 1`. The rollout ends after K clock cycles (or at `duration`, or the cut at
-    /// 2·K·T), or at a fall (more than `fall_contacts` non-foot contact points). `tape`
+    /// 2·K·T), or at a fall (more than `fall_contacts` non-foot contact points), or with
+    /// `stop_at_touchdown` at the first touchdown after a flight (the end-of-cycle term then
+    /// read at the last airborne state; the step index of the stop is fixed in the
+    /// derivative, like every contact event). `tape`
     /// records what the adjoint's backward pass needs ([`crate::adjoint`]).
     pub(crate) fn rollout_in<S: Scalar>(
         &self,
@@ -653,6 +673,11 @@ impl Objective {
         let (mut att, mut excess, mut nonfoot) = (S::zero(), S::zero(), S::zero());
         let mut terminal = S::zero();
         let mut held_once = false;
+        // stop_at_touchdown: airborne steps in a row, a flight seen, the last airborne state's
+        // end-of-cycle error
+        let min_air = ((r.min_flight / dt).round() as usize).max(1);
+        let (mut air_steps, mut flown, mut air_error) = (0usize, false, S::zero());
+        let (mut lift_z, mut air_top) = (0.0f64, 0.0f64);
         let mut fall_at: Option<f64> = None;
         let mut steps = 0usize;
         let x0 = world.q()[0];
@@ -752,20 +777,35 @@ impl Objective {
             let wrapped = clock.advance(dt, touching);
             held_once |= clock.holding();
             let fell = info.nontactile_contacts > r.fall_contacts;
+            let touchdown = r.stop_at_touchdown && flown && touching;
+            if touching {
+                air_steps = 0;
+            } else {
+                if air_steps == 0 {
+                    (lift_z, air_top) = (q[2].val(), q[2].val());
+                }
+                air_steps += 1;
+                air_top = air_top.max(q[2].val());
+                flown |= air_steps >= min_air && air_top > lift_z + r.min_rise;
+                if r.stop_at_touchdown {
+                    air_error = self.end_error(q.as_slice(), world.v().as_slice());
+                }
+            }
             let last = fell
+                || touchdown
                 || k + 1 == self.max_steps
                 || (r.duration.is_none() && clock.cycles() as usize >= r.cycles);
             if wrapped || last {
-                let v = world.v();
-                let (sw, sv) = (
-                    S::of(sm.terminal_angular_scale),
-                    S::of(sm.terminal_linear_scale),
-                );
-                let mut e = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
-                for i in 0..3 {
-                    e += sv * sv * v[i] * v[i] + sw * sw * v[3 + i] * v[3 + i];
+                terminal += if touchdown {
+                    air_error
+                } else {
+                    self.end_error(q.as_slice(), world.v().as_slice())
+                };
+                if let Some(tp) = tape.as_deref_mut() {
+                    // the step whose end state carries the term (the last airborne one)
+                    let i = tp.steps.len() - if touchdown { 2 } else { 1 };
+                    tp.steps[i].terminal = true;
                 }
-                terminal += e;
                 apex_sum += apex.value();
                 if let Some(tp) = tape.as_deref_mut() {
                     tp.apex.push(apex.value().val());

@@ -90,6 +90,18 @@ pub struct RolloutSettings {
     /// state and re-simulate each segment once in the backward pass (`0` or `1`, the default,
     /// keep every state: `8·(nq + nv)` bytes per step, 4.3 MB for the default A1 rollout).
     pub adjoint_checkpoint: usize,
+    /// End the rollout at the first touchdown after a flight of at least `min_flight` (a
+    /// single-jump objective, `assets/opt/single-jump.toml`). The touchdown step still counts
+    /// in the running terms; the end-of-cycle term (4b) is read at the last airborne state
+    /// before it, a smooth function of θ (no contact in that step). Default false.
+    pub stop_at_touchdown: bool,
+    /// Shortest stretch (s) with every foot force at or below `contact_force` that counts as
+    /// a flight for `stop_at_touchdown` (the jump tasks' `stages.liftoff_time`). Default 0.1 s.
+    pub min_flight: f64,
+    /// A flight for `stop_at_touchdown` must also lift the trunk origin this far (m) above
+    /// its height at liftoff (a squat faster than free fall unloads the feet while the trunk
+    /// sinks: the jump tasks' `MIN_RISE`). Default 0.02 m.
+    pub min_rise: f64,
 }
 
 impl Default for RolloutSettings {
@@ -105,6 +117,9 @@ impl Default for RolloutSettings {
             fall_contacts: 1,
             control_dt: 0.02,
             adjoint_checkpoint: 0,
+            stop_at_touchdown: false,
+            min_flight: 0.1,
+            min_rise: 0.02,
         }
     }
 }
@@ -332,6 +347,8 @@ impl ObjectiveSettings {
         non_negative("rollout.settle_time", r.settle_time)?;
         non_negative("rollout.contact_force", r.contact_force)?;
         positive("rollout.control_dt", r.control_dt)?;
+        positive("rollout.min_flight", r.min_flight)?;
+        non_negative("rollout.min_rise", r.min_rise)?;
         let w = &self.weights;
         non_negative("weights.apex", w.apex)?;
         non_negative("weights.distance", w.distance)?;

@@ -148,3 +148,51 @@ fn adjoint_matches_dual_gradient_through_the_touchdown_hold() {
     // relative and ∂J/∂θ to 4.5e-10 (measured)
     check_objective(&obj, "touchdown hold", 1e-11);
 }
+
+/// `rollout.stop_at_touchdown` (the single-jump objective): the rollout ends at the paper
+/// gait's first touchdown, the end-of-cycle term read at the last airborne state (its linear
+/// velocity scale on, so the falling trunk's speed is in it). The adjoint agrees with the
+/// dual numbers, and both with central differences of the primal `J` (no event crosses
+/// within the step).
+#[test]
+fn adjoint_matches_dual_gradient_stopped_at_touchdown() {
+    let mut s = settings(true, 0);
+    s.params = ParamSet::Times;
+    s.rollout.duration = Some(6.0);
+    s.rollout.clock = ClockMode::Touchdown;
+    s.rollout.stop_at_touchdown = true;
+    s.weights.terminal = 20.0;
+    let paper = MainPoints::from_toml_file(root("tests/fixtures/gaits/paper_0.95m.toml")).unwrap();
+    let obj = objective_on(s, Integrator::ImplicitDamping, paper);
+    let th = obj.theta0();
+    let (terms, trace) = obj.trace(&th).unwrap();
+    let (last, before) = (trace[trace.len() - 1], trace[trace.len() - 2]);
+    assert!(last.t < 5.0, "stopped at {} s, before the horizon", last.t);
+    assert!(
+        last.foot_force > 0.5 && before.foot_force <= 0.5,
+        "at touchdown"
+    );
+    assert!(
+        last.z > 0.3,
+        "in the first landing, not a fall: z {}",
+        last.z
+    );
+    assert!(terms.terminal > 0.0 && terms.fall == 0.0);
+    check_objective(&obj, "stopped at touchdown", 1e-11);
+    let dual = obj.gradient(&th).unwrap();
+    let h = 1e-6;
+    for i in 0..th.len() {
+        let mut tp = th.clone();
+        let mut tm = th.clone();
+        tp[i] += h;
+        tm[i] -= h;
+        let fd =
+            (obj.value(&tp).unwrap().objective - obj.value(&tm).unwrap().objective) / (2.0 * h);
+        let g = dual.grad_objective[i];
+        eprintln!("θ_{i}: dual {g:.6e}, fd {fd:.6e}");
+        assert!(
+            (fd - g).abs() <= 1e-3 * g.abs().max(1.0),
+            "θ_{i}: dual {g:e} vs central difference {fd:e}"
+        );
+    }
+}

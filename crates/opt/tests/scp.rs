@@ -145,6 +145,24 @@ fn the_documented_settings_file_is_the_default() {
     assert_eq!(c, OptimizeConfig::default());
 }
 
+/// The single-jump files stop at touchdown with the falling speed out of the end term, and
+/// differ only in the torque row; a non-positive `min_flight` is refused by name.
+#[test]
+fn the_single_jump_settings_stop_at_touchdown() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/opt/");
+    let strict = OptimizeConfig::from_toml_file(format!("{dir}single-jump.toml")).unwrap();
+    let clipped = OptimizeConfig::from_toml_file(format!("{dir}single-jump-clipped.toml")).unwrap();
+    for c in [&strict, &clipped] {
+        assert!(c.rollout.stop_at_touchdown && c.rollout.cycles == 1);
+        assert_eq!(c.smoothing.terminal_linear_scale, 0.0);
+        assert_eq!(c.weights.distance, 0.0);
+    }
+    assert_eq!(strict.scp.torque_ratio_limit, 1.0);
+    assert_eq!(clipped.scp.torque_ratio_limit, 2.0);
+    let err = OptimizeConfig::from_toml_str("[rollout]\nmin_flight = 0.0\n", "test").unwrap_err();
+    assert!(err.to_string().contains("rollout.min_flight"), "{err}");
+}
+
 #[test]
 fn a_fixed_base_model_is_refused() {
     let model = Model::from_urdf_file(
