@@ -3,7 +3,7 @@
 //!
 //! One episode through the learner's episode loop (`lunar_rl::run_episode`, as `eval`), on the
 //! task's settings exactly as `eval` builds them (`--run`: the run's config through
-//! `train::jump_settings`, time limit long enough for `eval`'s default jumps; `--policy mptg`:
+//! `lunar_tasks::jump_settings`, time limit long enough for `eval`'s default jumps; `--policy mptg`:
 //! the task's defaults, zero residual), seed `--seed` (default: `eval`'s first episode). The
 //! robot's collision primitives at each moment are drawn from the side (x–z, looking along
 //! +y), overlaid on one world-scale strip with the ground, the terrain boxes, the trunk's path

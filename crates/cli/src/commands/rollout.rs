@@ -36,7 +36,7 @@ use lunar_rl::{Policy, load_policy, load_policy_from};
 
 use crate::commands::common;
 use crate::commands::eval::{check_sizes, jump_tasks};
-use crate::commands::train::jump_settings;
+use lunar_tasks::jump_settings;
 use crate::plot::{Band, Series, line_plot};
 use crate::reward_terms::RewardTerms;
 
