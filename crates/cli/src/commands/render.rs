@@ -3,7 +3,7 @@
 //!
 //! One episode through the learner's episode loop (`lunar_rl::run_episode`, as `eval`), on the
 //! task's settings exactly as `eval` builds them (`--run`: the run's config through
-//! `train::jump_settings`, time limit long enough for `eval`'s default jumps; `--policy mptg`:
+//! `lunar_tasks::jump_settings`, time limit long enough for `eval`'s default jumps; `--policy mptg`:
 //! the task's defaults, zero residual), seed `--seed` (default: `eval`'s first episode). The
 //! robot's collision primitives at each moment are drawn from the side (x–z, looking along
 //! +y), overlaid on one world-scale strip with the ground, the terrain boxes, the trunk's path
@@ -461,6 +461,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
         }
     };
     style.validate()?;
+    crate::commands::common::refuse_tracked_file(&args.out, args.overwrite)?;
     let gif_step = if args.gif {
         let dt = JumpSettings::for_task(task).control_dt;
         if !(args.gif_fps.is_finite() && args.gif_fps > 0.0 && args.gif_fps <= 1.0 / dt) {
@@ -474,7 +475,6 @@ pub fn run(args: RenderArgs) -> Result<()> {
     } else {
         None
     };
-    crate::commands::common::refuse_tracked_file(&args.out, args.overwrite)?;
     let times = args.times.as_deref().map(parse_times).transpose()?;
     let ep = simulate(&args, task, times.as_deref())?;
     let (mut snapshots, mut reports, last_frame) = poses(&ep)?;

@@ -9,9 +9,9 @@
 //! the contact points and forces ([`crate::replay::scene`]). A ghost is a second
 //! rollout of the same episode on the same clock: MPTG alone on the same settings
 //! (`--ghost mptg`) or with other main points. Prints a JSON summary (bytes, frames, ending).
-//! Refuses to write a file git tracks, or into a directory of committed files (`results/`).
+//! Refuses to write into committed results unless `--overwrite`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
@@ -68,9 +68,12 @@ pub struct ReplayArgs {
     /// A ghost beside the rollout: MPTG alone with these main points (same settings).
     #[arg(long)]
     pub ghost_main_points: Option<PathBuf>,
-    /// The HTML file to write.
+    /// The HTML file to write (refused inside committed results unless --overwrite).
     #[arg(long)]
     pub out: PathBuf,
+    /// Allow writing a committed (git-tracked) file or into a directory holding them.
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 /// What `replay` prints.
@@ -135,8 +138,7 @@ pub fn run(args: ReplayArgs) -> Result<()> {
         TaskArg::Plane => Task::Plane,
         TaskArg::Platform => Task::Platform,
     };
-    // a page is never committed: no --overwrite
-    crate::commands::common::refuse_tracked_file(&args.out, false)?;
+    crate::commands::common::refuse_tracked_file(&args.out, args.overwrite)?;
     let src = Source {
         run: args.run.as_deref(),
         best: args.best,
