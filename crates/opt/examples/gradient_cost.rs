@@ -3,8 +3,9 @@
 //!
 //! `cargo run --release -p lunar-opt --example gradient_cost -- [main_points.toml] [seconds] [reps]`
 //! (defaults: `assets/mptg/default.toml`, the default K = 5 cycles, 2 repetitions; `seconds`
-//! overrides the horizon). Prints a table per parameter set (6 = times; 18 = times, x, z),
-//! the dual chunk sizes for reference, and one JSON line with every figure.
+//! overrides the horizon). Prints a table per parameter set (6 = times; 18 = times, x, z; 72 =
+//! each leg its own times, x and z, `ParamSet::PerLeg`), the dual chunk sizes for reference
+//! (6 and 18 parameters), and one JSON line with every figure.
 use std::time::Instant;
 
 use lunar_model::{BaseKind, Model};
@@ -43,7 +44,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let model =
         Model::from_urdf_file(format!("{root}/assets/a1/a1.urdf"), BaseKind::Floating)?.model;
     let mut json = Vec::new();
-    for set in [ParamSet::Times, ParamSet::TimesAndPositions] {
+    for set in [
+        ParamSet::Times,
+        ParamSet::TimesAndPositions,
+        ParamSet::PerLeg,
+    ] {
         let mut s = ObjectiveSettings {
             params: set,
             ..Default::default()
@@ -76,7 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (9, Box::new(|| obj.gradient_chunked::<9>(&th))),
         ];
         for (c, f) in chunks {
-            if c > n {
+            if c > n || set == ParamSet::PerLeg {
                 continue;
             }
             let g = time(1, &f)?;

@@ -27,7 +27,7 @@
 
 use lunar_dynamics::joint::quat_to_matrix;
 use lunar_model::Scalar;
-use lunar_mptg::{N_JOINTS, PRE_LANDING_POINT};
+use lunar_mptg::{LEGS, N_JOINTS, PRE_LANDING_POINT};
 use lunar_sim::{StepDerivatives, World};
 use nalgebra::{Const, DVector, U1, Vector3};
 use num_dual::DualSVec64;
@@ -89,12 +89,12 @@ pub(crate) fn record<S: Scalar>(tape: &mut Option<&mut Tape>, i: usize, world: &
     }
 }
 
-/// A coefficient `[J thigh, J knee, g thigh, g knee]` on the prior read `a(τ)`.
+/// Coefficients `[J thigh, J knee, g thigh, g knee]` per leg on the prior read `a(τ)`.
 #[derive(Debug, Clone, Copy)]
 struct Read {
     tau: f64,
     shifted: bool,
-    coef: [f64; 4],
+    coef: [[f64; 4]; LEGS.len()],
 }
 
 /// The adjoint of the state and of the two scalars `(J, g_τ)`.
@@ -346,7 +346,6 @@ impl Objective {
         type D = DualSVec64<MPTG_CHUNK>;
         let n = theta.len();
         let (mut gj, mut gg) = (vec![0.0; n], vec![0.0; n]);
-        let mut out = [D::from_re(0.0); N_JOINTS];
         let mut world =
             World::new(self.model.cast::<D>(), member.sim.clone()).map_err(OptError::World)?;
         let g = |x: D| x.eps.unwrap_generic(Const::<MPTG_CHUNK>, U1);
@@ -363,19 +362,44 @@ impl Objective {
                     }
                 })
                 .collect();
-            let m = GenericMptg::<D>::new(self.settings.params, &self.base, &th, self.geometry)?;
+            let set = self.settings.params;
+            let m = GenericMptg::<D>::new(set, &self.base, &th, self.geometry)?;
             let shift = th[PRE_LANDING_POINT] - D::from_re(theta[PRE_LANDING_POINT]);
             let (mut sj, mut sg) = ([0.0; MPTG_CHUNK], [0.0; MPTG_CHUNK]);
+            // The legs whose targets this chunk moves: its own leg per leg (a chunk of 6 lies in
+            // one leg's 18, and t_5 of the first leg also moves every leg through the hold), or
+            // every leg through one shared spline (whose coefficients add up).
+            let own = set.leg_of(start);
             for r in &adj.reads {
-                if r.coef.iter().all(|&x| x == 0.0) {
-                    continue;
-                }
                 let t = D::from_re(r.tau) + if r.shifted { shift } else { D::from_re(0.0) };
-                m.joint_targets_at(t, &mut out)?;
-                let (dth, dkn) = (g(out[1]), g(out[2]));
-                for i in 0..MPTG_CHUNK {
-                    sj[i] += r.coef[0] * dth[i] + r.coef[1] * dkn[i];
-                    sg[i] += r.coef[2] * dth[i] + r.coef[3] * dkn[i];
+                match own {
+                    None => {
+                        let c = (0..LEGS.len()).fold([0.0; 4], |mut c, leg| {
+                            for i in 0..4 {
+                                c[i] += r.coef[leg][i];
+                            }
+                            c
+                        });
+                        if c.iter().all(|&x| x == 0.0) {
+                            continue;
+                        }
+                        let (th, kn) = m.leg_angles_at(0, t)?;
+                        accumulate(&c, g(th), g(kn), &mut sj, &mut sg);
+                    }
+                    Some(leg) => {
+                        let legs = if r.shifted && start == 0 {
+                            0..LEGS.len()
+                        } else {
+                            leg..leg + 1
+                        };
+                        for l in legs {
+                            if r.coef[l].iter().all(|&x| x == 0.0) {
+                                continue;
+                            }
+                            let (th, kn) = m.leg_angles_at(l, t)?;
+                            accumulate(&r.coef[l], g(th), g(kn), &mut sj, &mut sg);
+                        }
+                    }
                 }
             }
             // the spawn: joints = held posture, trunk height from the lowest foot (the
@@ -443,7 +467,7 @@ impl Adjoint {
     /// Fold `μ` (targets read at `τ`) into reads at `τ` and `τ ± dt` (feed-forward gains
     /// `ff`), then clear `μ`. Hip targets are 0 for every θ and are skipped.
     fn fold(&mut self, tau: f64, shifted: bool, ff: &[f64], dt: f64) {
-        let (mut mid, mut ahead) = ([0.0; 4], [0.0; 4]);
+        let (mut mid, mut ahead) = ([[0.0; 4]; LEGS.len()], [[0.0; 4]; LEGS.len()]);
         for f in 0..2 {
             for j in 0..N_JOINTS {
                 let slot = match j % 3 {
@@ -452,10 +476,10 @@ impl Adjoint {
                     _ => continue,
                 };
                 let x = self.mu[f][j];
-                let i = 2 * f + slot;
-                mid[i] += x;
+                let (leg, i) = (j / 3, 2 * f + slot);
+                mid[leg][i] += x;
                 if ff[j] != 0.0 {
-                    ahead[i] += x * ff[j] / (2.0 * dt);
+                    ahead[leg][i] += x * ff[j] / (2.0 * dt);
                 }
             }
             self.mu[f].fill(0.0);
@@ -465,7 +489,7 @@ impl Adjoint {
             shifted,
             coef: mid,
         });
-        if ahead.iter().any(|&x| x != 0.0) {
+        if ahead.iter().flatten().any(|&x| x != 0.0) {
             self.reads.push(Read {
                 tau: tau + dt,
                 shifted,
@@ -474,9 +498,23 @@ impl Adjoint {
             self.reads.push(Read {
                 tau: tau - dt,
                 shifted,
-                coef: ahead.map(|x| -x),
+                coef: ahead.map(|c| c.map(|x| -x)),
             });
         }
+    }
+}
+
+/// `sj += c_J·(∂thigh, ∂knee)`, `sg += c_g·(∂thigh, ∂knee)` over a chunk's directions.
+fn accumulate<V: std::ops::Index<usize, Output = f64>>(
+    c: &[f64; 4],
+    dth: V,
+    dkn: V,
+    sj: &mut [f64; MPTG_CHUNK],
+    sg: &mut [f64; MPTG_CHUNK],
+) {
+    for i in 0..MPTG_CHUNK {
+        sj[i] += c[0] * dth[i] + c[1] * dkn[i];
+        sg[i] += c[2] * dth[i] + c[3] * dkn[i];
     }
 }
 

@@ -148,3 +148,37 @@ fn adjoint_matches_dual_gradient_through_the_touchdown_hold() {
     // relative and ∂J/∂θ to 4.5e-10 (measured)
     check_objective(&obj, "touchdown hold", 1e-11);
 }
+
+/// Each leg its own main points (72 parameters), through the touchdown hold (the first leg's
+/// `t_5` moves every leg's held target), with leg 3's feet moved off the others' so the legs
+/// differ: the adjoint equals the dual gradient, and a parameter of one leg moves J.
+#[test]
+fn adjoint_matches_dual_gradient_per_leg_through_the_touchdown_hold() {
+    let mut s = settings(true, 0);
+    s.params = ParamSet::PerLeg;
+    s.rollout.duration = Some(3.1);
+    s.rollout.clock = ClockMode::Touchdown;
+    let paper = MainPoints::from_toml_file(root("tests/fixtures/gaits/paper_0.95m.toml")).unwrap();
+    let obj = objective_on(s, Integrator::ImplicitDamping, paper);
+    let mut th = obj.theta0();
+    assert_eq!(th.len(), 72);
+    th[3 * 18 + 6 + 2] += 0.004; // leg 4's x3
+    let dual = obj.gradient(&th).unwrap();
+    let adj = obj.gradient_adjoint(&th).unwrap();
+    let dj = (adj.terms.objective - dual.terms.objective).abs();
+    assert!(
+        dj <= 1e-11 * dual.terms.objective.abs().max(1.0),
+        "J differs by {dj:e}"
+    );
+    let ej = rel(&adj.grad_objective, &dual.grad_objective);
+    let eg = rel(&adj.grad_torque_ratio, &dual.grad_torque_ratio);
+    eprintln!("per leg: ∂J/∂θ rel {ej:.2e}, ∂g/∂θ rel {eg:.2e}");
+    assert!(ej <= TOL, "∂J/∂θ adjoint vs dual rel {ej:.2e} > {TOL:e}");
+    assert!(eg <= TOL, "∂g_τ/∂θ adjoint vs dual rel {eg:.2e} > {TOL:e}");
+    // the legs differ: the same coordinate of two legs has different derivatives
+    let (a, b) = (
+        dual.grad_objective[6 + 2],
+        dual.grad_objective[3 * 18 + 6 + 2],
+    );
+    assert!((a - b).abs() > 1e-9 * a.abs().max(b.abs()), "{a} vs {b}");
+}
