@@ -30,7 +30,7 @@ pub use metrics::{CycleMetrics, OpenLoopMetrics};
 pub use objective::{Evaluation, GRADIENT_CHUNK, Objective, Terms, TraceRow};
 pub use params::{GenericMptg, ParamSet};
 pub use scenario::{Scenario, scenarios};
-pub use scp::{IterationLog, ScpResult, Termination, optimize};
+pub use scp::{IterationLog, QpSolution, ScpResult, StepQp, Termination, optimize};
 pub use settings::{
     ClearanceSettings, ObjectiveSettings, OptimizeConfig, RobustSettings, RolloutSettings,
     ScpSettings, Smoothing, Weights,

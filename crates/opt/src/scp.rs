@@ -39,8 +39,8 @@ use num_dual::DualSVec64;
 use serde::Serialize;
 
 use crate::error::OptError;
-use crate::objective::{Objective, Terms};
-use crate::params::GenericMptg;
+use crate::objective::{Evaluation, Objective, Terms};
+use crate::params::{GenericMptg, ParamSet};
 use crate::settings::ScpSettings;
 
 /// Relative tolerance (of the period) within which a QP step that crosses the bounds
@@ -269,6 +269,72 @@ fn limit_rows(
     Ok(rows)
 }
 
+/// A convex QP with a diagonal Hessian, `min ½ Σ w_i u_i² + c·u  s.t.  A u ≤ b` (rows of A
+/// dense): the step subproblem (6) in `u = (d, s)`, solved by Clarabel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepQp {
+    /// Diagonal `w` of the Hessian (≥ 0).
+    pub weights: Vec<f64>,
+    /// Linear cost `c`.
+    pub linear: Vec<f64>,
+    /// Rows of `A`, each of the length of `weights`.
+    pub rows: Vec<Vec<f64>>,
+    /// Right-hand sides `b`.
+    pub rhs: Vec<f64>,
+}
+
+/// Clarabel's answer to a [`StepQp`].
+#[derive(Clone, Debug)]
+pub struct QpSolution {
+    /// The minimiser `u`.
+    pub x: Vec<f64>,
+    /// Clarabel's status.
+    pub status: SolverStatus,
+}
+
+impl StepQp {
+    /// Solves with at most `max_iterations` interior-point iterations; `iteration` (the SCP's)
+    /// names the subproblem in a setup error. The status is returned, not judged.
+    pub fn solve(&self, max_iterations: u32, iteration: usize) -> Result<QpSolution, OptError> {
+        let n = self.weights.len();
+        let setup = |message: String| OptError::SolverSetup { iteration, message };
+        if self.linear.len() != n
+            || self.rhs.len() != self.rows.len()
+            || self.rows.iter().any(|r| r.len() != n)
+        {
+            return Err(setup(format!(
+                "QP sizes: {n} weights, {} linear, {} rows ({} right-hand sides), rows of {:?} entries",
+                self.linear.len(),
+                self.rows.len(),
+                self.rhs.len(),
+                self.rows.iter().map(Vec::len).collect::<Vec<_>>()
+            )));
+        }
+        // diagonal, so upper triangular as Clarabel requires
+        let mut p_rows = vec![vec![0.0; n]; n];
+        for i in 0..n {
+            p_rows[i][i] = self.weights[i];
+        }
+        let p = csc(n, n, &p_rows);
+        let m = self.rows.len();
+        let amat = csc(m, n, &self.rows);
+        let cones = [SupportedConeT::NonnegativeConeT(m)];
+        let cl_settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .max_iter(max_iterations)
+            .build()
+            .map_err(|e| setup(e.to_string()))?;
+        let mut solver =
+            DefaultSolver::new(&p, &self.linear, &amat, &self.rhs, &cones, cl_settings)
+                .map_err(|e| setup(e.to_string()))?;
+        solver.solve();
+        Ok(QpSolution {
+            x: solver.solution.x.clone(),
+            status: solver.solution.status,
+        })
+    }
+}
+
 /// Merit `φ = J + μ·max(0, g_τ − r̄)`.
 fn merit(t: &Terms<f64>, s: &ScpSettings) -> f64 {
     t.objective + s.constraint_penalty * (t.torque_ratio - s.torque_ratio_limit).max(0.0)
@@ -281,94 +347,62 @@ pub fn optimize(objective: &Objective, settings: &ScpSettings) -> Result<ScpResu
     optimize_with(objective, settings, |_| {})
 }
 
-/// [`optimize`] calling `progress` after every iteration.
-pub fn optimize_with(
-    objective: &Objective,
-    settings: &ScpSettings,
-    mut progress: impl FnMut(&IterationLog),
-) -> Result<ScpResult, OptError> {
-    settings.validate()?;
-    let base = objective.base().clone();
-    let period = base.period;
-    settings.check_feasible(period)?;
-    let set = objective.settings().params;
-    let mut theta = objective.theta0();
-    let (floors, relaxed) = gap_floors(&theta, period, settings.min_gap)?;
-    let n = theta.len();
-    let sigma: Vec<f64> = (0..n)
-        .map(|i| {
-            if set.is_time(i) {
-                1.0
-            } else {
-                settings.position_scale
+/// The fixed data of one SCP run: the start's gap floors, the scales and the bounds of (6).
+struct Problem<'a> {
+    objective: &'a Objective,
+    settings: &'a ScpSettings,
+    period: f64,
+    /// Gap floors `g_i` (inner gaps, then `T − t_6`).
+    floors: Vec<f64>,
+    /// Scales `σ_i` (1 for times, `position_scale` for positions).
+    sigma: Vec<f64>,
+    /// Foot-distance bounds `(d_lo, d_hi)` (m).
+    reach: (f64, f64),
+}
+
+impl Problem<'_> {
+    /// The rows `A u ≤ b` of (6) at `theta`, `u = (d, s)`: timing, the linearised torque limit
+    /// with its slack, leg extension (positions optimised), trust region, joint limits.
+    fn rows(
+        &self,
+        theta: &[f64],
+        eval: &Evaluation,
+        radius: f64,
+    ) -> Result<(Vec<Vec<f64>>, Vec<f64>), OptError> {
+        let n = theta.len();
+        let unit = |entries: &[(usize, f64)]| {
+            let mut row = vec![0.0; n + 1];
+            for &(i, v) in entries {
+                row[i] = v;
             }
-        })
-        .collect();
-    let mu = settings.constraint_penalty;
-    let rbar = settings.torque_ratio_limit;
-    let (d_lo, d_hi) = extension_bounds(objective.geometry(), settings.reach_margin);
-
-    let mut eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
-    let (mut rollouts, mut gradients) = (0usize, 1usize);
-    let initial = eval.terms;
-    let mut radius = settings.trust_radius;
-    let mut log = Vec::new();
-    let mut termination = Termination::MaxIterations;
-
-    // P: ρ/σ_i² on d, 0 on s (diagonal, so upper triangular as Clarabel requires).
-    let mut p_rows = vec![vec![0.0; n + 1]; n + 1];
-    for i in 0..n {
-        p_rows[i][i] = settings.proximal_weight / (sigma[i] * sigma[i]);
-    }
-    let p = csc(n + 1, n + 1, &p_rows);
-
-    for iteration in 1..=settings.max_iterations {
-        let terms = eval.terms;
-        let phi = merit(&terms, settings);
-        let viol = (terms.torque_ratio - rbar).max(0.0);
-        let grad_norm = eval
-            .grad_objective
-            .iter()
-            .map(|g| g * g)
-            .sum::<f64>()
-            .sqrt();
-        // Constraint rows A u ≤ b, u = (d, s).
-        let mut a: Vec<Vec<f64>> = Vec::new();
-        let mut b: Vec<f64> = Vec::new();
+            row
+        };
+        let (mut a, mut b) = (Vec::new(), Vec::new());
         let t = &theta[..N_MAIN_POINTS];
         for i in 0..N_MAIN_POINTS - 1 {
-            let mut row = vec![0.0; n + 1];
-            row[i] = 1.0;
-            row[i + 1] = -1.0;
-            a.push(row);
-            b.push(t[i + 1] - t[i] - floors[i]);
+            a.push(unit(&[(i, 1.0), (i + 1, -1.0)]));
+            b.push(t[i + 1] - t[i] - self.floors[i]);
         }
-        let mut row = vec![0.0; n + 1];
-        row[0] = -1.0;
-        a.push(row);
+        let last = N_MAIN_POINTS - 1;
+        a.push(unit(&[(0, -1.0)]));
         b.push(t[0]);
-        let mut row = vec![0.0; n + 1];
-        row[N_MAIN_POINTS - 1] = 1.0;
-        a.push(row);
-        b.push(period - floors[N_MAIN_POINTS - 1] - t[N_MAIN_POINTS - 1]);
-        let mut row: Vec<f64> = eval.grad_torque_ratio.clone();
+        a.push(unit(&[(last, 1.0)]));
+        b.push(self.period - self.floors[last] - t[last]);
+        let mut row = eval.grad_torque_ratio.clone();
         row.push(-1.0);
         a.push(row);
-        b.push(rbar - terms.torque_ratio);
-        let mut row = vec![0.0; n + 1];
-        row[n] = -1.0;
-        a.push(row);
+        b.push(self.settings.torque_ratio_limit - eval.terms.torque_ratio);
+        a.push(unit(&[(n, -1.0)]));
         b.push(0.0);
         if n == 3 * N_MAIN_POINTS {
             // linearised leg extension of each main point: d_lo ≤ |p_i + δp_i| ≤ d_hi
+            let (d_lo, d_hi) = self.reach;
             for i in 0..N_MAIN_POINTS {
-                let (x, z) = (theta[N_MAIN_POINTS + i], theta[2 * N_MAIN_POINTS + i]);
+                let (ix, iz) = (N_MAIN_POINTS + i, 2 * N_MAIN_POINTS + i);
+                let (x, z) = (theta[ix], theta[iz]);
                 let d = x.hypot(z);
                 for sign in [1.0, -1.0] {
-                    let mut row = vec![0.0; n + 1];
-                    row[N_MAIN_POINTS + i] = sign * x / d;
-                    row[2 * N_MAIN_POINTS + i] = sign * z / d;
-                    a.push(row);
+                    a.push(unit(&[(ix, sign * x / d), (iz, sign * z / d)]));
                     // a point already beyond a bound (curvature of the last step) may not
                     // move further out: the row's right-hand side is floored at 0
                     b.push((if sign > 0.0 { d_hi - d } else { d - d_lo }).max(0.0));
@@ -377,60 +411,162 @@ pub fn optimize_with(
         }
         for i in 0..n {
             for sign in [1.0, -1.0] {
-                let mut row = vec![0.0; n + 1];
-                row[i] = sign;
-                a.push(row);
-                b.push(radius * sigma[i]);
+                a.push(unit(&[(i, sign)]));
+                b.push(radius * self.sigma[i]);
             }
         }
-        for (row, rhs) in limit_rows(
-            objective,
-            &theta,
-            settings.limit_margin,
-            settings.limit_activation,
-        )? {
+        let s = self.settings;
+        for (row, rhs) in limit_rows(self.objective, theta, s.limit_margin, s.limit_activation)? {
             a.push(row);
             b.push(rhs);
         }
-        let m = a.len();
-        let amat = csc(m, n + 1, &a);
-        let mut q: Vec<f64> = eval.grad_objective.clone();
-        q.push(mu);
-        let cones = [SupportedConeT::NonnegativeConeT(m)];
-        let cl_settings = DefaultSettingsBuilder::default()
-            .verbose(false)
-            .max_iter(settings.solver_max_iterations)
-            .build()
-            .map_err(|e| OptError::SolverSetup {
-                iteration,
-                message: e.to_string(),
-            })?;
-        let mut solver =
-            DefaultSolver::new(&p, &q, &amat, &b, &cones, cl_settings).map_err(|e| {
-                OptError::SolverSetup {
-                    iteration,
-                    message: e.to_string(),
-                }
-            })?;
-        solver.solve();
-        let status = solver.solution.status;
-        let status_name = format!("{status:?}");
+        Ok((a, b))
+    }
+
+    /// The predicted merit decrease of step `d` with slack `s`:
+    /// `−∇J·d − ½ρ‖d/σ‖² + μ(max(0, g_τ − r̄) − s)`.
+    fn predicted(&self, eval: &Evaluation, d: &[f64], s: f64) -> f64 {
+        let st = self.settings;
+        let lin: f64 = d.iter().zip(&eval.grad_objective).map(|(d, g)| d * g).sum();
+        let quad: f64 = 0.5
+            * d.iter()
+                .zip(&self.sigma)
+                .map(|(d, s)| st.proximal_weight * (d / s).powi(2))
+                .sum::<f64>();
+        let viol = (eval.terms.torque_ratio - st.torque_ratio_limit).max(0.0);
+        -lin - quad + st.constraint_penalty * (viol - s)
+    }
+
+    /// `θ + d` with the first and last times snapped into `[0, T − g_6]`: interior-point
+    /// solutions meet active bounds only to the solver's tolerance (a change of ≤ 1e-6·T).
+    fn trial(&self, theta: &[f64], d: &[f64]) -> Vec<f64> {
+        let mut trial: Vec<f64> = theta.iter().zip(d).map(|(t, d)| t + d).collect();
+        let snap = SNAP_TOLERANCE * self.period;
+        if trial[0] < 0.0 && trial[0] > -snap {
+            trial[0] = 0.0;
+        }
+        let last = N_MAIN_POINTS - 1;
+        let t_max = self.period - self.floors[last];
+        if trial[last] > t_max && trial[last] < t_max + snap {
+            trial[last] = t_max;
+        }
+        trial
+    }
+
+    /// The trial's terms, or why it is rejected: the QP solution satisfies the timing rows to
+    /// Clarabel's tolerance, so a trial violating them by more, failing the MPTG validation,
+    /// or whose rollout fails is rejected.
+    /// `rollouts` counts the trials that reach a rollout.
+    fn evaluate_trial(&self, trial: &[f64], rollouts: &mut usize) -> Result<Terms<f64>, OptError> {
+        let set = self.objective.settings().params;
+        meets_floors(trial, self.period, &self.floors, SNAP_TOLERANCE)?;
+        let points = set.apply(self.objective.base(), trial)?;
+        Mptg::new(points, *self.objective.geometry())?;
+        *rollouts += 1;
+        self.objective.value(trial)
+    }
+
+    /// The trust radius after a trial with ratio `ratio` and step `step` (`‖d/σ‖∞`).
+    fn next_radius(&self, radius: f64, accepted: bool, ratio: f64, step: f64) -> f64 {
+        let s = self.settings;
+        if !accepted {
+            radius * s.shrink
+        } else if ratio > s.grow_above && step >= radius * (1.0 - 1e-3) {
+            (radius * s.grow).min(s.trust_radius_max)
+        } else if ratio < s.shrink_below {
+            radius * s.shrink
+        } else {
+            radius
+        }
+    }
+}
+
+/// [`optimize`] calling `progress` after every iteration.
+pub fn optimize_with(
+    objective: &Objective,
+    settings: &ScpSettings,
+    mut progress: impl FnMut(&IterationLog),
+) -> Result<ScpResult, OptError> {
+    settings.validate()?;
+    let set = objective.settings().params;
+    if set == ParamSet::PerLeg {
+        return Err(OptError::Infeasible(
+            "params = \"per_leg\" is for gradient studies: the SCP optimises \"times\" or \
+             \"times_and_positions\""
+                .into(),
+        ));
+    }
+    let period = objective.base().period;
+    settings.check_feasible(period)?;
+    let mut theta = objective.theta0();
+    let (floors, relaxed) = gap_floors(&theta, period, settings.min_gap)?;
+    let sigma = (0..theta.len())
+        .map(|i| {
+            if set.is_time(i) {
+                1.0
+            } else {
+                settings.position_scale
+            }
+        })
+        .collect::<Vec<f64>>();
+    let problem = Problem {
+        objective,
+        settings,
+        period,
+        floors,
+        sigma,
+        reach: extension_bounds(objective.geometry(), settings.reach_margin),
+    };
+    let mut eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
+    let (mut rollouts, mut gradients) = (0usize, 1usize);
+    let initial = eval.terms;
+    let mut radius = settings.trust_radius;
+    let mut log = Vec::new();
+    let mut termination = Termination::MaxIterations;
+    // P: ρ/σ_i² on d, 0 on s.
+    let mut weights: Vec<f64> = (problem.sigma.iter())
+        .map(|s| settings.proximal_weight / (s * s))
+        .collect();
+    weights.push(0.0);
+
+    for iteration in 1..=settings.max_iterations {
+        let terms = eval.terms;
+        let phi = merit(&terms, settings);
+        let (rows, rhs) = problem.rows(&theta, &eval, radius)?;
+        let mut linear = eval.grad_objective.clone();
+        linear.push(settings.constraint_penalty);
+        let qp = StepQp {
+            weights: weights.clone(),
+            linear,
+            rows,
+            rhs,
+        };
+        let solution = qp.solve(settings.solver_max_iterations, iteration)?;
+        let status_name = format!("{:?}", solution.status);
         let mut entry = IterationLog {
             iteration,
             objective: terms.objective,
             merit: phi,
-            grad_norm,
+            grad_norm: eval
+                .grad_objective
+                .iter()
+                .map(|g| g * g)
+                .sum::<f64>()
+                .sqrt(),
             step: 0.0,
             trust_radius: radius,
             predicted: 0.0,
             actual: f64::NAN,
             ratio: f64::NAN,
             accepted: false,
-            violation: viol,
+            violation: (terms.torque_ratio - settings.torque_ratio_limit).max(0.0),
             status: status_name.clone(),
             theta: theta.clone(),
         };
-        if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        if !matches!(
+            solution.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ) {
             log.push(entry);
             progress(log.last().expect("just pushed"));
             termination = Termination::Solver {
@@ -439,19 +575,12 @@ pub fn optimize_with(
             };
             break;
         }
-        let u = &solver.solution.x;
-        let d: Vec<f64> = u[..n].to_vec();
-        let s = u[n].max(0.0);
-        let lin: f64 = d.iter().zip(&eval.grad_objective).map(|(d, g)| d * g).sum();
-        let quad: f64 = 0.5
-            * d.iter()
-                .zip(&sigma)
-                .map(|(d, s)| settings.proximal_weight * (d / s).powi(2))
-                .sum::<f64>();
-        let pred = -lin - quad + mu * (viol - s);
+        let n = theta.len();
+        let d = &solution.x[..n];
+        let pred = problem.predicted(&eval, d, solution.x[n].max(0.0));
         let step = d
             .iter()
-            .zip(&sigma)
+            .zip(&problem.sigma)
             .map(|(d, s)| (d / s).abs())
             .fold(0.0, f64::max);
         entry.step = step;
@@ -462,28 +591,8 @@ pub fn optimize_with(
             termination = Termination::Converged;
             break;
         }
-        let mut trial: Vec<f64> = theta.iter().zip(&d).map(|(t, d)| t + d).collect();
-        // Interior-point solutions meet active bounds only to the solver's tolerance: snap the
-        // first and last times into [0, T − g_min] (a change of ≤ 1e-6 s).
-        let snap = SNAP_TOLERANCE * period;
-        if trial[0] < 0.0 && trial[0] > -snap {
-            trial[0] = 0.0;
-        }
-        let last = N_MAIN_POINTS - 1;
-        let t_max = period - floors[last];
-        if trial[last] > t_max && trial[last] < t_max + snap {
-            trial[last] = t_max;
-        }
-        // The QP solution satisfies the timing rows to Clarabel's tolerance; a trial that
-        // violates them by more (or fails the MPTG validation) is rejected.
-        let trial_terms = meets_floors(&trial, period, &floors, SNAP_TOLERANCE)
-            .and_then(|_| set.apply(&base, &trial))
-            .and_then(|pts| Mptg::new(pts, *objective.geometry()).map_err(OptError::from))
-            .and_then(|_| {
-                rollouts += 1;
-                objective.value(&trial)
-            });
-        let (accepted, ratio) = match trial_terms {
+        let trial = problem.trial(&theta, d);
+        let (accepted, ratio) = match problem.evaluate_trial(&trial, &mut rollouts) {
             Ok(tt) => {
                 let ared = phi - merit(&tt, settings);
                 let ratio = ared / pred;
@@ -497,18 +606,12 @@ pub fn optimize_with(
             }
         };
         entry.accepted = accepted;
+        radius = problem.next_radius(radius, accepted, ratio, step);
         if accepted {
             entry.theta.clone_from(&trial);
             theta = trial;
             eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
             gradients += 1;
-            if ratio > settings.grow_above && step >= radius * (1.0 - 1e-3) {
-                radius = (radius * settings.grow).min(settings.trust_radius_max);
-            } else if ratio < settings.shrink_below {
-                radius *= settings.shrink;
-            }
-        } else {
-            radius *= settings.shrink;
         }
         log.push(entry);
         progress(log.last().expect("just pushed"));
@@ -517,7 +620,7 @@ pub fn optimize_with(
             break;
         }
     }
-    let points = set.apply(&base, &theta)?;
+    let points = set.apply(objective.base(), &theta)?;
     Ok(ScpResult {
         theta,
         points,
@@ -528,7 +631,7 @@ pub fn optimize_with(
         rollouts,
         gradients,
         relaxed_gaps: relaxed,
-        gap_floors: floors,
+        gap_floors: problem.floors,
     })
 }
 

@@ -1,11 +1,12 @@
-//! SCP: infeasible settings are rejected before any rollout or solve; from the default main
-//! points a few iterations on a short horizon decrease the merit with every constraint
-//! satisfied; settings validation names the field.
+//! SCP: the step subproblem's QP solves to known closed-form optima (a box, a half-space, the
+//! elastic slack); infeasible settings are rejected before any rollout or solve; from the
+//! default main points a few iterations on a short horizon decrease the merit with every
+//! constraint satisfied; settings validation names the field.
 
 use lunar_model::{BaseKind, Model};
 use lunar_mptg::{LegGeometry, MainPoints, Mptg};
 use lunar_opt::{
-    Objective, ObjectiveSettings, OptError, OptimizeConfig, ParamSet, ScpSettings, optimize,
+    Objective, ObjectiveSettings, OptError, OptimizeConfig, ParamSet, ScpSettings, StepQp, optimize,
 };
 use lunar_sim::SimSettings;
 
@@ -23,6 +24,116 @@ fn objective(duration: f64, params: ParamSet, points: MainPoints) -> Objective {
     s.rollout.duration = Some(duration);
     s.rollout.settle_time = 0.2;
     Objective::new(model, SimSettings::default(), s, points, LegGeometry::a1()).unwrap()
+}
+
+/// Clarabel's default tolerances are 1e-8; its optimum agrees with the closed form to this.
+const QP_TOL: f64 = 1e-6;
+
+fn solve(qp: &StepQp) -> Vec<f64> {
+    let sol = qp.solve(200, 1).unwrap();
+    assert_eq!(format!("{:?}", sol.status), "Solved");
+    sol.x
+}
+
+fn assert_close(got: &[f64], want: &[f64]) {
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (g - w).abs() <= QP_TOL,
+            "u[{i}] = {g}, closed form {w} ({got:?})"
+        );
+    }
+}
+
+/// `min ½ Σ w_i d_i² + c·d` in the box `|d_i| ≤ Δ`: `d_i = clamp(−c_i/w_i, −Δ, Δ)`.
+#[test]
+fn qp_in_a_box_is_the_clamped_newton_step() {
+    let (w, c, radius) = ([2.0, 0.5, 4.0], [1.0, -3.0, 0.2], 1.5);
+    let mut rows = Vec::new();
+    let mut rhs = Vec::new();
+    for i in 0..3 {
+        for sign in [1.0, -1.0] {
+            let mut r = vec![0.0; 3];
+            r[i] = sign;
+            rows.push(r);
+            rhs.push(radius);
+        }
+    }
+    let qp = StepQp {
+        weights: w.to_vec(),
+        linear: c.to_vec(),
+        rows,
+        rhs,
+    };
+    let want: Vec<f64> = (0..3)
+        .map(|i| (-c[i] / w[i]).clamp(-radius, radius))
+        .collect();
+    assert_eq!(want, [-0.5, 1.5, -0.05]); // the second entry is clamped
+    assert_close(&solve(&qp), &want);
+}
+
+/// One active half-space `a·d ≤ β`: `d = −W⁻¹(c + λa)`, `λ = −(β + a·W⁻¹c)/(a·W⁻¹a)` (KKT).
+#[test]
+fn qp_with_an_active_half_space_is_its_kkt_point() {
+    let (w, c, a, beta) = ([1.0, 2.0], [-2.0, -2.0], [1.0, 1.0], 1.0);
+    let winv_c: f64 = (0..2).map(|i| a[i] * c[i] / w[i]).sum();
+    let winv_a: f64 = (0..2).map(|i| a[i] * a[i] / w[i]).sum();
+    let lambda = -(beta + winv_c) / winv_a;
+    assert!(lambda > 0.0, "the constraint is active");
+    let want: Vec<f64> = (0..2).map(|i| -(c[i] + lambda * a[i]) / w[i]).collect();
+    // unconstrained (2, 1) violates d₁ + d₂ ≤ 1; the optimum (2/3, 1/3) lies on it
+    assert_close(&want, &[2.0 / 3.0, 1.0 / 3.0]);
+    let qp = StepQp {
+        weights: w.to_vec(),
+        linear: c.to_vec(),
+        rows: vec![a.to_vec()],
+        rhs: vec![beta],
+    };
+    assert_close(&solve(&qp), &want);
+}
+
+/// The elastic torque row of (6): `min ½ w d² + c d + μ s` s.t. `a d − s ≤ β`, `s ≥ 0`. With a
+/// cheap slack (μ small) the row is violated: `λ = μ`, `d = −(c + μ a)/w`, `s = a d − β`.
+#[test]
+fn qp_elastic_slack_pays_the_penalty_when_cheaper() {
+    let (w, c, a, beta, mu) = (1.0, -3.0, 1.0, 1.0, 0.5);
+    let d = -(c + mu * a) / w;
+    let s = a * d - beta;
+    assert_close(&[d, s], &[2.5, 1.5]);
+    let qp = StepQp {
+        weights: vec![w, 0.0],
+        linear: vec![c, mu],
+        rows: vec![vec![a, -1.0], vec![0.0, -1.0]],
+        rhs: vec![beta, 0.0],
+    };
+    assert_close(&solve(&qp), &[d, s]);
+    // an expensive slack (μ = 5 > 2 = the multiplier of the hard row) keeps the row: d = β/a
+    let hard = StepQp {
+        linear: vec![c, 5.0],
+        ..qp
+    };
+    assert_close(&solve(&hard), &[beta / a, 0.0]);
+}
+
+#[test]
+fn qp_of_mismatched_sizes_is_an_error_naming_them() {
+    let qp = StepQp {
+        weights: vec![1.0, 1.0],
+        linear: vec![1.0],
+        rows: vec![vec![1.0, 0.0]],
+        rhs: vec![1.0],
+    };
+    let err = qp.solve(200, 3).unwrap_err().to_string();
+    assert!(
+        err.contains("QP sizes") && err.contains("1 linear"),
+        "{err}"
+    );
+}
+
+#[test]
+fn per_leg_parameters_are_refused_by_the_scp() {
+    let obj = objective(0.05, ParamSet::PerLeg, MainPoints::default_a1());
+    let err = optimize(&obj, &ScpSettings::default()).unwrap_err();
+    assert!(err.to_string().contains("per_leg"), "{err}");
 }
 
 #[test]
