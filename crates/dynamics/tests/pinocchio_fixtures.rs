@@ -20,6 +20,13 @@ fn pinocchio_a1() {
     check("a1");
 }
 
+/// The A1 with `FR_upper`'s inertia 4 % beyond the triangle inequality
+/// (`scripts/reference/triangle_a1.py`): loaded as written with a warning, as Pinocchio does.
+#[test]
+fn pinocchio_a1_triangle() {
+    check("a1_triangle");
+}
+
 #[test]
 fn pinocchio_arm7() {
     check("arm7");

@@ -1,6 +1,5 @@
 //! Physical-consistency checks of a body's inertia, run on the bodies the dynamics use (a link
-//! and every link welded to it, merged), and the repair that projects a tensor onto the nearest
-//! physical one.
+//! and every link welded to it, merged), and MuJoCo's `balanceinertia` repair.
 //!
 //! A rigid body's rotational inertia about its centre of mass is physical when its principal
 //! moments `a ≤ b ≤ c` are non-negative (positive semi-definite) and satisfy the triangle
@@ -22,8 +21,8 @@ pub enum InertiaPolicy {
     Warn,
     /// Refuse it with an error naming the link and the moments.
     Strict,
-    /// Replace it by the nearest physical tensor ([`nearest_physical`]; same principal axes,
-    /// mass and centre of mass), with a warning giving both sets of moments.
+    /// Balance it as MuJoCo's `balanceinertia` does ([`balanced`]: every principal moment set
+    /// to their mean; mass and centre of mass kept), with a warning giving both sets of moments.
     Repair,
 }
 
@@ -60,37 +59,13 @@ pub fn is_physical([a, b, c]: [f64; 3]) -> bool {
     a >= -tol && a + b >= c - tol
 }
 
-/// The physical moments nearest (Euclidean distance) to ascending moments `[a, b, c]`: the
-/// projection onto the convex cone `{a ≥ 0, a + b ≥ c}` (for sorted moments the other two
-/// triangle inequalities follow). With the principal axes kept this is also the nearest
-/// physical tensor in the Frobenius norm. (MuJoCo's `balanceinertia` instead sets all three
-/// moments to their mean, which is physical but not nearest.)
-pub fn nearest_physical(m: [f64; 3]) -> [f64; 3] {
-    let [a, b, c] = m;
-    // feasible up to rounding of the candidates' own arithmetic
-    let slack = 8.0 * f64::EPSILON * (a.abs() + b.abs() + c.abs());
-    let feasible = |x: &[f64; 3]| {
-        x.iter().all(|&v| v >= 0.0)
-            && x[0] + x[1] >= x[2] - slack
-            && x[1] + x[2] >= x[0] - slack
-            && x[0] + x[2] >= x[1] - slack
-    };
-    let dist = |x: &[f64; 3]| (0..3).map(|k| (x[k] - m[k]).powi(2)).sum::<f64>();
-    // The projection is the nearest of the feasible candidates, one per set of active
-    // constraints: none, the triangle face, the a = 0 face, and their edge a = 0, b = c.
-    let t = (c - a - b) / 3.0;
-    let candidates = [
-        m,
-        [a + t, b + t, c - t],
-        [0.0, b, c],
-        [0.0, 0.5 * (b + c), 0.5 * (b + c)],
-        [0.0; 3],
-    ];
-    candidates
-        .into_iter()
-        .filter(feasible)
-        .min_by(|x, y| dist(x).total_cmp(&dist(y)))
-        .unwrap_or([0.0; 3])
+/// MuJoCo's `balanceinertia` rule
+/// (<https://mujoco.readthedocs.io/en/stable/XMLreference.html#compiler-balanceinertia>): a
+/// body whose principal moments `[a, b, c]` break the triangle inequality gets all three set
+/// to their mean `(a + b + c)/3`. The result is physical whenever the trace is non-negative;
+/// it is not the nearest physical tensor, but it is what MuJoCo loads.
+pub fn balanced([a, b, c]: [f64; 3]) -> [f64; 3] {
+    [(a + b + c) / 3.0; 3]
 }
 
 /// The tensor with principal `axes` (columns) and `moments`.
@@ -106,42 +81,18 @@ mod tests {
         (0..3).all(|k| (x[k] - y[k]).abs() < 1e-15)
     }
 
+    /// A1's thigh with its largest moment 4 % beyond the sum of the others (the fixture
+    /// tests/fixtures/urdf/a1_triangle.urdf): balanced to the mean, physical, same trace.
     #[test]
-    fn physical_moments_are_kept() {
-        for m in [[0.1, 0.2, 0.3], [0.0, 0.08, 0.08], [0.01, 0.01, 0.01]] {
-            assert_eq!(nearest_physical(m), m);
-        }
-    }
-
-    #[test]
-    fn triangle_violation_moves_onto_the_face() {
-        // the dummy root of many legged descriptions: [0, 0, 3e-6]
-        let p = nearest_physical([0.0, 0.0, 3e-6]);
-        assert!(close(p, [1e-6, 1e-6, 2e-6]), "{p:?}");
-        let p = nearest_physical([0.1, 0.1, 0.3]);
-        assert!(close(
-            p,
-            [0.1 + 0.1 / 3.0, 0.1 + 0.1 / 3.0, 0.3 - 0.1 / 3.0]
-        ));
+    fn balancing_sets_the_mean_as_mujoco_does() {
+        let m = [0.001367788, 0.005139339, 1.04 * (0.001367788 + 0.005139339)];
+        assert!(!is_physical(m));
+        let p = balanced(m);
+        let mean = (m[0] + m[1] + m[2]) / 3.0;
+        assert!(close(p, [mean; 3]), "{p:?}");
         assert!(is_physical(p));
-    }
-
-    #[test]
-    fn negative_moment_is_clipped_when_that_is_nearest() {
-        let p = nearest_physical([-1e-9, 0.1, 0.1]);
-        assert!(close(p, [0.0, 0.1, 0.1]), "{p:?}");
-    }
-
-    #[test]
-    fn projection_is_no_farther_than_balancing() {
-        // balanceinertia's mean is physical; the projection must be at least as near
-        for m in [[0.0, 0.0, 3e-6], [-0.01, 0.02, 0.2], [0.001, 0.002, 0.5]] {
-            let p = nearest_physical(m);
-            let mean = (m[0] + m[1] + m[2]) / 3.0;
-            let d = |x: [f64; 3]| (0..3).map(|k| (x[k] - m[k]).powi(2)).sum::<f64>();
-            assert!(is_physical(p), "{m:?} -> {p:?}");
-            assert!(d(p) <= d([mean; 3]) + 1e-30, "{m:?}");
-        }
+        // the dummy root of many legged descriptions: [0, 0, 3e-6] → 1e-6 each
+        assert!(close(balanced([0.0, 0.0, 3e-6]), [1e-6; 3]));
     }
 
     #[test]

@@ -47,8 +47,8 @@ use crate::model::{
     Placement, Shape,
 };
 use crate::physical::{
-    INERTIA_TOLERANCE, InertiaPolicy, from_principal, indefinite_tolerance, is_physical,
-    nearest_physical, principal,
+    INERTIA_TOLERANCE, InertiaPolicy, balanced, from_principal, indefinite_tolerance, is_physical,
+    principal,
 };
 use crate::pivot::first_zero_pivot;
 
@@ -246,7 +246,7 @@ fn check_body(
         }
         InertiaPolicy::Warn => None,
         InertiaPolicy::Repair => {
-            let p = nearest_physical(moments);
+            let p = balanced(moments);
             body.inertia.inertia_com = from_principal(p, &axes);
             Some(p)
         }
@@ -631,21 +631,19 @@ fn preprocess(xml: &str) -> Result<Preprocessed, ModelError> {
     })
 }
 
-fn load(
-    xml: &str,
-    base: BaseKind,
-    paths: &MeshPaths,
-    origin: Option<&Path>,
-    policy: InertiaPolicy,
-) -> Result<Loaded, ModelError> {
-    let (robot, mut warnings) = parse(xml, origin)?;
-    let links = &robot.links;
-    let joints = &robot.joints;
-    if links.is_empty() {
-        return Err(ModelError::NoLinks { robot: robot.name });
-    }
+/// The link tree of a parsed robot: names, parents, children and a depth-first order.
+struct Tree<'a> {
+    link_index: HashMap<&'a str, usize>,
+    /// The joint whose child each link is (`None`: the root).
+    parent_joint: Vec<Option<usize>>,
+    /// Depth-first pre-order over links, children in <joint> order.
+    order: Vec<usize>,
+}
 
-    // --- Names and tree structure -------------------------------------------------------------
+/// Names and tree structure: unique names, known links, one parent per link, one root, no
+/// cycle (the error names the loop's joints).
+fn tree(robot: &urdf_rs::Robot) -> Result<Tree<'_>, ModelError> {
+    let (links, joints) = (&robot.links, &robot.joints);
     let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(links.len());
     for (i, l) in links.iter().enumerate() {
         if link_index.insert(l.name.as_str(), i).is_some() {
@@ -757,18 +755,46 @@ fn load(
         let start = (0..links.len()).find(|&l| !reached[l]).unwrap_or(0);
         return Err(cycle_error(start));
     }
+    Ok(Tree {
+        link_index,
+        parent_joint,
+        order,
+    })
+}
 
-    // --- Bodies --------------------------------------------------------------------------------
+/// The dynamics' bodies: every movable joint starts one, fixed joints weld their child into
+/// the parent's body (inertias merged, collisions and frames re-expressed).
+struct Bodies {
+    bodies: Vec<Body<f64>>,
+    /// The body each link belongs to, and the link's placement in it.
+    owner: Vec<usize>,
+    body_from_link: Vec<Placement<f64>>,
+    /// The body each movable joint starts.
+    body_of_joint: Vec<Option<usize>>,
+    /// Each link's own inertia (before merging).
+    link_inertias: Vec<Option<Inertia<f64>>>,
+}
+
+/// Builds the bodies in the tree's order with a `root_joint` at the root.
+fn bodies(
+    robot: &urdf_rs::Robot,
+    tree: &Tree<'_>,
+    root_joint: JointType<f64>,
+    paths: &MeshPaths,
+    warnings: &mut Vec<ModelWarning>,
+) -> Result<Bodies, ModelError> {
+    let (links, joints) = (&robot.links, &robot.joints);
+    let Tree {
+        link_index,
+        parent_joint,
+        order,
+    } = tree;
     let mut owner = vec![0usize; links.len()];
     let mut body_from_link = vec![Placement::<f64>::identity(); links.len()];
     let mut bodies: Vec<Body<f64>> = Vec::new();
     let mut body_of_joint: Vec<Option<usize>> = vec![None; joints.len()];
     let mut link_inertias: Vec<Option<Inertia<f64>>> = vec![None; links.len()];
-    let root_joint = match base {
-        BaseKind::Floating => JointType::FreeFlyer,
-        BaseKind::Fixed => JointType::Fixed,
-    };
-    for &l in &order {
+    for &l in order {
         let link = &links[l];
         match parent_joint[l] {
             None => bodies.push(Body {
@@ -792,7 +818,7 @@ fn load(
                     owner[l] = owner[parent_link];
                     body_from_link[l] = parent_from_joint;
                 } else {
-                    let (joint, limits) = movable_joint(j, &mut warnings)?;
+                    let (joint, limits) = movable_joint(j, warnings)?;
                     owner[l] = bodies.len();
                     body_of_joint[ji] = Some(bodies.len());
                     bodies.push(Body {
@@ -820,7 +846,7 @@ fn load(
         }
         link_inertias[l] = own;
         for c in &link.collision {
-            let shape = collision_shape(&link.name, &c.geometry, paths, &mut warnings)?;
+            let shape = collision_shape(&link.name, &c.geometry, paths, warnings)?;
             let placement = pose(&c.origin, &|| format!("link `{}` <collision>", link.name))?;
             bodies[b].collisions.push(Collision {
                 link: link.name.clone(),
@@ -830,7 +856,34 @@ fn load(
         }
     }
 
-    // --- Physical checks on the merged bodies (a fixed base's root never moves) ----------------
+    Ok(Bodies {
+        bodies,
+        owner,
+        body_from_link,
+        body_of_joint,
+        link_inertias,
+    })
+}
+
+/// The physical checks on the merged bodies (a fixed base's root never moves): each with its
+/// links (its own first) and its size for the tolerance ([`check_body`]).
+fn check_bodies(
+    robot: &urdf_rs::Robot,
+    tree: &Tree<'_>,
+    b: &mut Bodies,
+    base: BaseKind,
+    policy: InertiaPolicy,
+    warnings: &mut Vec<ModelWarning>,
+) -> Result<(), ModelError> {
+    let links = &robot.links;
+    let Bodies {
+        bodies,
+        owner,
+        body_from_link,
+        link_inertias,
+        ..
+    } = b;
+    let link_index = &tree.link_index;
     for b in 0..bodies.len() {
         if b == 0 && base == BaseKind::Fixed {
             continue;
@@ -851,17 +904,30 @@ fn load(
                 points.push(body_from_link[l].translation);
             }
         }
-        for c in &bodies {
+        for c in bodies.iter() {
             if c.parent == Some(b) {
                 points.push(c.parent_from_joint.translation);
             }
         }
         let com = bodies[b].inertia.com;
         let radius = points.iter().map(|p| (p - com).norm()).fold(0.0, f64::max);
-        check_body(&mut bodies[b], &members, radius, policy, &mut warnings)?;
+        check_body(&mut bodies[b], &members, radius, policy, warnings)?;
     }
 
-    // --- Coordinates: base first, then movable joints in <joint> order ----------------------------
+    Ok(())
+}
+
+/// Coordinates: the base first, then the movable joints in <joint> order; their names.
+fn coordinates(
+    joints: &[urdf_rs::Joint],
+    b: &mut Bodies,
+    root_joint: JointType<f64>,
+) -> (usize, usize, Vec<String>) {
+    let Bodies {
+        bodies,
+        body_of_joint,
+        ..
+    } = b;
     let (mut nq, mut nv) = (root_joint.nq(), root_joint.nv());
     let mut joint_names = Vec::new();
     for (ji, j) in joints.iter().enumerate() {
@@ -874,27 +940,13 @@ fn load(
         }
     }
 
-    let frames = links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| Frame {
-            name: l.name.clone(),
-            body: owner[i],
-            body_from_frame: body_from_link[i],
-        })
-        .collect();
+    (nq, nv, joint_names)
+}
 
-    let model = Model {
-        name: robot.name.clone(),
-        base,
-        bodies,
-        frames,
-        joint_names,
-        nq,
-        nv,
-        gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
-    };
-    if let Some((b, joint)) = first_zero_pivot(&model) {
+/// A joint that moves no inertia (a zero pivot of the mass matrix): an error naming it and
+/// its subtree's links.
+fn check_zero_pivot(model: &Model<f64>) -> Result<(), ModelError> {
+    if let Some((b, joint)) = first_zero_pivot(model) {
         // bodies are in pre-order: b's subtree is the contiguous range after it
         let end = (b + 1..model.bodies.len())
             .find(|&c| model.bodies[c].parent.is_none_or(|p| p < b))
@@ -911,6 +963,49 @@ fn load(
             subtree: named(subtree),
         });
     }
+    Ok(())
+}
+
+fn load(
+    xml: &str,
+    base: BaseKind,
+    paths: &MeshPaths,
+    origin: Option<&Path>,
+    policy: InertiaPolicy,
+) -> Result<Loaded, ModelError> {
+    let (robot, mut warnings) = parse(xml, origin)?;
+    if robot.links.is_empty() {
+        return Err(ModelError::NoLinks { robot: robot.name });
+    }
+    let tree = tree(&robot)?;
+    let root_joint = match base {
+        BaseKind::Floating => JointType::FreeFlyer,
+        BaseKind::Fixed => JointType::Fixed,
+    };
+    let mut b = bodies(&robot, &tree, root_joint, paths, &mut warnings)?;
+    check_bodies(&robot, &tree, &mut b, base, policy, &mut warnings)?;
+    let (nq, nv, joint_names) = coordinates(&robot.joints, &mut b, root_joint);
+    let frames = robot
+        .links
+        .iter()
+        .enumerate()
+        .map(|(i, l)| Frame {
+            name: l.name.clone(),
+            body: b.owner[i],
+            body_from_frame: b.body_from_link[i],
+        })
+        .collect();
+    let model = Model {
+        name: robot.name.clone(),
+        base,
+        bodies: b.bodies,
+        frames,
+        joint_names,
+        nq,
+        nv,
+        gravity: Vector3::new(0.0, 0.0, -LUNAR_GRAVITY),
+    };
+    check_zero_pivot(&model)?;
     Ok(Loaded { model, warnings })
 }
 

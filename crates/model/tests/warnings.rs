@@ -1,7 +1,7 @@
 //! Issue 27: the loader accepts what Pinocchio accepts. Physical checks run on the merged
 //! bodies; non-physical but harmless inertias and "unbounded" limits written as ±1e16 load with
 //! one warning naming the culprit; `InertiaPolicy::Strict` refuses them and
-//! `InertiaPolicy::Repair` projects them onto the nearest physical tensor; `<material>`
+//! `InertiaPolicy::Repair` balances them as MuJoCo does (moments to their mean); `<material>`
 //! content urdf-rs cannot parse loads.
 
 mod common;
@@ -312,4 +312,59 @@ fn collision_with_a_malformed_mesh_scale_is_left_out_with_a_warning() {
     );
     assert_eq!(l.model.bodies[0].collisions.len(), 1, "the box stays");
     assert!(l.warnings[0].to_string().contains("`chassis`"));
+}
+
+/// The A1 with `FR_upper`'s largest principal moment 4 % above the sum of the other two (as CAD
+/// exports round; `scripts/reference/triangle_a1.py`): the default loads it with one warning
+/// naming the link, strict refuses it naming the link, repair balances it as MuJoCo's
+/// `balanceinertia` (all three moments their mean). Pinocchio's values on it:
+/// crates/dynamics/tests/pinocchio_fixtures.rs `pinocchio_a1_triangle`.
+#[test]
+fn a1_with_a_4_percent_triangle_violation_warns_refuses_or_balances() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/fixtures/urdf/a1_triangle.urdf"
+    );
+    let xml = std::fs::read_to_string(path).unwrap();
+    let loaded = Model::from_urdf_str(&xml, BaseKind::Floating).unwrap();
+    let [w] = &loaded.warnings[..] else {
+        panic!("{:?}", loaded.warnings)
+    };
+    let msg = w.to_string();
+    assert!(
+        msg.contains("`FR_upper`") && msg.contains("a + b < c"),
+        "{msg}"
+    );
+    let body = |m: &Model<f64>| {
+        m.bodies
+            .iter()
+            .find(|b| b.name == "FR_upper")
+            .expect("FR_upper")
+            .inertia
+    };
+    let (iyy, izz) = (0.005139339, 0.001367788);
+    let written = [izz, iyy, 1.04 * (iyy + izz)];
+    let (m, _) = principal(&body(&loaded.model).inertia_com);
+    for k in 0..3 {
+        assert!((m[k] - written[k]).abs() < 1e-11, "{m:?} vs {written:?}");
+    }
+    let e = load(&xml, BaseKind::Floating, InertiaPolicy::Strict).unwrap_err();
+    assert!(
+        matches!(e, ModelError::InertiaTriangleInequality { .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("`FR_upper`"), "{e}");
+    let fixed = load(&xml, BaseKind::Floating, InertiaPolicy::Repair).unwrap();
+    let mean = written.iter().sum::<f64>() / 3.0;
+    let b = body(&fixed.model);
+    let a = body(&loaded.model);
+    assert!(
+        (b.inertia_com - nalgebra::Matrix3::identity() * mean)
+            .abs()
+            .max()
+            < 1e-15,
+        "{}",
+        b.inertia_com
+    );
+    assert_eq!((b.mass, b.com), (a.mass, a.com));
 }

@@ -89,7 +89,7 @@ pub enum Inertia {
     Warn,
     /// Refuse, naming the link and the moments.
     Strict,
-    /// Project onto the nearest physical tensor, with a warning.
+    /// Balance as MuJoCo's `balanceinertia` does (every moment their mean), with a warning.
     Repair,
 }
 

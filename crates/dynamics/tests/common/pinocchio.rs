@@ -67,8 +67,9 @@ impl Errors {
 }
 
 /// Every fixture, in the order of the generator's DEFAULTS.
-pub const FIXTURES: [&str; 10] = [
+pub const FIXTURES: [&str; 11] = [
     "a1",
+    "a1_triangle",
     "arm7",
     "panda",
     "kuka_iiwa",
