@@ -14,7 +14,9 @@ With a run directory (or a .safetensors path) this builds the actors, and when t
 holds actions.json (observations and lunar-rl's actions, as the fixture written by
 `cargo run --release -p lunar-rl --example export_actor_fixture`) it computes tanh(mu) on those
 observations and exits non-zero unless the max abs difference is <= --tol (1e-6).
-`--backend numpy` runs the same check with numpy alone (no torch).
+`--backend numpy` runs the same check with numpy alone: no torch and no safetensors package
+(the file is read by `read_safetensors` below, from the format's published layout); this is the
+path .ci/run runs.
 """
 
 import argparse
@@ -23,16 +25,48 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from safetensors import safe_open
 
 FORMAT = "lunar-leap-policy"
 FORMAT_VERSION = "1"
 
 
+# safetensors dtype names -> numpy (little-endian, as the format stores them)
+DTYPES = {"F32": "<f4", "F64": "<f8", "F16": "<f2", "I64": "<i8", "I32": "<i4", "U8": "u1"}
+
+
+def read_safetensors(path):
+    """(tensors, metadata) of a .safetensors file with numpy alone.
+
+    Layout (https://github.com/huggingface/safetensors#format): an 8-byte little-endian header
+    size N, N bytes of JSON {name: {dtype, shape, data_offsets: [begin, end]}, "__metadata__":
+    {str: str}}, then the data buffer; offsets are relative to the buffer's start.
+    """
+    raw = Path(path).read_bytes()
+    if len(raw) < 8:
+        sys.exit(f"{path}: {len(raw)} bytes, shorter than the 8-byte header size")
+    n = int.from_bytes(raw[:8], "little")
+    if 8 + n > len(raw):
+        sys.exit(f"{path}: header of {n} bytes runs past the end of the file ({len(raw)} bytes)")
+    header = json.loads(raw[8 : 8 + n])
+    meta = header.pop("__metadata__", {}) or {}
+    data = raw[8 + n :]
+    tensors = {}
+    for name, info in header.items():
+        if info["dtype"] not in DTYPES:
+            sys.exit(f"{path}: tensor {name!r} has dtype {info['dtype']}, not one of {sorted(DTYPES)}")
+        begin, end = info["data_offsets"]
+        if not 0 <= begin <= end <= len(data):
+            sys.exit(f"{path}: tensor {name!r} offsets [{begin}, {end}] outside the {len(data)}-byte buffer")
+        a = np.frombuffer(data[begin:end], dtype=DTYPES[info["dtype"]])
+        if a.size != int(np.prod(info["shape"], dtype=np.int64)):
+            sys.exit(f"{path}: tensor {name!r} holds {a.size} values, shape {info['shape']}")
+        tensors[name] = a.reshape(info["shape"])
+    return tensors, meta
+
+
 def read_metadata(path):
     """The file's __metadata__, checked for the format this script understands."""
-    with safe_open(str(path), framework="np") as f:
-        meta = f.metadata() or {}
+    _, meta = read_safetensors(path)
     expected = {
         "format": FORMAT,
         "format_version": FORMAT_VERSION,
@@ -85,9 +119,7 @@ def torch_mean_action(actor, obs, act_dim):
 
 def numpy_actors(path, meta):
     """Per task, the list of (weight [out, in], bias) as float32 arrays."""
-    from safetensors.numpy import load_file
-
-    state = load_file(str(path))
+    state, _ = read_safetensors(path)
     n_layers = len(sizes(meta)) - 1
     return [
         [(state[f"task{k}.{2 * i}.weight"], state[f"task{k}.{2 * i}.bias"]) for i in range(n_layers)]

@@ -291,7 +291,16 @@ fn rollout_trials_report_survival_clearance_return_and_terms() {
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     let t = &m["trials"];
     assert_eq!(t["n"], 3);
-    assert!(t["survived"].as_u64().unwrap() <= 3);
+    // the default prior under these mild perturbations survives every trial, two jumps each
+    // (measured: 3 of 3, 2 jumps, no fall; the bound was `survived <= 3`, which cannot fail)
+    assert_eq!(t["survived"], 3, "{t}");
+    for p in t["per_trial"].as_array().unwrap() {
+        assert_eq!(
+            (p["fell"].as_bool(), p["jumps"].as_u64()),
+            (Some(false), Some(2)),
+            "{p}"
+        );
+    }
     assert!(
         t["apex"]["mean"].is_number() && t["distance"]["std"].is_number(),
         "{t}"

@@ -1,15 +1,48 @@
 //! The default main points jump open loop: MPTG alone (zero residual, PD tracking, the
 //! touchdown clock) on the plane under lunar gravity — at least 5 consecutive jumps without a
-//! fall, mean apex (trunk z above the ground it left) ≥ 0.95 m, every non-foot collision shape
-//! ≥ 3 cm from the ground. Release mode: about 0.5 s of runtime.
+//! fall, every non-foot collision shape ≥ 3 cm from the ground, and the mean apex (trunk z
+//! above the ground it left) within 3 % of PyBullet's on the same prior (the committed fixture
+//! of `scripts/reference/pybullet_jump.py` whose main points are the default's; our task's
+//! compliant contact lands ≈ 2 % above PyBullet's rigid one, see `pybullet_jump.rs`). The bound
+//! was `apex ≥ 0.95 m` before, for a prior that jumps 2.1 m. Release mode: about 0.5 s.
 
 use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, Stage, time_for_jumps};
+use lunar_mptg::MainPoints;
 
 const JUMPS: usize = 6;
+
+/// The PyBullet fixtures, one per committed prior.
+const FIXTURES: [&str; 2] = ["jump_pb.json", "jump_pb_splay.json"];
+/// Mean apex tolerance relative to PyBullet's (the default contact's measured gap is ≈ 2 %).
+const APEX_REL: f64 = 0.03;
+
+/// PyBullet's mean apex height over the fixture made with `points`.
+fn pybullet_mean_apex(points: &MainPoints) -> f64 {
+    for name in FIXTURES {
+        let path = format!("{}/../../tests/fixtures/{name}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let fx: serde_json::Value = serde_json::from_str(&text).expect("fixture JSON");
+        let mp: MainPoints = serde_json::from_value(fx["main_points"].clone()).expect("points");
+        if &mp == points {
+            let apex: Vec<f64> = fx["jumps"]
+                .as_array()
+                .expect("jumps")
+                .iter()
+                .map(|j| j["apex_height"].as_f64().expect("apex_height"))
+                .collect();
+            return apex.iter().sum::<f64>() / apex.len() as f64;
+        }
+    }
+    panic!(
+        "no PyBullet fixture among {FIXTURES:?} has the default main points: regenerate one \
+         (python3 scripts/reference/pybullet_jump.py --main-points FILE --out tests/fixtures/…)"
+    )
+}
 
 #[test]
 fn default_mptg_alone_jumps_on_the_plane() {
     let mut settings = JumpSettings::default();
+    let reference = pybullet_mean_apex(&settings.main_points);
     settings.time_limit = time_for_jumps(JUMPS, settings.main_points.period);
     let mut env = JumpEnv::new(settings).unwrap();
     let mut obs = [0.0f32; OBS_DIM];
@@ -47,7 +80,19 @@ fn default_mptg_alone_jumps_on_the_plane() {
         m.fall_t, m.jumps_before_fall
     );
     assert!(m.jumps_before_fall >= 5, "{} jumps", m.jumps_before_fall);
-    assert!(m.apex.mean >= 0.95, "mean apex {:.3} m", m.apex.mean);
+    let rel = (m.apex.mean - reference).abs() / reference;
+    eprintln!(
+        "mean apex {:.4} m, PyBullet {reference:.4} m: {:.2} %",
+        m.apex.mean,
+        100.0 * rel
+    );
+    assert!(
+        rel <= APEX_REL,
+        "mean apex {:.3} m vs PyBullet's {reference:.3} m ({:.2} % > {:.0} %)",
+        m.apex.mean,
+        100.0 * rel,
+        100.0 * APEX_REL
+    );
     // One jump per cycle, each going through the four stages in order.
     assert!(
         m.jumps.len() <= JUMPS + 1,

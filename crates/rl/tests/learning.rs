@@ -1,6 +1,8 @@
 //! Short Pendulum learning runs (release mode, a few seconds each): 6000 env steps of SAC v2
 //! and of v1 with the paper's fixed α = 0.005 (64×64 networks, batch 128, Adam 1e-3 to keep
-//! the test short) beat a uniform random policy on the same 10 evaluation episodes by far.
+//! the test short) beat a uniform random policy on the same 10 evaluation episodes by far, and
+//! reach a mean return above [`LEARNED`] = −200 (measured: v2 −143.7, v1 −147.0; the book's
+//! SB3 reference is −145; the random policy here scores −1246.5). The bound was −400.
 
 use lunar_env::{Env, Pendulum};
 use lunar_rl::evaluate::{EVAL_SEED_BASE, eval_episodes};
@@ -8,6 +10,9 @@ use lunar_rl::rng::Rng;
 use lunar_rl::{Algo, PendulumTasks, TrainConfig, Trainer};
 
 /// Mean return of uniform random actions on the evaluation episodes.
+/// The least mean return a working learner reaches in 6000 steps.
+const LEARNED: f64 = -200.0;
+
 fn random_policy_return(episodes: u64) -> f64 {
     let mut env = Pendulum::new();
     let mut rng = Rng::new(12345);
@@ -62,7 +67,7 @@ fn sac_v2_beats_random_on_pendulum() {
     eprintln!("random {random:.1}");
     assert!(random < -1000.0, "random policy return {random}");
     assert!(
-        learned > -400.0 && learned > random + 600.0,
+        learned > LEARNED && learned > random + 600.0,
         "learned {learned} vs random {random}"
     );
 }
@@ -72,7 +77,7 @@ fn sac_v1_with_the_papers_fixed_alpha_beats_random_on_pendulum() {
     let random = random_policy_return(10);
     let learned = short_run(Algo::V1, 6000);
     assert!(
-        learned > -400.0 && learned > random + 600.0,
+        learned > LEARNED && learned > random + 600.0,
         "learned {learned} vs random {random}"
     );
 }

@@ -3,12 +3,17 @@
 //! Both integrators are first order; the exact reference for a discrete trajectory is the
 //! closed form of symplectic Euler, `v_n = v₀ − n·g·dt`,
 //! `z_n = z₀ + n·dt·v₀ − g·dt²·n(n+1)/2`, which differs from the continuous parabola by exactly
-//! `g·dt·t/2` (0.82 mm at t = 1 s, dt = 1 ms). Tolerance: 1e-9 m against the discrete closed
-//! form (observed ~1e-13, rounding only), and the continuous parabola shifted by `g·dt·t/2`.
+//! `g·dt·t/2` (0.82 mm at t = 1 s, dt = 1 ms). Tolerance: [`ULPS`] units in the last place of the
+//! height (32 × 2.2e-16 × 10 m = 7.1e-14 m; measured 1.61e-14 m over 2000 steps, both
+//! integrators, box and A1: rounding only) against the discrete closed form and against the
+//! continuous parabola shifted by `g·dt·t/2` (the same polynomial). The bound was 1e-9 m.
 
 mod common;
 
 use lunar_sim::{Integrator, SimSettings, TerrainSettings, World};
+
+/// Tolerance in units of the last place of the starting height `z0`.
+const ULPS: f64 = 32.0;
 
 fn check(model: lunar_model::Model<f64>, integrator: Integrator, targets_from_q: bool) {
     let g = lunar_model::LUNAR_GRAVITY;
@@ -39,6 +44,7 @@ fn check(model: lunar_model::Model<f64>, integrator: Integrator, targets_from_q:
         }
     }
     w.set_state(q.as_slice(), v.as_slice(), 0.0).unwrap();
+    let tol = ULPS * f64::EPSILON * z0;
     let mut worst: f64 = 0.0;
     for n in 1..=2000u32 {
         w.step(&targets).unwrap();
@@ -50,10 +56,14 @@ fn check(model: lunar_model::Model<f64>, integrator: Integrator, targets_from_q:
         worst = worst
             .max((w.q()[2] - z_discrete).abs())
             .max((w.q()[0] - x_discrete).abs());
-        assert!((w.q()[2] - (z_parabola - 0.5 * g * dt * t)).abs() < 1e-9);
+        let shifted = (w.q()[2] - (z_parabola - 0.5 * g * dt * t)).abs();
+        assert!(
+            shifted <= tol,
+            "step {n}: {shifted:e} m from the shifted parabola"
+        );
     }
     println!("{integrator:?}: max |z − closed form| = {worst:.3e} m");
-    assert!(worst <= 1e-9, "free fall error {worst:e} m");
+    assert!(worst <= tol, "free fall error {worst:e} m > {tol:e} m");
 }
 
 #[test]
