@@ -14,6 +14,7 @@ use crate::agent::Agent;
 use crate::error::RlError;
 use crate::nn::Mlp;
 use crate::policy_file::{PolicyMeta, read_policy, write_policy};
+use crate::train_log::{LogRow, parse_log};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -50,7 +51,12 @@ impl BestPolicy {
         best_path: &Path,
     ) -> Result<Self, RlError> {
         let mut best = Self::new(per_task, num_tasks);
-        let evals = evals_in_log(log, num_tasks);
+        let rows = if log.is_empty() {
+            Vec::new()
+        } else {
+            parse_log(log, crate::train::LOG_FILE)?
+        };
+        let evals = evals_in_log(&rows, num_tasks);
         for values in evals.values() {
             best.improve_scores(values);
         }
@@ -143,23 +149,15 @@ impl BestPolicy {
     }
 }
 
-/// The `charts/eval_return` rows of a log: per step, one value per task.
-fn evals_in_log(text: &str, num_tasks: usize) -> BTreeMap<u64, Vec<Option<f64>>> {
+/// The `charts/eval_return` rows of a log: per step, one value per task (rows of other
+/// tasks are ignored).
+fn evals_in_log(rows: &[LogRow], num_tasks: usize) -> BTreeMap<u64, Vec<Option<f64>>> {
     let mut per_step: BTreeMap<u64, Vec<Option<f64>>> = BTreeMap::new();
-    for line in text.lines().skip(1) {
-        let f: Vec<&str> = line.split(',').collect();
-        if f.len() == 4
-            && f[2] == "charts/eval_return"
-            && let (Ok(step), Ok(task), Ok(v)) = (
-                f[0].parse::<u64>(),
-                f[1].parse::<usize>(),
-                f[3].parse::<f64>(),
-            )
-            && task < num_tasks
-        {
+    for r in rows {
+        if r.key == "charts/eval_return" && r.task < num_tasks {
             per_step
-                .entry(step)
-                .or_insert_with(|| vec![None; num_tasks])[task] = Some(v);
+                .entry(r.step)
+                .or_insert_with(|| vec![None; num_tasks])[r.task] = Some(r.value);
         }
     }
     per_step

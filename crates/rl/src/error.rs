@@ -72,6 +72,16 @@ pub enum RlError {
     /// The environment did not reproduce the recorded episode on resume.
     #[error("environment is not deterministic: {0}")]
     NonDeterministicEnv(String),
+    /// A training log row that does not parse.
+    #[error("training log {path}, line {line}: {reason}")]
+    Log {
+        /// The log.
+        path: String,
+        /// 1-based line.
+        line: u64,
+        /// What is wrong.
+        reason: String,
+    },
     /// File-system failure.
     #[error("{path}: {source}")]
     Io {

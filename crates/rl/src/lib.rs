@@ -27,6 +27,7 @@ pub mod rollout;
 pub mod sac_v1;
 pub mod sac_v2;
 pub mod train;
+pub mod train_log;
 pub mod trainer;
 pub mod trainer_checkpoint;
 

@@ -448,29 +448,12 @@ fn eval_pendulum(
     })
 }
 
-/// (step, value) rows of `key` per task from a run's log.csv.
+/// Per task, the `(step, value)` points of `key` in the training log at `path` (the one
+/// reader, [`lunar_rl::train_log`]: a malformed row is an error naming the line).
 pub(crate) fn read_log(path: &Path, key: &str) -> Result<Vec<Vec<(f64, f64)>>> {
-    let text = std::fs::read_to_string(path)
+    let rows = lunar_rl::train_log::read_log(path)
         .with_context(|| format!("cannot read the training log {}", path.display()))?;
-    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
-    for line in text.lines().skip(1) {
-        let f: Vec<&str> = line.split(',').collect();
-        if f.len() != 4 || f[2] != key {
-            continue;
-        }
-        let (Ok(step), Ok(task), Ok(v)) = (
-            f[0].parse::<f64>(),
-            f[1].parse::<usize>(),
-            f[3].parse::<f64>(),
-        ) else {
-            bail!("malformed row in {}: {line}", path.display());
-        };
-        if out.len() <= task {
-            out.resize(task + 1, Vec::new());
-        }
-        out[task].push((step, v));
-    }
-    Ok(out)
+    Ok(lunar_rl::train_log::series(&rows, key))
 }
 
 /// Run `lunar-leap eval`.
