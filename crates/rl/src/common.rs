@@ -58,6 +58,69 @@ impl Acting {
     }
 }
 
+/// What the policy-loss step of both SAC versions borrows: the critics with their caches
+/// already forwarded on `(s, ã)` (`c_q0_pi`, `c_q1_pi`), the actor with its cache and head on
+/// `s` (ã, log π(ã|s)), and the step's scratch buffers.
+#[derive(Debug)]
+pub(crate) struct PolicyStep<'a> {
+    pub q0: &'a Mlp,
+    pub q1: &'a Mlp,
+    pub c_q0_pi: &'a mut MlpCache,
+    pub c_q1_pi: &'a mut MlpCache,
+    /// `∂L/∂[s; ã]` through each critic (`(O + A) × B`).
+    pub dq_in0: &'a mut [f32],
+    pub dq_in1: &'a mut [f32],
+    /// `∂L/∂ã` (`A × B`) and `∂L/∂log π` (`B`).
+    pub d_act: &'a mut [f32],
+    pub d_logp: &'a mut [f32],
+    pub head: &'a GaussianHead,
+    pub actor: &'a mut Mlp,
+    pub c_actor: &'a mut MlpCache,
+    pub g_actor: &'a mut [f32],
+    pub actor_opt: &'a mut Adam,
+}
+
+/// The policy loss `E[α log π(ã|s) − min_k Q_θk(s, ã)]` over a batch of `n` (summed, not yet
+/// divided by `n`), its gradient into ã through the smaller critic, and with `update_actor`
+/// the actor's backward pass and Adam step. `o`, `a`: observation and action sizes.
+pub(crate) fn policy_step(
+    p: PolicyStep<'_>,
+    alpha: f32,
+    (o, a, n): (usize, usize, usize),
+    update_actor: bool,
+) -> f64 {
+    let inv_n = 1.0 / n as f32;
+    let mut loss_pi = 0.0f64;
+    {
+        let (q0pi, d0) = p.c_q0_pi.output_and_dout();
+        let (q1pi, d1) = p.c_q1_pi.output_and_dout();
+        for i in 0..n {
+            let qmin = q0pi[i].min(q1pi[i]);
+            loss_pi += (alpha * p.head.logp[i] - qmin) as f64;
+            let first = q0pi[i] <= q1pi[i];
+            d0[i] = if first { -inv_n } else { 0.0 };
+            d1[i] = if first { 0.0 } else { -inv_n };
+            p.d_logp[i] = alpha * inv_n;
+        }
+    }
+    p.q0.backward(p.c_q0_pi, None, Some(p.dq_in0));
+    p.q1.backward(p.c_q1_pi, None, Some(p.dq_in1));
+    for i in 0..n {
+        for j in 0..a {
+            let k = i * (o + a) + o + j;
+            p.d_act[i * a + j] = p.dq_in0[k] + p.dq_in1[k];
+        }
+    }
+    if update_actor {
+        let (out, dout) = p.c_actor.output_and_dout();
+        p.head.backward(out, p.d_act, p.d_logp, dout);
+        p.g_actor.fill(0.0);
+        p.actor.backward(p.c_actor, Some(p.g_actor), None);
+        p.actor_opt.step(&mut p.actor.params, p.g_actor);
+    }
+    loss_pi
+}
+
 /// Apply the config's actor initialisation: output layer ×`actor_output_scale`, and the
 /// log σ biases (rows A..2A) set to `actor_init_log_std` when given. The defaults leave the
 /// PyTorch-style init untouched.

@@ -13,7 +13,9 @@
 //! and the policy loss, and one sample ã per state serves both.
 
 use crate::checkpoint::{Reader, Writer};
-use crate::common::{Acting, Losses, fill_sa, load_adam, load_mlp, save_adam, save_mlp};
+use crate::common::{
+    Acting, Losses, PolicyStep, fill_sa, load_adam, load_mlp, policy_step, save_adam, save_mlp,
+};
 use crate::config::TrainConfig;
 use crate::nn::{Adam, GaussianHead, Mlp, MlpCache};
 use crate::replay::Batch;
@@ -210,37 +212,26 @@ impl SacV1 {
         }
 
         // Policy loss: E[α log π(ã|s) − min_k Q_θk(s, ã)]; dL/dã through the smaller Q.
-        let mut loss_pi = 0.0f64;
-        {
-            let (q0pi, d0) = self.c_q0_pi.output_and_dout();
-            let (q1pi, d1) = self.c_q1_pi.output_and_dout();
-            for i in 0..n {
-                let qmin = q0pi[i].min(q1pi[i]);
-                loss_pi += (alpha * self.head.logp[i] - qmin) as f64;
-                let first = q0pi[i] <= q1pi[i];
-                d0[i] = if first { -inv_n } else { 0.0 };
-                d1[i] = if first { 0.0 } else { -inv_n };
-                self.d_logp[i] = alpha * inv_n;
-            }
-        }
-        self.q0
-            .backward(&mut self.c_q0_pi, None, Some(&mut self.dq_in0));
-        self.q1
-            .backward(&mut self.c_q1_pi, None, Some(&mut self.dq_in1));
-        for i in 0..n {
-            for j in 0..a {
-                let k = i * (o + a) + o + j;
-                self.d_act[i * a + j] = self.dq_in0[k] + self.dq_in1[k];
-            }
-        }
-        if update_actor {
-            let (out, dout) = self.c_actor.output_and_dout();
-            self.head.backward(out, &self.d_act, &self.d_logp, dout);
-            self.g_actor.fill(0.0);
-            self.actor
-                .backward(&mut self.c_actor, Some(&mut self.g_actor), None);
-            self.actor_opt.step(&mut self.actor.params, &self.g_actor);
-        }
+        let loss_pi = policy_step(
+            PolicyStep {
+                q0: &self.q0,
+                q1: &self.q1,
+                c_q0_pi: &mut self.c_q0_pi,
+                c_q1_pi: &mut self.c_q1_pi,
+                dq_in0: &mut self.dq_in0,
+                dq_in1: &mut self.dq_in1,
+                d_act: &mut self.d_act,
+                d_logp: &mut self.d_logp,
+                head: &self.head,
+                actor: &mut self.actor,
+                c_actor: &mut self.c_actor,
+                g_actor: &mut self.g_actor,
+                actor_opt: &mut self.actor_opt,
+            },
+            alpha,
+            (o, a, n),
+            update_actor,
+        );
 
         // Critics' Adam steps, then ψ̄ ← τ ψ + (1 − τ) ψ̄.
         self.v_opt.step(&mut self.v.params, &self.g_v);
