@@ -605,71 +605,22 @@ impl Objective {
             tp.held = std::array::from_fn(|j| held[j].val());
         }
         if let Some(rows) = trace.as_deref_mut() {
-            let q = world.q();
-            rows.push(TraceRow {
-                t: 0.0,
-                tau: 0.0,
-                x: q[0].val(),
-                y: q[1].val(),
-                z: q[2].val(),
-                pitch: 0.0,
-                foot_force: 0.0,
-                foot_forces: [0.0; 4],
-                non_foot_contacts: 0,
-                clearance: world.nonfoot_clearance(),
-                torque_ratio: 0.0,
-                thigh_target: held[1].val(),
-                knee_target: held[2].val(),
-            });
+            rows.push(start_row(&world, &held));
         }
-        let act = world.actuation();
-        let (kp, kd) = (act.kp.clone(), act.kd.clone());
-        let (idx_q, idx_v) = (act.idx_q.clone(), act.idx_v.clone());
-        let inv_effort: Vec<f64> = act
-            .effort
-            .iter()
-            .map(|e| {
-                if e.val().is_finite() {
-                    1.0 / e.val()
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let sm = &self.settings.smoothing;
-        let cl = &self.settings.clearance;
-        let w = &self.settings.weights;
+        let pd = PdGains::of(&world);
         let dt = self.sim.dt;
-        let f0 = S::of(sm.contact_force_scale);
         let mut targets = vec![S::zero(); N_JOINTS];
-        let (mut ahead, mut behind) = (targets.clone(), targets.clone());
+        let mut scratch = (targets.clone(), targets.clone());
         let mut residual = member.scenario.residual();
         let mut u = [0.0; N_JOINTS];
-        let mut apex_sum = S::zero();
-        let mut cycles = 0usize;
-        let mut apex = SoftMax::<S>::new(sm.apex_sharpness);
-        let mut torque_max = SoftMax::<S>::new(sm.torque_sharpness);
-        let mut low_gap = SoftMax::<S>::new(cl.sharpness);
-        let (mut att, mut excess, mut nonfoot) = (S::zero(), S::zero(), S::zero());
-        let mut terminal = S::zero();
+        let mut sums = Sums::<S>::new(&self.settings);
         let mut held_once = false;
         let mut fall_at: Option<f64> = None;
-        let mut steps = 0usize;
         let x0 = world.q()[0];
         for k in 0..self.max_steps {
             let t = k as f64 * dt;
             let tau = S::of(clock.tau()) + if held_once { t5_shift } else { S::zero() };
-            mptg.joint_targets_at(tau, &mut targets)?;
-            if r.velocity_feedforward {
-                mptg.joint_targets_at(tau + S::of(dt), &mut ahead)?;
-                mptg.joint_targets_at(tau - S::of(dt), &mut behind)?;
-                for j in 0..N_JOINTS {
-                    if kp[j].val() > 0.0 {
-                        let qd = (ahead[j] - behind[j]) / S::of(2.0 * dt);
-                        targets[j] += kd[j] / kp[j] * qd;
-                    }
-                }
-            }
+            self.prior_targets(&mptg, tau, &pd, &mut targets, &mut scratch)?;
             if k % self.hold_steps == 0 {
                 residual.next(&mut u);
             }
@@ -685,98 +636,39 @@ impl Objective {
                 });
             }
             // commanded torques at the step's start state (what the PD law sees)
-            let mut ratio_max = 0.0f64;
-            {
-                let (q, v) = (world.q(), world.v());
-                for j in 0..N_JOINTS {
-                    if inv_effort[j] == 0.0 {
-                        continue;
-                    }
-                    let tau = kp[j] * (targets[j] - q[idx_q[j]]) - kd[j] * v[idx_v[j]];
-                    let r = tau.abs() * S::of(inv_effort[j]);
-                    ratio_max = ratio_max.max(r.val());
-                    torque_max.push(r);
-                    if r.val() > 1.0 {
-                        let e = r - S::one();
-                        excess += e * e;
-                    }
-                }
-            }
+            let ratio_max = sums.torques(&world, &targets, &pd);
             let info = world
                 .step(&targets)
                 .map_err(|source| OptError::Sim { time: t, source })?;
-            steps += 1;
-            let q = world.q();
-            apex.push(q[2]);
-            let gap = world.nonfoot_gap();
-            if gap.val().is_finite() {
-                low_gap.push(-gap);
-            }
-            let tilt = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
-            let mut f = S::zero();
-            let mut per_foot = [0.0; 4];
-            let mut touching = false;
-            for (i, foot) in world.feet().iter().enumerate() {
-                f += foot.normal_force;
-                touching |= foot.normal_force.val() > r.contact_force;
-                if i < per_foot.len() {
-                    per_foot[i] = foot.normal_force.val();
-                }
-            }
-            att += tilt * f / (f + f0);
-            let mut g = S::zero();
-            for c in world.contacts().iter().filter(|c| c.foot.is_none()) {
-                g += c.normal_force;
-            }
-            nonfoot += g;
+            let after = sums.after_step(&world, r.contact_force);
             record(&mut tape, self.settle_steps + k + 1, &world);
             if let Some(rows) = trace.as_deref_mut() {
-                let qv: Vec<f64> = (3..7).map(|i| q[i].val()).collect();
-                let rpy = lunar_sim::quat_to_rpy(qv[0], qv[1], qv[2], qv[3]);
-                rows.push(TraceRow {
-                    t: t + dt,
-                    tau: clock.tau(),
-                    x: q[0].val(),
-                    y: q[1].val(),
-                    z: q[2].val(),
-                    pitch: rpy[1],
-                    foot_force: f.val(),
-                    foot_forces: per_foot,
-                    non_foot_contacts: info.nontactile_contacts,
-                    clearance: gap.val(),
-                    torque_ratio: ratio_max,
-                    thigh_target: targets[1].val(),
-                    knee_target: targets[2].val(),
-                });
+                rows.push(step_row(
+                    &world,
+                    t + dt,
+                    clock.tau(),
+                    &after,
+                    &info,
+                    ratio_max,
+                    &targets,
+                ));
             }
-            let wrapped = clock.advance(dt, touching);
+            let wrapped = clock.advance(dt, after.touching);
             held_once |= clock.holding();
             let fell = info.nontactile_contacts > r.fall_contacts;
             let last = fell
                 || k + 1 == self.max_steps
                 || (r.duration.is_none() && clock.cycles() as usize >= r.cycles);
             if wrapped || last {
-                let v = world.v();
-                let (sw, sv) = (
-                    S::of(sm.terminal_angular_scale),
-                    S::of(sm.terminal_linear_scale),
-                );
-                let mut e = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
-                for i in 0..3 {
-                    e += sv * sv * v[i] * v[i] + sw * sw * v[3 + i] * v[3 + i];
-                }
-                terminal += e;
-                apex_sum += apex.value();
+                let apex = sums.end_cycle(&world);
                 if let Some(tp) = tape.as_deref_mut() {
-                    tp.apex.push(apex.value().val());
+                    tp.apex.push(apex);
                 }
-                cycles += 1;
-                apex = SoftMax::new(sm.apex_sharpness);
             }
             if let Some(step) = tape.as_deref_mut().and_then(|tp| tp.steps.last_mut()) {
-                step.foot = f.val();
-                step.tilt = tilt.val();
-                step.gap = gap.val();
+                step.foot = after.foot_force.val();
+                step.tilt = after.tilt.val();
+                step.gap = after.gap.val();
                 step.cycle_end = wrapped || last;
             }
             if fell {
@@ -793,14 +685,211 @@ impl Objective {
             (Some(_), None) => (clock.cycles() as f64 + clock.phase()) / r.cycles as f64,
         };
         let lost = (1.0 - progress).clamp(0.0, 1.0);
-        let n = S::of(steps as f64);
-        let c = S::of(cycles as f64);
-        let h = apex_sum / c;
-        let d = (world.q()[0] - x0) / c;
-        let a = att / n;
-        let e = excess / n;
-        let nc = nonfoot / (n * S::of(self.weight));
-        let clearance = -low_gap.value();
+        let distance = world.q()[0] - x0;
+        Ok(sums.terms(&self.settings, self.weight, distance, lost, tape))
+    }
+
+    /// The prior's PD targets at clock time `tau`, with the velocity feed-forward
+    /// `K_d/K_p · (a(τ + dt) − a(τ − dt))/(2 dt)` when enabled (`scratch`: the two reads).
+    fn prior_targets<S: Scalar>(
+        &self,
+        mptg: &GenericMptg<S>,
+        tau: S,
+        pd: &PdGains<S>,
+        targets: &mut [S],
+        scratch: &mut (Vec<S>, Vec<S>),
+    ) -> Result<(), OptError> {
+        mptg.joint_targets_at(tau, targets)?;
+        if self.settings.rollout.velocity_feedforward {
+            let dt = self.sim.dt;
+            let (ahead, behind) = scratch;
+            mptg.joint_targets_at(tau + S::of(dt), ahead)?;
+            mptg.joint_targets_at(tau - S::of(dt), behind)?;
+            for j in 0..N_JOINTS {
+                if pd.kp[j].val() > 0.0 {
+                    let qd = (ahead[j] - behind[j]) / S::of(2.0 * dt);
+                    targets[j] += pd.kd[j] / pd.kp[j] * qd;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The world's PD gains and joint indices, and `1/effort` (0 for an unbounded joint).
+struct PdGains<S: Scalar> {
+    kp: Vec<S>,
+    kd: Vec<S>,
+    idx_q: Vec<usize>,
+    idx_v: Vec<usize>,
+    inv_effort: Vec<f64>,
+}
+
+impl<S: Scalar> PdGains<S> {
+    fn of(world: &World<S>) -> Self {
+        let act = world.actuation();
+        Self {
+            kp: act.kp.clone(),
+            kd: act.kd.clone(),
+            idx_q: act.idx_q.clone(),
+            idx_v: act.idx_v.clone(),
+            inv_effort: act
+                .effort
+                .iter()
+                .map(|e| {
+                    if e.val().is_finite() {
+                        1.0 / e.val()
+                    } else {
+                        0.0
+                    }
+                })
+                .collect(),
+        }
+    }
+}
+
+/// What a physics step leaves for the objective and the trace.
+struct AfterStep<S: Scalar> {
+    /// Σ foot normal force (N), and per foot (the first four).
+    foot_force: S,
+    per_foot: [f64; 4],
+    /// Some foot above the touch threshold.
+    touching: bool,
+    /// Trunk tilt `2(q_x² + q_y²)` and the non-foot gap (m).
+    tilt: S,
+    gap: S,
+}
+
+/// The running sums of eq. (1)'s terms over a rollout.
+struct Sums<S: Scalar> {
+    apex: SoftMax<S>,
+    apex_sharpness: f64,
+    apex_sum: S,
+    cycles: usize,
+    torque_max: SoftMax<S>,
+    excess: S,
+    low_gap: SoftMax<S>,
+    attitude: S,
+    nonfoot: S,
+    terminal: S,
+    steps: usize,
+    /// Contact-force scale of the attitude weight, and the terminal term's scales.
+    f0: S,
+    terminal_scales: (f64, f64),
+}
+
+impl<S: Scalar> Sums<S> {
+    fn new(settings: &ObjectiveSettings) -> Self {
+        let sm = &settings.smoothing;
+        Self {
+            apex: SoftMax::new(sm.apex_sharpness),
+            apex_sharpness: sm.apex_sharpness,
+            apex_sum: S::zero(),
+            cycles: 0,
+            torque_max: SoftMax::new(sm.torque_sharpness),
+            excess: S::zero(),
+            low_gap: SoftMax::new(settings.clearance.sharpness),
+            attitude: S::zero(),
+            nonfoot: S::zero(),
+            terminal: S::zero(),
+            steps: 0,
+            f0: S::of(sm.contact_force_scale),
+            terminal_scales: (sm.terminal_angular_scale, sm.terminal_linear_scale),
+        }
+    }
+
+    /// The commanded torque ratios `|τ_j|/effort_j` at the world's state: into the soft
+    /// maximum and the squared excess over 1; returns the largest (primal).
+    fn torques(&mut self, world: &World<S>, targets: &[S], pd: &PdGains<S>) -> f64 {
+        let (q, v) = (world.q(), world.v());
+        let mut ratio_max = 0.0f64;
+        for j in 0..N_JOINTS {
+            if pd.inv_effort[j] == 0.0 {
+                continue;
+            }
+            let tau = pd.kp[j] * (targets[j] - q[pd.idx_q[j]]) - pd.kd[j] * v[pd.idx_v[j]];
+            let r = tau.abs() * S::of(pd.inv_effort[j]);
+            ratio_max = ratio_max.max(r.val());
+            self.torque_max.push(r);
+            if r.val() > 1.0 {
+                let e = r - S::one();
+                self.excess += e * e;
+            }
+        }
+        ratio_max
+    }
+
+    /// After a physics step: the apex, gap, contact-weighted attitude and non-foot force sums.
+    fn after_step(&mut self, world: &World<S>, contact_force: f64) -> AfterStep<S> {
+        self.steps += 1;
+        let q = world.q();
+        self.apex.push(q[2]);
+        let gap = world.nonfoot_gap();
+        if gap.val().is_finite() {
+            self.low_gap.push(-gap);
+        }
+        let tilt = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
+        let mut f = S::zero();
+        let mut per_foot = [0.0; 4];
+        let mut touching = false;
+        for (i, foot) in world.feet().iter().enumerate() {
+            f += foot.normal_force;
+            touching |= foot.normal_force.val() > contact_force;
+            if i < per_foot.len() {
+                per_foot[i] = foot.normal_force.val();
+            }
+        }
+        self.attitude += tilt * f / (f + self.f0);
+        let mut g = S::zero();
+        for c in world.contacts().iter().filter(|c| c.foot.is_none()) {
+            g += c.normal_force;
+        }
+        self.nonfoot += g;
+        AfterStep {
+            foot_force: f,
+            per_foot,
+            touching,
+            tilt,
+            gap,
+        }
+    }
+
+    /// The end of a cycle: the terminal term at the world's state and the cycle's soft apex
+    /// (returned, primal), which restarts.
+    fn end_cycle(&mut self, world: &World<S>) -> f64 {
+        let (q, v) = (world.q(), world.v());
+        let (sw, sv) = (S::of(self.terminal_scales.0), S::of(self.terminal_scales.1));
+        let mut e = S::of(2.0) * (q[3] * q[3] + q[4] * q[4]);
+        for i in 0..3 {
+            e += sv * sv * v[i] * v[i] + sw * sw * v[3 + i] * v[3 + i];
+        }
+        self.terminal += e;
+        let apex = self.apex.value();
+        self.apex_sum += apex;
+        self.cycles += 1;
+        self.apex = SoftMax::new(self.apex_sharpness);
+        apex.val()
+    }
+
+    /// Eq. (1)'s terms from the sums: `distance` (m) the trunk's x travel, `lost` the fraction
+    /// of the horizon lost to a fall, `weight` (N) the robot's.
+    fn terms(
+        self,
+        settings: &ObjectiveSettings,
+        weight: f64,
+        distance: S,
+        lost: f64,
+        tape: Option<&mut Tape>,
+    ) -> Terms<S> {
+        let (cl, w) = (&settings.clearance, &settings.weights);
+        let n = S::of(self.steps as f64);
+        let c = S::of(self.cycles as f64);
+        let h = self.apex_sum / c;
+        let d = distance / c;
+        let a = self.attitude / n;
+        let e = self.excess / n;
+        let nc = self.nonfoot / (n * S::of(weight));
+        let clearance = -self.low_gap.value();
         let deficit = (S::of(cl.goal) - clearance) / S::of(cl.goal);
         let clearance_penalty = if deficit.val() > 0.0 {
             deficit * deficit
@@ -808,29 +897,80 @@ impl Objective {
             S::zero()
         };
         if let Some(tp) = tape {
-            tp.torque_smax = torque_max.value().val();
+            tp.torque_smax = self.torque_max.value().val();
             tp.clearance = clearance.val();
             tp.deficit = deficit.val();
         }
+        let terminal = self.terminal / c;
         let objective = -S::of(w.apex) * h - S::of(w.distance) * d
             + S::of(w.attitude) * a
             + S::of(w.torque) * e
             + S::of(w.non_foot_contact) * nc
-            + S::of(w.terminal) * (terminal / c)
+            + S::of(w.terminal) * terminal
             + S::of(cl.weight) * clearance_penalty
             + S::of(w.fall * lost);
-        Ok(Terms {
+        Terms {
             objective,
             apex: h,
             distance: d,
             attitude: a,
             torque_excess: e,
             non_foot: nc,
-            torque_ratio: torque_max.value(),
-            terminal: terminal / c,
+            torque_ratio: self.torque_max.value(),
+            terminal,
             clearance,
             fall: S::of(lost),
-        })
+        }
+    }
+}
+
+/// The trace's first row: the settled start.
+fn start_row<S: Scalar>(world: &World<S>, held: &[S]) -> TraceRow {
+    let q = world.q();
+    TraceRow {
+        t: 0.0,
+        tau: 0.0,
+        x: q[0].val(),
+        y: q[1].val(),
+        z: q[2].val(),
+        pitch: 0.0,
+        foot_force: 0.0,
+        foot_forces: [0.0; 4],
+        non_foot_contacts: 0,
+        clearance: world.nonfoot_clearance(),
+        torque_ratio: 0.0,
+        thigh_target: held[1].val(),
+        knee_target: held[2].val(),
+    }
+}
+
+/// The trace row after a physics step ending at time `t`.
+fn step_row<S: Scalar>(
+    world: &World<S>,
+    t: f64,
+    tau: f64,
+    after: &AfterStep<S>,
+    info: &lunar_sim::StepInfo,
+    torque_ratio: f64,
+    targets: &[S],
+) -> TraceRow {
+    let q = world.q();
+    let qv: Vec<f64> = (3..7).map(|i| q[i].val()).collect();
+    let rpy = lunar_sim::quat_to_rpy(qv[0], qv[1], qv[2], qv[3]);
+    TraceRow {
+        t,
+        tau,
+        x: q[0].val(),
+        y: q[1].val(),
+        z: q[2].val(),
+        pitch: rpy[1],
+        foot_force: after.foot_force.val(),
+        foot_forces: after.per_foot,
+        non_foot_contacts: info.nontactile_contacts,
+        clearance: after.gap.val(),
+        torque_ratio,
+        thigh_target: targets[1].val(),
+        knee_target: targets[2].val(),
     }
 }
 

@@ -1,6 +1,7 @@
-//! The drop protocol (NOTES.md, `drop/`): the robot starts level with its trunk origin at
-//! `height`, joints at the nominal pose, zero velocity; PD holds the pose; logged every
-//! `log_interval` with the columns of `ref_drop_pb_pd_1ms.csv`.
+//! The drop protocol of the book's chapter "Contact and simulation" (its PyBullet fixtures
+//! `tests/fixtures/drop_pb_h*_mu*.csv`, `scripts/reference/pybullet_drop.py`): the robot starts
+//! level with its trunk origin at `height`, joints at the nominal pose (0, 0.9, −1.8) rad, zero
+//! velocity; PD holds the pose; logged every `log_interval` with the fixtures' columns.
 
 use std::io::Write;
 

@@ -123,7 +123,8 @@ fn a1_stands_on_the_platform() {
         "every contact on the platform's top face"
     );
     let z = w.q()[2];
-    // the ground stand settles at 0.2672 m (NOTES.md); 1 m higher on the platform
+    // the ground stand settles at 0.2672 m (book, "Contact and simulation": `sim stand`); 1 m
+    // higher on the platform
     assert!((z - 1.2672).abs() < 1e-3, "trunk at {z}");
     let weight = model.total_mass() * lunar_model::LUNAR_GRAVITY;
     assert!((info.normal_force_total - weight).abs() / weight < 1e-3);

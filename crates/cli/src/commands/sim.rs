@@ -70,7 +70,8 @@ pub enum SimCommand {
 
 /// Logging interval of both commands (s), as in the reference CSVs.
 const LOG_INTERVAL: f64 = 0.01;
-/// Nominal standing height of the A1 trunk origin with the feet just touching (m, NOTES.md).
+/// Nominal standing height of the A1 trunk origin with the feet just touching (m): at the pose
+/// (0, 0.9, −1.8) rad the foot is under the thigh joint, 0.2686 m below the trunk origin.
 const STAND_HEIGHT: f64 = 0.2686;
 
 /// Run one `sim` subcommand.
