@@ -94,10 +94,13 @@ fn missing_main_points_file_is_named() {
     assert_fails_naming(&r, "no/such/points.toml");
 }
 
+/// `--task platform`: the rollout has the platform's box, the metrics score Table 3's
+/// checkpoints; one SCP iteration on one cycle from the platform prior, two evaluation jumps.
+/// The platform prior's first jump lands on the 1 m box (Table 3's first checkpoint).
 #[test]
-fn platform_task_is_refused() {
+fn platform_task_runs_on_the_platform() {
     let out = tmp("platform");
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/platform.toml");
     let r = run(&[
         "optimize",
         "--main-points",
@@ -106,8 +109,36 @@ fn platform_task_is_refused() {
         "platform",
         "--out",
         out.to_str().unwrap(),
+        "--iterations",
+        "1",
+        "--cycles",
+        "1",
+        "--eval-cycles",
+        "2",
     ]);
-    assert_fails_naming(&r, "--task platform");
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(m["task"], "platform");
+    let before = &m["jump_metrics"]["before"];
+    let jumps = before["jumps"].as_array().expect("jumps");
+    assert!(!jumps.is_empty(), "{before}");
+    let landed = jumps[0]["ground_landed"].as_f64().unwrap();
+    assert!(
+        (landed - 1.0).abs() < 0.05,
+        "first jump landed on {landed} m: {before}"
+    );
+    assert_eq!(
+        before["checkpoints"]["landed_on_platform"], true,
+        "{before}"
+    );
+}
+
+#[test]
+fn unknown_task_is_named() {
+    let out = tmp("task");
+    let r = run(&["optimize", "--task", "moon", "--out", out.to_str().unwrap()]);
+    assert_fails_naming(&r, "--task `moon`");
 }
 
 #[test]

@@ -12,7 +12,8 @@
 //!   distance, falls over `--eval-cycles` cycles) before and after;
 //! - `objective.png`, `trunk_height.png`, `foot_trajectory.png`: the plots.
 //!
-//! The rollout starts and runs as the plane task's episodes do (`lunar_env::JumpSettings`: jump
+//! The rollout starts and runs as the task's episodes do (`--task plane` or `platform`, whose box
+//! stands in the rollout) (`lunar_env::JumpSettings`: jump
 //! PD gains, velocity feed-forward, the prior's clock, the touch threshold, the fall rule, the
 //! control period, settling on the MPTG initial posture, spawn clearance) unless the
 //! `--config` TOML sets the `[rollout]` key itself (`settle_time`, `stand_clearance`,
@@ -27,11 +28,13 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use lunar_env::{JumpMetrics, JumpSettings, JumpTracker, Task, TrackSample};
+use lunar_model::Model;
 use lunar_mptg::{LegGeometry, MainPoints, Mptg};
 use lunar_opt::{
-    GradientMode, IterationLog, Objective, OptimizeConfig, ParamSet, Terms, TraceRow,
+    GradientMode, IterationLog, Objective, OptimizeConfig, ParamSet, ScpResult, Terms, TraceRow,
     scp::optimize_with,
 };
+use lunar_sim::{SimSettings, Terrain};
 use serde_json::{Value, json};
 
 use crate::commands::common;
@@ -40,10 +43,12 @@ use crate::plot::{Series, line_plot};
 /// Arguments of `lunar-leap optimize`.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
-    /// The starting main points (TOML, the format of assets/mptg/default.toml).
+    /// The starting main points (TOML, the format of assets/mptg/default.toml). Default: the
+    /// task's default prior.
     #[arg(long)]
-    pub main_points: PathBuf,
-    /// The task whose open-loop objective is optimised (only `plane`).
+    pub main_points: Option<PathBuf>,
+    /// The task whose open-loop objective is optimised: `plane`, or `platform` (the rollout
+    /// runs with the platform's box; the jump metrics score Table 3's checkpoints).
     #[arg(long, default_value = "plane")]
     pub task: String,
     /// Output directory.
@@ -120,24 +125,30 @@ fn terms_json(t: &Terms<f64>) -> Value {
 }
 
 /// Table-2 metrics of a traced open-loop rollout through the environment's [`JumpTracker`]
-/// (flat ground: support height 0; the first row is the settled start); the episode ends at
-/// the first fall.
-fn jump_metrics(trace: &[TraceRow], js: &JumpSettings) -> JumpMetrics {
+/// (the first row is the settled start); the episode ends at the first fall. The support
+/// height is the terrain's under the trunk (the trace has no foot positions; on the platform
+/// task the env uses the feet's centroid, the same box a trunk-length away at most), and on
+/// the platform task Table 3's checkpoints are scored.
+fn jump_metrics(trace: &[TraceRow], js: &JumpSettings, terrain: &Terrain) -> JumpMetrics {
     let mut tracker = JumpTracker::new(js.stages.contact_force, js.stages.liftoff_time);
-    tracker.reset(0.0, [trace[0].x, trace[0].y], 0.0);
+    let support = |r: &TraceRow| terrain.height_at(r.x, r.y).unwrap_or(0.0);
+    tracker.reset(0.0, [trace[0].x, trace[0].y], support(&trace[0]));
     for r in &trace[1..] {
         tracker.update(&TrackSample {
             t: r.t,
             pos: [r.x, r.y, r.z],
             foot_forces: r.foot_forces,
-            support_height: 0.0,
+            support_height: support(r),
         });
         if r.non_foot_contacts > js.fall_contacts {
             tracker.fall(r.t);
             break;
         }
     }
-    tracker.metrics(None)
+    let p = &js.platform;
+    let platform =
+        (js.task == Task::Platform).then_some((p.height, p.tolerance, p.ground_jumps_after));
+    tracker.metrics(platform)
 }
 
 fn write_log(path: &Path, log: &[IterationLog]) -> Result<()> {
@@ -168,22 +179,38 @@ fn write_log(path: &Path, log: &[IterationLog]) -> Result<()> {
     Ok(())
 }
 
-/// Runs `lunar-leap optimize`.
-pub fn run(args: OptimizeArgs) -> Result<()> {
-    let task = match args.task.as_str() {
-        "plane" => Task::Plane,
-        "platform" => bail!(
-            "--task platform: `optimize` refines the open-loop plane jump only (use --task plane)"
-        ),
-        other => bail!("--task `{other}`: unknown task (expected `plane`)"),
-    };
-    if args.eval_cycles == 0 {
-        bail!("--eval-cycles must be ≥ 1");
+/// The task named by `--task`.
+fn task_of(name: &str) -> Result<Task> {
+    match name {
+        "plane" => Ok(Task::Plane),
+        "platform" => Ok(Task::Platform),
+        other => bail!("--task `{other}`: unknown task (expected `plane` or `platform`)"),
     }
-    let points = MainPoints::from_toml_file(&args.main_points)?;
-    let geometry = LegGeometry::a1();
-    let hand = Mptg::new(points.clone(), geometry)
-        .with_context(|| format!("main points {}", args.main_points.display()))?;
+}
+
+/// The task's simulation: the jump task's settings with its terrain (the platform's box).
+fn task_sim(js: &JumpSettings) -> SimSettings {
+    let mut sim = js.sim.clone();
+    if js.task == Task::Platform {
+        sim.terrain.boxes.push(js.platform.box_spec(0.0));
+    }
+    sim
+}
+
+/// The starting main points: `--main-points`, or the task's default prior.
+fn start_points(args: &OptimizeArgs, js: &JumpSettings) -> Result<(MainPoints, String)> {
+    match &args.main_points {
+        Some(p) => Ok((MainPoints::from_toml_file(p)?, p.display().to_string())),
+        None => Ok((
+            js.main_points.clone(),
+            format!("the {} task's default main points", js.task.name()),
+        )),
+    }
+}
+
+/// The optimiser settings: `--config` (or the defaults), the rollout keys it leaves out taken
+/// from the jump task `js`, then the command-line overrides; validated.
+fn load_config(args: &OptimizeArgs, js: &JumpSettings, period: f64) -> Result<OptimizeConfig> {
     let (mut config, raw) = match &args.config {
         Some(p) => {
             let text = std::fs::read_to_string(p)
@@ -197,32 +224,32 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         }
         None => (OptimizeConfig::default(), toml::Table::new()),
     };
-    let js = JumpSettings::for_task(task);
     let rollout_has = |k: &str| {
         raw.get("rollout")
             .and_then(|r| r.as_table())
             .is_some_and(|r| r.contains_key(k))
     };
+    let r = &mut config.rollout;
     if !rollout_has("velocity_feedforward") {
-        config.rollout.velocity_feedforward = js.velocity_feedforward;
+        r.velocity_feedforward = js.velocity_feedforward;
     }
     if !rollout_has("settle_time") {
-        config.rollout.settle_time = js.settle_time;
+        r.settle_time = js.settle_time;
     }
     if !rollout_has("stand_clearance") {
-        config.rollout.stand_clearance = js.spawn_clearance;
+        r.stand_clearance = js.spawn_clearance;
     }
     if !rollout_has("clock") {
-        config.rollout.clock = js.clock;
+        r.clock = js.clock;
     }
     if !rollout_has("contact_force") {
-        config.rollout.contact_force = js.stages.contact_force;
+        r.contact_force = js.stages.contact_force;
     }
     if !rollout_has("fall_contacts") {
-        config.rollout.fall_contacts = js.fall_contacts;
+        r.fall_contacts = js.fall_contacts;
     }
     if !rollout_has("control_dt") {
-        config.rollout.control_dt = js.control_dt;
+        r.control_dt = js.control_dt;
     }
     if args.scenarios.is_some() && !args.robust {
         bail!("--scenarios needs --robust");
@@ -254,37 +281,21 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     }
     config.objective().validate()?;
     config.scp.validate()?;
-    config.scp.check_feasible(points.period)?;
-    let model = common::robot(args.urdf.as_deref())?;
-    let objective = Objective::new(
-        model.clone(),
-        js.sim.clone(),
-        config.objective(),
-        points.clone(),
-        geometry,
-    )?;
-    common::create_dir(&args.out)?;
-    eprintln!(
-        "optimize: {} parameters ({}), K = {} cycles (≤ {} steps per rollout), {} scenario(s), \
-         ≤ {} iterations, {} gradient",
-        config.params.len(),
-        config.params.name(),
-        config.rollout.cycles,
-        objective.n_steps(),
-        objective.scenarios().len(),
-        config.scp.max_iterations,
-        config.scp.gradient.name()
-    );
-    let started = std::time::Instant::now();
-    let mut last_tick = started;
-    let checkpoint = args.out.join("checkpoint_main_points.toml");
-    let result = optimize_with(&objective, &config.scp, |l| {
+    config.scp.check_feasible(period)?;
+    Ok(config)
+}
+
+/// The SCP with a progress line per iteration and the last accepted main points rewritten to
+/// `checkpoint` after every accepted step.
+fn run_scp(objective: &Objective, config: &OptimizeConfig, checkpoint: &Path) -> Result<ScpResult> {
+    let mut last_tick = std::time::Instant::now();
+    let result = optimize_with(objective, &config.scp, |l| {
         let now = std::time::Instant::now();
         let secs = (now - last_tick).as_secs_f64();
         last_tick = now;
         if l.accepted
             && let Ok(p) = config.params.apply(objective.base(), &l.theta)
-            && let Err(e) = std::fs::write(&checkpoint, p.to_toml_string())
+            && let Err(e) = std::fs::write(checkpoint, p.to_toml_string())
         {
             eprintln!("warning: cannot write {}: {e}", checkpoint.display());
         }
@@ -309,103 +320,248 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             "warning: Clarabel returned {status} at iteration {iteration}; kept the last accepted main points"
         );
     }
-    // refined main points
-    let refined = result.points.clone();
-    Mptg::new(refined.clone(), geometry).context("refined main points failed validation")?;
-    let toml_path = args.out.join("main_points.toml");
+    Ok(result)
+}
+
+/// Writes the refined main points (validated, re-read) with a header naming the start.
+fn write_refined(
+    out: &Path,
+    from: &str,
+    config: &OptimizeConfig,
+    result: &ScpResult,
+) -> Result<()> {
+    Mptg::new(result.points.clone(), LegGeometry::a1())
+        .context("refined main points failed validation")?;
+    let path = out.join("main_points.toml");
     let header = format!(
-        "# MPTG main points refined by `lunar-leap optimize` from {} ({} parameters, {} \
+        "# MPTG main points refined by `lunar-leap optimize` from {from} ({} parameters, {} \
          iterations, termination {:?}).\n# J {:.6} → {:.6}. Format: assets/mptg/default.toml.\n\n",
-        args.main_points.display(),
         config.params.name(),
         result.log.len(),
         result.termination,
         result.initial.objective,
         result.last.objective
     );
-    std::fs::write(&toml_path, header + &refined.to_toml_string())
-        .with_context(|| format!("cannot write {}", toml_path.display()))?;
-    MainPoints::from_toml_file(&toml_path).context("re-reading the refined main points")?;
-    write_log(&args.out.join("iterations.csv"), &result.log)?;
+    std::fs::write(&path, header + &result.points.to_toml_string())
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    MainPoints::from_toml_file(&path).context("re-reading the refined main points")?;
+    Ok(())
+}
 
-    // before/after open-loop evaluation over eval_cycles
-    let seconds = started.elapsed().as_secs_f64();
-    let per_scenario = if config.robust.enabled {
-        let after_robust = Objective::new(
-            model.clone(),
-            js.sim.clone(),
-            config.objective(),
-            refined.clone(),
-            geometry,
-        )?;
-        let b = objective.scenario_values(&objective.theta0())?;
-        let a = after_robust.scenario_values(&after_robust.theta0())?;
-        Value::Array(
-            b.iter()
-                .zip(&a)
-                .zip(objective.scenarios())
-                .map(|((b, a), s)| {
-                    json!({
-                        "friction": s.friction,
-                        "kp_scale": s.kp_scale,
-                        "stiffness_scale": s.stiffness_scale,
-                        "residual_noise": s.residual_noise,
-                        "before": terms_json(b),
-                        "after": terms_json(a),
-                    })
-                })
-                .collect(),
-        )
-    } else {
-        Value::Null
-    };
-    // the before/after evaluation runs the nominal task only
-    let mut eval_cfg = config.objective();
-    eval_cfg.rollout.cycles = args.eval_cycles;
-    eval_cfg.rollout.duration = None;
-    eval_cfg.robust.enabled = false;
-    let before_obj = Objective::new(
+/// Every scenario's terms before and after (the robust objective), or null.
+fn per_scenario(
+    start: &Objective,
+    refined: &MainPoints,
+    model: &Model<f64>,
+    sim: &SimSettings,
+    config: &OptimizeConfig,
+) -> Result<Value> {
+    if !config.robust.enabled {
+        return Ok(Value::Null);
+    }
+    let after = Objective::new(
         model.clone(),
-        js.sim.clone(),
-        eval_cfg.clone(),
-        points.clone(),
-        geometry,
+        sim.clone(),
+        config.objective(),
+        refined.clone(),
+        LegGeometry::a1(),
     )?;
-    let after_obj = Objective::new(model, js.sim.clone(), eval_cfg, refined.clone(), geometry)?;
-    let (bt, btrace) = before_obj.trace(&before_obj.theta0())?;
-    let (at, atrace) = after_obj.trace(&after_obj.theta0())?;
-    let spc = (points.period / js.sim.dt).round() as usize;
-    let bm = jump_metrics(&btrace, &js);
-    let am = jump_metrics(&atrace, &js);
-    let bo = lunar_opt::OpenLoopMetrics::from_trace(&btrace[1..], js.sim.dt, btrace[0].x);
-    let ao = lunar_opt::OpenLoopMetrics::from_trace(&atrace[1..], js.sim.dt, atrace[0].x);
-    // constraint check of the returned main points (eq. (6) at d = 0)
+    let b = start.scenario_values(&start.theta0())?;
+    let a = after.scenario_values(&after.theta0())?;
+    Ok(Value::Array(
+        b.iter()
+            .zip(&a)
+            .zip(start.scenarios())
+            .map(|((b, a), s)| {
+                json!({
+                    "friction": s.friction,
+                    "kp_scale": s.kp_scale,
+                    "stiffness_scale": s.stiffness_scale,
+                    "residual_noise": s.residual_noise,
+                    "before": terms_json(b),
+                    "after": terms_json(a),
+                })
+            })
+            .collect(),
+    ))
+}
+
+/// The nominal open-loop rollout of `points` over `cycles` cycles: its terms and trace.
+fn open_loop(
+    points: &MainPoints,
+    model: &Model<f64>,
+    sim: &SimSettings,
+    config: &OptimizeConfig,
+    cycles: usize,
+) -> Result<(Terms<f64>, Vec<TraceRow>)> {
+    let mut cfg = config.objective();
+    cfg.rollout.cycles = cycles;
+    cfg.rollout.duration = None;
+    cfg.robust.enabled = false;
+    let obj = Objective::new(
+        model.clone(),
+        sim.clone(),
+        cfg,
+        points.clone(),
+        LegGeometry::a1(),
+    )?;
+    Ok(obj.trace(&obj.theta0())?)
+}
+
+/// The constraint check of the returned main points (eq. (6) at d = 0).
+fn constraints_json(refined: &MainPoints, config: &OptimizeConfig, result: &ScpResult) -> Value {
     let t: Vec<f64> = refined.points.iter().map(|p| p.t).collect();
-    let min_gap_found = t
+    let gaps: Vec<f64> = t
         .windows(2)
         .map(|w| w[1] - w[0])
         .chain([refined.period - t[t.len() - 1]])
-        .fold(f64::INFINITY, f64::min);
-    let constraints = json!({
+        .collect();
+    json!({
         "min_gap": config.scp.min_gap,
-        "smallest_gap_found": min_gap_found,
+        "smallest_gap_found": gaps.iter().copied().fold(f64::INFINITY, f64::min),
         "gap_floors": result.gap_floors,
         "relaxed_gaps": result.relaxed_gaps,
         "times_ordered_with_gap": t[0] >= 0.0
-            && t.windows(2)
-                .map(|w| w[1] - w[0])
-                .chain([refined.period - t[t.len() - 1]])
-                .zip(&result.gap_floors)
-                .all(|(g, f)| g >= f * (1.0 - 1e-6)),
+            && gaps.iter().zip(&result.gap_floors).all(|(g, f)| *g >= f * (1.0 - 1e-6)),
         "torque_ratio_limit": config.scp.torque_ratio_limit,
         "torque_ratio_soft_max": result.last.torque_ratio,
         "torque_limit_satisfied": result.last.torque_ratio <= config.scp.torque_ratio_limit,
         "mptg_validation": "passed",
-    });
+    })
+}
+
+/// `objective.png`, `trunk_height.png` (first three cycles) and `foot_trajectory.png`.
+fn plots(
+    out: &Path,
+    result: &ScpResult,
+    traces: (&[TraceRow], &[TraceRow]),
+    steps_per_cycle: usize,
+    hand: &Mptg,
+    refined: &Mptg,
+) -> Result<()> {
+    let mut it: Vec<(f64, f64)> = result
+        .log
+        .iter()
+        .map(|l| (l.iteration as f64, l.objective))
+        .collect();
+    it.push(((result.log.len() + 1) as f64, result.last.objective));
+    line_plot(
+        &out.join("objective.png"),
+        "SCP: open-loop objective J at the start of each iteration",
+        "iteration",
+        "J (lower is better)",
+        &[Series {
+            label: "J(θ_k)".into(),
+            points: it,
+        }],
+        &[],
+    )?;
+    let (btrace, atrace) = traces;
+    let show = (3 * steps_per_cycle).min(btrace.len()).min(atrace.len());
+    let z = |tr: &[TraceRow]| tr[1..show].iter().map(|r| (r.t, r.z)).collect::<Vec<_>>();
+    line_plot(
+        &out.join("trunk_height.png"),
+        "Open-loop trunk height, first three cycles",
+        "t (s)",
+        "trunk z (m)",
+        &[
+            Series {
+                label: "hand MPTG".into(),
+                points: z(btrace),
+            },
+            Series {
+                label: "optimised MPTG".into(),
+                points: z(atrace),
+            },
+        ],
+        &[],
+    )?;
+    let foot = |m: &Mptg, pick: fn(&lunar_mptg::Sample) -> f64| {
+        m.sample(600)
+            .iter()
+            .map(|s| (s.t, pick(s)))
+            .collect::<Vec<_>>()
+    };
+    let series = |label: &str, m: &Mptg, pick: fn(&lunar_mptg::Sample) -> f64| Series {
+        label: label.into(),
+        points: foot(m, pick),
+    };
+    line_plot(
+        &out.join("foot_trajectory.png"),
+        "Foot trajectory in the thigh frame over one period",
+        "t (s)",
+        "foot position (m)",
+        &[
+            series("z hand", hand, |s| s.z),
+            series("z optimised", refined, |s| s.z),
+            series("x hand", hand, |s| s.x),
+            series("x optimised", refined, |s| s.x),
+        ],
+        &[],
+    )?;
+    Ok(())
+}
+
+/// Runs `lunar-leap optimize`.
+pub fn run(args: OptimizeArgs) -> Result<()> {
+    let task = task_of(&args.task)?;
+    if args.eval_cycles == 0 {
+        bail!("--eval-cycles must be ≥ 1");
+    }
+    let js = JumpSettings::for_task(task);
+    let (points, from) = start_points(&args, &js)?;
+    let geometry = LegGeometry::a1();
+    let hand =
+        Mptg::new(points.clone(), geometry).with_context(|| format!("main points {from}"))?;
+    let config = load_config(&args, &js, points.period)?;
+    let model = common::robot(args.urdf.as_deref())?;
+    let sim = task_sim(&js);
+    let objective = Objective::new(
+        model.clone(),
+        sim.clone(),
+        config.objective(),
+        points.clone(),
+        geometry,
+    )?;
+    common::create_dir(&args.out)?;
+    eprintln!(
+        "optimize ({} task): {} parameters ({}), K = {} cycles (≤ {} steps per rollout), {} \
+         scenario(s), ≤ {} iterations, {} gradient",
+        task.name(),
+        config.params.len(),
+        config.params.name(),
+        config.rollout.cycles,
+        objective.n_steps(),
+        objective.scenarios().len(),
+        config.scp.max_iterations,
+        config.scp.gradient.name()
+    );
+    let started = std::time::Instant::now();
+    let result = run_scp(
+        &objective,
+        &config,
+        &args.out.join("checkpoint_main_points.toml"),
+    )?;
+    let refined = result.points.clone();
+    write_refined(&args.out, &from, &config, &result)?;
+    write_log(&args.out.join("iterations.csv"), &result.log)?;
+    let seconds = started.elapsed().as_secs_f64();
+
+    // before/after: the scenarios, and the nominal open loop over eval_cycles
+    let per_scenario = per_scenario(&objective, &refined, &model, &sim, &config)?;
+    let (bt, btrace) = open_loop(&points, &model, &sim, &config, args.eval_cycles)?;
+    let (at, atrace) = open_loop(&refined, &model, &sim, &config, args.eval_cycles)?;
+    let terrain = Terrain::new(&sim.terrain);
+    let (bm, am) = (
+        jump_metrics(&btrace, &js, &terrain),
+        jump_metrics(&atrace, &js, &terrain),
+    );
+    let bo = lunar_opt::OpenLoopMetrics::from_trace(&btrace[1..], js.sim.dt, btrace[0].x);
+    let ao = lunar_opt::OpenLoopMetrics::from_trace(&atrace[1..], js.sim.dt, atrace[0].x);
     let summary = json!({
-        "constraints": constraints,
+        "constraints": constraints_json(&refined, &config, &result),
         "task": task.name(),
-        "main_points_in": args.main_points.display().to_string(),
+        "main_points_in": from,
         "params": config.params.name(),
         "cycles_objective": config.rollout.cycles,
         "eval_cycles": args.eval_cycles,
@@ -429,76 +585,15 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     let mpath = args.out.join("metrics.json");
     std::fs::write(&mpath, serde_json::to_string_pretty(&summary)?)
         .with_context(|| format!("cannot write {}", mpath.display()))?;
-
-    // plots
-    let it: Vec<(f64, f64)> = result
-        .log
-        .iter()
-        .map(|l| (l.iteration as f64, l.objective))
-        .collect();
-    let mut final_pt = it.clone();
-    final_pt.push(((result.log.len() + 1) as f64, result.last.objective));
-    line_plot(
-        &args.out.join("objective.png"),
-        "SCP: open-loop objective J at the start of each iteration",
-        "iteration",
-        "J (lower is better)",
-        &[Series {
-            label: "J(θ_k)".into(),
-            points: final_pt,
-        }],
-        &[],
-    )?;
-    let show = (3 * spc).min(btrace.len()).min(atrace.len());
-    let z = |tr: &[TraceRow]| tr[1..show].iter().map(|r| (r.t, r.z)).collect::<Vec<_>>();
-    line_plot(
-        &args.out.join("trunk_height.png"),
-        "Open-loop trunk height, first three cycles",
-        "t (s)",
-        "trunk z (m)",
-        &[
-            Series {
-                label: "hand MPTG".into(),
-                points: z(&btrace),
-            },
-            Series {
-                label: "optimised MPTG".into(),
-                points: z(&atrace),
-            },
-        ],
-        &[],
-    )?;
+    let steps_per_cycle = (points.period / js.sim.dt).round() as usize;
     let opt_mptg = Mptg::new(refined, geometry)?;
-    let foot = |m: &Mptg, pick: fn(&lunar_mptg::Sample) -> f64| {
-        m.sample(600)
-            .iter()
-            .map(|s| (s.t, pick(s)))
-            .collect::<Vec<_>>()
-    };
-    line_plot(
-        &args.out.join("foot_trajectory.png"),
-        "Foot trajectory in the thigh frame over one period",
-        "t (s)",
-        "foot position (m)",
-        &[
-            Series {
-                label: "z hand".into(),
-                points: foot(&hand, |s| s.z),
-            },
-            Series {
-                label: "z optimised".into(),
-                points: foot(&opt_mptg, |s| s.z),
-            },
-            Series {
-                label: "x hand".into(),
-                points: foot(&hand, |s| s.x),
-            },
-            Series {
-                label: "x optimised".into(),
-                points: foot(&opt_mptg, |s| s.x),
-            },
-        ],
-        &[],
+    plots(
+        &args.out,
+        &result,
+        (&btrace, &atrace),
+        steps_per_cycle,
+        &hand,
+        &opt_mptg,
     )?;
     println!(
         "J {:+.6} → {:+.6} ({} iterations, {:?}); open loop over {} cycles: apex {:.3} ± {:.3} → {:.3} ± {:.3} m, distance {:.3} ± {:.3} → {:.3} ± {:.3} m, jumps {} → {}, fell {} → {}",
