@@ -32,7 +32,7 @@ pub enum SimCommand {
         #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
         dt: f64,
         /// Trajectory CSV to write (the PNG goes next to it, same name, `.png`).
-        #[arg(long, default_value = "results/drop/traj.csv")]
+        #[arg(long, default_value = "runs/drop/traj.csv")]
         out: PathBuf,
         /// A reference CSV with `t` and `z` columns (e.g. a PyBullet or MuJoCo drop) to plot
         /// against ours and to report the height error; repeat for several.
@@ -57,7 +57,7 @@ pub enum SimCommand {
         #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
         dt: f64,
         /// Output directory (stand.csv, stand.png).
-        #[arg(long, default_value = "results/stand")]
+        #[arg(long, default_value = "runs/stand")]
         out: PathBuf,
         /// Simulator settings TOML; defaults otherwise.
         #[arg(long)]
