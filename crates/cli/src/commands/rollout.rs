@@ -36,7 +36,7 @@ use lunar_rl::{Policy, load_policy, load_policy_from};
 
 use crate::commands::common;
 use crate::commands::eval::{check_sizes, jump_tasks};
-use crate::commands::train::jump_settings;
+
 use crate::plot::{Band, Series, line_plot};
 use crate::reward_terms::RewardTerms;
 
@@ -191,7 +191,9 @@ fn settings_for(args: &RolloutArgs, task: Task, run: Option<&RunPolicy>) -> Resu
                 .with_context(|| format!("cannot read {}", p.display()))?;
             JumpSettings::from_toml_str_for(&text, task, &format!("`{}`", p.display()))?
         }
-        (None, Some(r), PolicyArg::Run(dir)) => jump_settings(&r.policy.config, task, Some(dir))?,
+        (None, Some(r), PolicyArg::Run(dir)) => {
+            lunar_tasks::jump_settings(&r.policy.config, task, Some(dir))?
+        }
         _ => JumpSettings::for_task(task),
     })
 }
