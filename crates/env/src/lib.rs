@@ -8,6 +8,7 @@ pub mod jump;
 pub mod metrics;
 pub mod mutate;
 pub mod pendulum;
+pub mod randomiser;
 pub mod reward;
 pub mod settings;
 pub mod stage;
@@ -23,6 +24,7 @@ pub use metrics::{
 };
 pub use mutate::{TomlMutation, TomlMutationKind, mutate_toml, mutate_toml_with};
 pub use pendulum::Pendulum;
+pub use randomiser::{EpisodeDraw, MAX_OBS_DELAY, RandomisationSettings, Randomiser};
 pub use reward::{
     GenericReward, GenericWeights, MultistageReward, Reward, RewardContext, RewardKind,
     RewardSettings, StageWeights, TermScales,
@@ -31,7 +33,7 @@ pub use settings::{ActionMode, JumpSettings, PlatformSettings, ResetSettings, Ta
 pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
 pub use state::{N_FEET, N_JOINTS, RobotState};
 pub use trials::{
-    CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, noisy_episode, run_trials,
-    time_for_jumps,
+    CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, acted_episode, noisy_episode,
+    run_trials, run_trials_with, time_for_jumps,
 };
 pub use vec_env::{VecEnv, episode_seed};
