@@ -136,7 +136,7 @@ def label(controller):
     parts = controller.replace("\\", "/").split("/")
     if len(parts) >= 3 and parts[-1].endswith(".safetensors"):
         run, seed = parts[-3], parts[-2]
-        kind = {"3m-drl": "SAC", "ppo-plane": "PPO"}.get(run, run)
+        kind = {"3m-drl": "SAC", "ppo-plane": "PPO", "ppo-plane-randomised-200k": "PPO randomised, 200k steps"}.get(run, run)
         kept = " (kept)" if parts[-1].startswith("policy_best") else ""
         return f"{kind} {seed}{kept}"
     return controller
