@@ -36,9 +36,9 @@ use lunar_rl::{Policy, load_policy, load_policy_from};
 
 use crate::commands::common;
 use crate::commands::eval::{check_sizes, jump_tasks};
-use lunar_tasks::jump_settings;
 use crate::plot::{Band, Series, line_plot};
 use crate::reward_terms::RewardTerms;
+use lunar_tasks::jump_settings;
 
 /// The task, as chosen on the command line.
 #[derive(Debug, Clone, Copy, ValueEnum)]
