@@ -32,7 +32,7 @@ pub enum SimCommand {
         #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
         dt: f64,
         /// Trajectory CSV to write (the PNG goes next to it, same name, `.png`).
-        #[arg(long, default_value = "results/drop/traj.csv")]
+        #[arg(long, default_value = "runs/drop/traj.csv")]
         out: PathBuf,
         /// A reference CSV with `t` and `z` columns (e.g. a PyBullet or MuJoCo drop) to plot
         /// against ours and to report the height error; repeat for several.
@@ -57,7 +57,7 @@ pub enum SimCommand {
         #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
         dt: f64,
         /// Output directory (stand.csv, stand.png).
-        #[arg(long, default_value = "results/stand")]
+        #[arg(long, default_value = "runs/stand")]
         out: PathBuf,
         /// Simulator settings TOML; defaults otherwise.
         #[arg(long)]
@@ -70,7 +70,8 @@ pub enum SimCommand {
 
 /// Logging interval of both commands (s), as in the reference CSVs.
 const LOG_INTERVAL: f64 = 0.01;
-/// Nominal standing height of the A1 trunk origin with the feet just touching (m, NOTES.md).
+/// Nominal standing height of the A1 trunk origin with the feet just touching (m): at the pose
+/// (0, 0.9, −1.8) rad the foot is under the thigh joint, 0.2686 m below the trunk origin.
 const STAND_HEIGHT: f64 = 0.2686;
 
 /// Run one `sim` subcommand.
