@@ -11,7 +11,7 @@
 //! (`--ghost mptg`) or with other main points. Prints a JSON summary (bytes, frames, ending).
 //! Refuses to write into committed results unless `--overwrite`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
