@@ -2,6 +2,7 @@
 //! and the jump tasks of 3M-DRL ([`JumpEnv`]: `plane`, `platform`) with their stage machine
 //! ([`stage`]), rewards ([`reward`]) and jump metrics ([`metrics`]).
 
+pub mod autoreset_mode;
 pub mod env;
 pub mod error;
 pub mod jump;
@@ -16,6 +17,7 @@ pub mod state;
 pub mod trials;
 pub mod vec_env;
 
+pub use autoreset_mode::AutoresetMode;
 pub use env::{Env, InfoEntry, Transition, check_action};
 pub use error::EnvError;
 pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};

@@ -9,11 +9,17 @@
 //!
 //! # Autoreset
 //!
-//! When environment `i` terminates or truncates in [`VecEnv::step`], the observation that
-//! ended the episode is kept in [`VecEnv::final_obs`] (the bootstrap state of a truncation),
-//! the environment is reset at once and [`VecEnv::obs`] holds the new episode's first
-//! observation (Gymnasium's "same-step" autoreset, with `final_obs` in place of
-//! `info["final_obs"]`).
+//! [`AutoresetMode::SameStep`] (the default): when environment `i` terminates or truncates in
+//! [`VecEnv::step`], the observation that ended the episode is kept in [`VecEnv::final_obs`]
+//! (the bootstrap state of a truncation), the environment is reset at once and
+//! [`VecEnv::obs`] holds the new episode's first observation (Gymnasium's SAME_STEP, with
+//! `final_obs` in place of `info["final_obs"]`).
+//!
+//! [`AutoresetMode::NextStep`] ([`VecEnv::with_autoreset_mode`]): the step that ends the
+//! episode leaves its final observation in `obs` (and `final_obs`); the next step ignores
+//! environment `i`'s action, resets it and reports the new episode's first observation with
+//! reward 0, both flags false (Gymnasium's NEXT_STEP). Either way episode `e` of environment
+//! `i` starts from the same seed, so the two modes give the same episodes.
 //!
 //! # Seeds
 //!
@@ -30,6 +36,7 @@
 
 use rayon::prelude::*;
 
+use crate::autoreset_mode::AutoresetMode;
 use crate::env::{Env, check_action};
 use crate::error::EnvError;
 
@@ -57,13 +64,70 @@ struct Slot {
     ret: f64,
     /// Return and length of the episode that ended at the last step.
     ended: (f64, u64),
+    /// NEXT_STEP: the episode ended at the last step, the next step resets.
+    reset_pending: bool,
     error: Option<EnvError>,
+}
+
+impl Slot {
+    /// Environment `i`'s share of [`VecEnv::step`]: its action `act`, the observation buffer
+    /// `obs` (after any autoreset) and `last` (before it); its reward and flags.
+    fn step(
+        &mut self,
+        i: usize,
+        seed: u64,
+        mode: AutoresetMode,
+        act: &[f32],
+        obs: &mut [f32],
+        last: &mut [f32],
+    ) -> (f64, bool, bool) {
+        if self.reset_pending {
+            self.reset_pending = false;
+            self.error = self
+                .env
+                .reset(episode_seed(seed, i, self.episodes), obs)
+                .err();
+            last.copy_from_slice(obs);
+            return (0.0, false, false);
+        }
+        let tr = match self.env.step(act, last) {
+            Ok(tr) => tr,
+            Err(e) => {
+                self.error = Some(e);
+                return (0.0, false, false);
+            }
+        };
+        self.steps += 1;
+        self.ret += tr.reward;
+        let done = tr.terminated || tr.truncated;
+        if done {
+            self.ended = (self.ret, self.steps);
+            self.episodes += 1;
+            self.steps = 0;
+            self.ret = 0.0;
+        }
+        match mode {
+            AutoresetMode::SameStep if done => {
+                self.error = self
+                    .env
+                    .reset(episode_seed(seed, i, self.episodes), obs)
+                    .err();
+            }
+            AutoresetMode::NextStep if done => {
+                self.reset_pending = true;
+                obs.copy_from_slice(last);
+            }
+            _ => obs.copy_from_slice(last),
+        }
+        (tr.reward, tr.terminated, tr.truncated)
+    }
 }
 
 /// N environments of one task, stepped in parallel (module doc).
 pub struct VecEnv {
     slots: Vec<Slot>,
     seed: u64,
+    mode: AutoresetMode,
     obs_dim: usize,
     act_dim: usize,
     /// Current observations (N × obs_dim): after an autoreset, the new episode's first.
@@ -118,10 +182,12 @@ impl VecEnv {
                     steps: 0,
                     ret: 0.0,
                     ended: (0.0, 0),
+                    reset_pending: false,
                     error: None,
                 })
                 .collect(),
             seed,
+            mode: AutoresetMode::default(),
             obs_dim: o,
             act_dim: a,
             obs: vec![0.0; n * o],
@@ -132,6 +198,15 @@ impl VecEnv {
         })
     }
 
+    /// The batch with autoreset `mode` (module doc; the default is SAME_STEP).
+    pub fn with_autoreset_mode(mut self, mode: AutoresetMode) -> Self {
+        self.mode = mode;
+        self
+    }
+    /// Its autoreset mode.
+    pub fn autoreset_mode(&self) -> AutoresetMode {
+        self.mode
+    }
     /// Number of environments N.
     pub fn num_envs(&self) -> usize {
         self.slots.len()
@@ -156,7 +231,8 @@ impl VecEnv {
     pub fn obs(&self) -> &[f32] {
         &self.obs
     }
-    /// The observations the last step produced, before autoreset (N × obs_dim).
+    /// The observations the last step produced, before a SAME_STEP autoreset (N × obs_dim;
+    /// NEXT_STEP: equal to `obs`).
     pub fn final_obs(&self) -> &[f32] {
         &self.final_obs
     }
@@ -172,7 +248,8 @@ impl VecEnv {
     pub fn truncated(&self) -> &[bool] {
         &self.truncated
     }
-    /// Environment `i`'s episode ended at the last step (and it was reset).
+    /// Environment `i`'s episode ended at the last step (SAME_STEP: and it was reset;
+    /// NEXT_STEP: the next step resets it).
     pub fn done(&self, i: usize) -> bool {
         self.terminated[i] || self.truncated[i]
     }
@@ -209,6 +286,7 @@ impl VecEnv {
             .for_each(|(i, (slot, obs))| {
                 slot.steps = 0;
                 slot.ret = 0.0;
+                slot.reset_pending = false;
                 slot.error = slot
                     .env
                     .reset(episode_seed(seed, i, slot.episodes), obs)
@@ -240,6 +318,7 @@ impl VecEnv {
         slot.episodes = episode;
         slot.steps = 0;
         slot.ret = 0.0;
+        slot.reset_pending = false;
         for (k, act) in actions.chunks_exact(a).enumerate() {
             let tr = slot.env.step(act, obs)?;
             slot.steps += 1;
@@ -254,7 +333,7 @@ impl VecEnv {
     }
 
     /// Apply `actions` (N × act_dim) to every environment in parallel; autoreset those whose
-    /// episode ends (module doc). A wrong size or a non-finite action is an error naming the
+    /// episode ends, or ended at the last step under NEXT_STEP (module doc). A wrong size or a non-finite action is an error naming the
     /// environment, raised before any environment moves.
     pub fn step(&mut self, actions: &[f32]) -> Result<(), EnvError> {
         let (o, a, n) = (self.obs_dim, self.act_dim, self.slots.len());
@@ -267,7 +346,7 @@ impl VecEnv {
         for (i, act) in actions.chunks_exact(a).enumerate() {
             check_action(act, a).map_err(|e| EnvError::Task(format!("environment {i}: {e}")))?;
         }
-        let seed = self.seed;
+        let (seed, mode) = (self.seed, self.mode);
         self.slots
             .par_iter_mut()
             .zip(self.obs.par_chunks_mut(o))
@@ -278,28 +357,7 @@ impl VecEnv {
             .zip(self.truncated.par_iter_mut())
             .enumerate()
             .for_each(|(i, ((((((slot, obs), last), act), rew), term), trunc))| {
-                let tr = match slot.env.step(act, last) {
-                    Ok(tr) => tr,
-                    Err(e) => {
-                        slot.error = Some(e);
-                        return;
-                    }
-                };
-                slot.steps += 1;
-                slot.ret += tr.reward;
-                (*rew, *term, *trunc) = (tr.reward, tr.terminated, tr.truncated);
-                if tr.terminated || tr.truncated {
-                    slot.ended = (slot.ret, slot.steps);
-                    slot.episodes += 1;
-                    slot.steps = 0;
-                    slot.ret = 0.0;
-                    slot.error = slot
-                        .env
-                        .reset(episode_seed(seed, i, slot.episodes), obs)
-                        .err();
-                } else {
-                    obs.copy_from_slice(last);
-                }
+                (*rew, *term, *trunc) = slot.step(i, seed, mode, act, obs, last);
             });
         self.first_error()
     }

@@ -1,7 +1,9 @@
 //! A step of the jump task, of Pendulum and of a [`VecEnv`] of either (autoresets included)
 //! allocates nothing once warmed up, counted by an instrumented global allocator.
 
-use lunar_env::{Env, JumpEnv, JumpSettings, Pendulum, RandomisationSettings, VecEnv};
+use lunar_env::{
+    AutoresetMode, Env, JumpEnv, JumpSettings, Pendulum, RandomisationSettings, VecEnv,
+};
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 use std::alloc::System;
 
@@ -57,9 +59,10 @@ fn batch_steps_allocate_nothing() {
         .num_threads(2)
         .build()
         .unwrap();
-    let cases: [Case; 3] = [
+    let cases: [Case; 4] = [
         // 0.6-s episodes (30 steps): the measured 90 steps hold three autoresets per env
         ("plane", (0..4).map(|_| plane(0.6)).collect(), 90),
+        ("plane next-step", (0..4).map(|_| plane(0.6)).collect(), 93),
         (
             "plane randomised",
             (0..4).map(|_| randomised_plane()).collect(),
@@ -75,6 +78,9 @@ fn batch_steps_allocate_nothing() {
     ];
     for (name, envs, steps) in cases {
         let mut batch = VecEnv::new(envs, 1).unwrap();
+        if name.ends_with("next-step") {
+            batch = batch.with_autoreset_mode(AutoresetMode::NextStep);
+        }
         let actions = vec![0.3f32; batch.num_envs() * batch.act_dim()];
         pool.install(|| {
             batch.reset().unwrap();

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use lunar_env::{JumpEnv, Task, time_for_jumps};
+use lunar_env::{AutoresetMode, JumpEnv, Task, time_for_jumps};
 use lunar_rl::TrainConfig;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
@@ -170,9 +170,10 @@ impl Env {
     }
 }
 
-/// N environments of one task stepped in parallel by `lunar_env::VecEnv` (same-step autoreset:
-/// where an episode ends, `obs` is the next episode's first observation and `final_obs` the
-/// one that ended it), with the GIL released while they step.
+/// N environments of one task stepped in parallel by `lunar_env::VecEnv`, with the GIL
+/// released while they step. Autoreset `SameStep` (where an episode ends, `obs` is the next
+/// episode's first observation and `final_obs` the one that ended it) or `NextStep` (the next
+/// step resets it, reward 0 and flags false; `lunar_env::AutoresetMode`).
 #[pyclass(module = "lunar_leap._lunar_leap", unsendable)]
 #[derive(Debug)]
 pub struct VecEnv {
@@ -180,6 +181,7 @@ pub struct VecEnv {
     config: String,
     task: String,
     run: Option<String>,
+    mode: AutoresetMode,
 }
 
 impl VecEnv {
@@ -189,6 +191,7 @@ impl VecEnv {
         run: Option<&str>,
         num_envs: usize,
         seed: u64,
+        mode: AutoresetMode,
     ) -> anyhow::Result<lunar_env::VecEnv> {
         if num_envs == 0 {
             anyhow::bail!("invalid argument `num_envs`: 0 (at least one environment)");
@@ -196,29 +199,39 @@ impl VecEnv {
         let envs = (0..num_envs)
             .map(|_| make_env(config, task, run))
             .collect::<anyhow::Result<Vec<_>>>()?;
-        Ok(lunar_env::VecEnv::new(envs, seed)?)
+        Ok(lunar_env::VecEnv::new(envs, seed)?.with_autoreset_mode(mode))
     }
 }
 
 #[pymethods]
 impl VecEnv {
-    /// `VecEnv(config, task, num_envs, seed=0, run=None)`.
+    /// `VecEnv(config, task, num_envs, seed=0, run=None, autoreset_mode="SameStep")`
+    /// (`autoreset_mode`: Gymnasium's `SameStep` or `NextStep`).
     #[new]
-    #[pyo3(signature = (config, task, num_envs, seed=0, run=None))]
+    #[pyo3(signature = (config, task, num_envs, seed=0, run=None, autoreset_mode="SameStep"))]
     fn new(
         config: &str,
         task: &str,
         num_envs: usize,
         seed: u64,
         run: Option<&str>,
+        autoreset_mode: &str,
     ) -> PyResult<Self> {
-        let envs = Self::batch(config, task, run, num_envs, seed).map_err(value_error)?;
+        let mode: AutoresetMode = autoreset_mode.parse().map_err(value_error)?;
+        let envs = Self::batch(config, task, run, num_envs, seed, mode).map_err(value_error)?;
         Ok(Self {
             envs,
             config: config.to_string(),
             task: task.to_string(),
             run: run.map(str::to_string),
+            mode,
         })
+    }
+
+    /// Autoreset mode, Gymnasium's name (`SameStep`, `NextStep`).
+    #[getter]
+    fn autoreset_mode(&self) -> &'static str {
+        self.mode.name()
     }
 
     /// Number of environments N.
@@ -253,8 +266,9 @@ impl VecEnv {
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
         if let Some(s) = seed {
             let n = self.envs.num_envs();
-            self.envs = Self::batch(&self.config, &self.task, self.run.as_deref(), n, s)
-                .map_err(value_error)?;
+            let run = self.run.as_deref();
+            self.envs =
+                Self::batch(&self.config, &self.task, run, n, s, self.mode).map_err(value_error)?;
         }
         let envs = &mut self.envs;
         py.detach(|| envs.reset()).map_err(value_error)?;
@@ -351,7 +365,7 @@ pub fn rust_steps_per_second(
             }
             return Ok(steps as f64 / t.elapsed().as_secs_f64());
         }
-        let mut envs = VecEnv::batch(config, task, None, num_envs, 0)?;
+        let mut envs = VecEnv::batch(config, task, None, num_envs, 0, AutoresetMode::SameStep)?;
         let zero = vec![0.0; num_envs * envs.act_dim()];
         envs.reset()?;
         let t = std::time::Instant::now();

@@ -16,19 +16,34 @@ from ._config import config_toml
 class LunarLeapVectorEnv(gym.vector.VectorEnv):
     """N environments of one task, stepped by Rust's `VecEnv`.
 
-    Autoreset is SAME_STEP (declared in `metadata["autoreset_mode"]`): where an episode ends,
-    the step returns the next episode's first observation and puts the one that ended it in
-    `info["final_obs"]` (mask `info["_final_obs"]`). It is what our batched learners and
-    SB3's VecEnv use, and NEXT_STEP would spend one dead step per episode. Episode `e` of
-    environment `i` starts from `episode_seed(seed, i, e)` (the Rust batch's seeds).
+    `autoreset_mode` (declared in `metadata["autoreset_mode"]`), Gymnasium 1.x's semantics:
+    - `AutoresetMode.SAME_STEP` (default; what our batched learners and SB3's VecEnv use):
+      where an episode ends, the step returns the next episode's first observation and puts
+      the one that ended it in `info["final_obs"]` (mask `info["_final_obs"]`);
+    - `AutoresetMode.NEXT_STEP`: the step that ends an episode returns its final observation;
+      the next step ignores that environment's action, resets it and returns the new first
+      observation with reward 0 and both flags False (one extra step per episode).
+    Either way episode `e` of environment `i` starts from `episode_seed(seed, i, e)` (the Rust
+    batch's seeds), and `info["episode"]` holds the return and length of episodes that ended.
     """
 
     metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
 
-    def __init__(self, task: str, num_envs: int, seed: int = 0, run: str | None = None, **options: Any):
+    def __init__(
+        self,
+        task: str,
+        num_envs: int,
+        seed: int = 0,
+        run: str | None = None,
+        autoreset_mode: AutoresetMode | str = AutoresetMode.SAME_STEP,
+        **options: Any,
+    ):
         self.task = task
         self.config = config_toml(**options)
-        self._envs = _lunar_leap.VecEnv(self.config, task, num_envs, seed, run)
+        mode = autoreset_mode.value if isinstance(autoreset_mode, AutoresetMode) else str(autoreset_mode)
+        self._envs = _lunar_leap.VecEnv(self.config, task, num_envs, seed, run, mode)
+        self.autoreset_mode = AutoresetMode(self._envs.autoreset_mode)
+        self.metadata = {**self.metadata, "autoreset_mode": self.autoreset_mode}
         self.num_envs = num_envs
         o, a = self._envs.obs_dim, self._envs.act_dim
         self.single_observation_space = gym.spaces.Box(-np.inf, np.inf, (o,), np.float32)
@@ -47,8 +62,9 @@ class LunarLeapVectorEnv(gym.vector.VectorEnv):
         info: dict[str, Any] = {}
         done = terminated | truncated
         if done.any():
-            info["final_obs"] = np.where(done[:, None], final_obs, 0.0).astype(np.float32)
-            info["_final_obs"] = done
+            if self.autoreset_mode == AutoresetMode.SAME_STEP:
+                info["final_obs"] = np.where(done[:, None], final_obs, 0.0).astype(np.float32)
+                info["_final_obs"] = done
             ret, length = self._envs.ended()
             info["episode"] = {"r": ret, "l": length}
             info["_episode"] = done
@@ -58,7 +74,10 @@ class LunarLeapVectorEnv(gym.vector.VectorEnv):
 def sb3_vec_env(task: str, num_envs: int, seed: int = 0, **options: Any):
     """An SB3 `VecEnv` over `LunarLeapVectorEnv` (SB3 does not take gymnasium.vector):
     `terminal_observation` and `TimeLimit.truncated` in the infos of ended episodes, as
-    SB3's own vectorised environments give them. Needs stable-baselines3."""
+    SB3's own vectorised environments give them (SB3 resets in the same step: no
+    `autoreset_mode` option). Needs stable-baselines3."""
+    if "autoreset_mode" in options:
+        raise ValueError("invalid option `autoreset_mode`: SB3's VecEnv resets in the same step")
     from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
     class LunarLeapSB3VecEnv(VecEnv):
