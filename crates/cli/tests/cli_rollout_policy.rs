@@ -98,3 +98,53 @@ fn rollout_policy_errors_are_named() {
     ]);
     assert_exit_naming(&o, 1, "--settings");
 }
+
+fn eval_with(settings: Option<&str>, name: &str) -> std::process::Output {
+    let seed0 = repo("results/3m-drl/seed0");
+    let out = tmp(name);
+    let mut args = vec![
+        "eval".to_string(),
+        "--run".into(),
+        seed0.to_str().unwrap().into(),
+        "--best".into(),
+        "--episodes".into(),
+        "1".into(),
+        "--jumps".into(),
+        "2".into(),
+        "--seed".into(),
+        "1000".into(),
+        "--no-plots".into(),
+        "--out".into(),
+        out.to_str().unwrap().into(),
+    ];
+    if let Some(text) = settings {
+        let file = tmp(&format!("{name}.toml"));
+        std::fs::write(&file, text).unwrap();
+        args.push("--settings".into());
+        args.push(file.to_str().unwrap().into());
+    }
+    let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+    run(&refs)
+}
+
+#[test]
+fn eval_settings_change_the_conditions_not_the_policy() {
+    let ret = |o: &std::process::Output, name: &str| {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        json(tmp(name).join("metrics.json"))["tasks"][0]["returns"][0].clone()
+    };
+    let plain = eval_with(None, "plain");
+    // restating the run's own setting changes nothing, to the bit
+    let same = eval_with(Some("[randomisation]\npitch_kick = 0.0\n"), "same");
+    assert_eq!(ret(&plain, "plain"), ret(&same, "same"));
+    // a pitch kick at every lift-off changes the episode
+    let kicked = eval_with(Some("[randomisation]\npitch_kick = 0.3\n"), "kicked");
+    assert_ne!(ret(&plain, "plain"), ret(&kicked, "kicked"));
+    // an unknown key is named, and nothing is written
+    let bad = eval_with(Some("nonsense_key = 1\n"), "bad");
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("nonsense_key"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!tmp("bad").join("metrics.json").exists());
+}

@@ -38,6 +38,23 @@ pub trait Env: Send {
     fn info(&self) -> &[InfoEntry] {
         &[]
     }
+    /// What the episode so far did as jumps (jump tasks); `None` for tasks without jumps.
+    fn episode_stats(&self) -> Option<EpisodeStats> {
+        None
+    }
+}
+
+/// An episode's jumps so far ([`Env::episode_stats`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EpisodeStats {
+    /// Jumps completed (landed).
+    pub jumps: usize,
+    /// Mean apex height of those jumps above the surface each left (m); NaN without a jump.
+    pub mean_apex: f64,
+    /// Mean distance per jump (m); NaN without a jump.
+    pub mean_distance: f64,
+    /// The episode ended in a fall.
+    pub fell: bool,
 }
 
 /// Check an action's size and finiteness (shared by every environment).

@@ -56,7 +56,7 @@ use lunar_sim::{SimError, SimSettings, StepInfo, World, quat_to_rpy};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::env::{Env, InfoEntry, Transition, check_action};
+use crate::env::{Env, EpisodeStats, InfoEntry, Transition, check_action};
 use crate::error::EnvError;
 use crate::metrics::{JumpMetrics, JumpTracker, TrackSample};
 use crate::randomiser::{EpisodeDraw, Randomiser};
@@ -327,7 +327,8 @@ impl JumpEnv {
 
     /// The residual bound of joint `j` (rad) for the next control step: `action_bound` × its
     /// joint type's `action_bound_scale` (joints are hip, thigh, knee per leg), × the
-    /// `stance_bound_scale` when a foot touches the ground now.
+    /// `stance_bound_scale` when a foot touches the ground now, × the current stage's
+    /// `stage_bound_scale`.
     pub fn joint_bound(&self, j: usize) -> f64 {
         self.type_bound(j) * self.phase_bound_scale()
     }
@@ -348,13 +349,15 @@ impl JumpEnv {
         self.settings.action_bound * self.settings.action_bound_scale[j % 3]
     }
 
-    /// The bound's phase multiplier: `stance_bound_scale` with a foot on the ground, else 1.
+    /// The bound's phase multiplier: `stance_bound_scale` with a foot on the ground (else 1)
+    /// × the current stage's `stage_bound_scale`.
     fn phase_bound_scale(&self) -> f64 {
-        if self.state.foot_contact.iter().any(|&c| c) {
+        let stance = if self.state.foot_contact.iter().any(|&c| c) {
             self.settings.stance_bound_scale
         } else {
             1.0
-        }
+        };
+        stance * self.settings.stage_bound_scale[self.stages.stage().index()]
     }
 
     /// The PD targets at prior time `t`: the prior plus this step's residual, or (no-MPTG) the
@@ -568,6 +571,17 @@ impl JumpEnv {
 impl Env for JumpEnv {
     fn name(&self) -> &'static str {
         self.settings.task.name()
+    }
+
+    fn episode_stats(&self) -> Option<EpisodeStats> {
+        let m = self.metrics();
+        let none = m.jumps.is_empty();
+        Some(EpisodeStats {
+            jumps: m.jumps.len(),
+            mean_apex: if none { f64::NAN } else { m.apex.mean },
+            mean_distance: if none { f64::NAN } else { m.distance.mean },
+            fell: m.fell,
+        })
     }
 
     fn obs_dim(&self) -> usize {

@@ -16,7 +16,7 @@ pub mod state;
 pub mod trials;
 pub mod vec_env;
 
-pub use env::{Env, InfoEntry, Transition, check_action};
+pub use env::{Env, EpisodeStats, InfoEntry, Transition, check_action};
 pub use error::EnvError;
 pub use jump::{A1_URDF, ACT_DIM, JumpEnv, OBS_DIM};
 pub use metrics::{

@@ -171,6 +171,11 @@ pub struct JumpSettings {
     /// few mrad in stance (example `residual_phases`), so a small value lets a policy explore
     /// and act in the air without breaking the push and the landing.
     pub stance_bound_scale: f64,
+    /// Multiplies every joint's residual bound during a control step that starts in each
+    /// stage: `[takeoff, flight, landing, recovery]` ([`crate::Stage::index`]), on top of
+    /// `stance_bound_scale`. Each in [0, 1]; default `[1, 1, 1, 1]`. `[1, 0, 0, 0]` lets a
+    /// policy shape the push alone; `[0, 1, 1, 0]` the airborne phase alone.
+    pub stage_bound_scale: [f64; 4],
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -246,6 +251,7 @@ impl Default for JumpSettings {
             action_bound: 0.3,
             action_bound_scale: [1.0; 3],
             stance_bound_scale: 1.0,
+            stage_bound_scale: [1.0; 4],
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -462,6 +468,15 @@ impl JumpSettings {
                 self.stance_bound_scale,
                 "must be in [0, 1] (a multiple of the residual bound in stance)",
             ));
+        }
+        for (k, &v) in self.stage_bound_scale.iter().enumerate() {
+            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
+                return Err(bad(
+                    &format!("stage_bound_scale[{k}]"),
+                    v,
+                    "must be in [0, 1] (takeoff, flight, landing, recovery multiples of the bound)",
+                ));
+            }
         }
         if !fin_pos(self.time_limit) {
             return Err(bad(

@@ -64,6 +64,12 @@ impl Perturbation {
             k if k > 0.0 => k,
             _ => 1.0,
         };
+        let stage = settings
+            .stage_bound_scale
+            .iter()
+            .filter(|&&k| k > 0.0)
+            .fold(1.0f64, |m, &k| m.min(k));
+        let stance = stance * stage;
         let tightest = settings
             .action_bound_scale
             .iter()
@@ -77,7 +83,8 @@ impl Perturbation {
                 self.residual_noise,
                 &format!(
                     "exceeds the task's smallest joint bound {tightest} rad (action_bound × \
-                     action_bound_scale × stance_bound_scale): the residual would be clipped"
+                     action_bound_scale × stance_bound_scale × stage_bound_scale): the residual would be \
+                     clipped"
                 ),
             ));
         }

@@ -399,6 +399,57 @@ fn stance_bound_scale_shrinks_the_residual_only_with_a_foot_down() {
 }
 
 #[test]
+fn stage_bound_scale_lets_the_residual_act_in_takeoff_alone() {
+    let (mut e, mut obs) = env(JumpSettings {
+        velocity_feedforward: false,
+        action_bound: 0.05,
+        stage_bound_scale: [1.0, 0.0, 0.0, 0.0],
+        ..JumpSettings::default()
+    });
+    // takeoff: the full bound
+    assert_eq!(e.stage(), Stage::Takeoff);
+    e.step(&[1.0; ACT_DIM], &mut obs).unwrap();
+    for j in 0..ACT_DIM {
+        assert!((e.residual()[j] - 0.05).abs() < 1e-15, "joint {j}");
+    }
+    // every later stage: no residual, whatever the action
+    let mut seen = [false; 4];
+    for _ in 0..400 {
+        let stage = e.stage();
+        let t = e.step(&[1.0; ACT_DIM], &mut obs).unwrap();
+        seen[stage.index()] = true;
+        let want = if stage == Stage::Takeoff { 0.05 } else { 0.0 };
+        for j in 0..ACT_DIM {
+            assert!(
+                (e.residual()[j] - want).abs() < 1e-15,
+                "stage {stage:?}, joint {j}: {}",
+                e.residual()[j]
+            );
+        }
+        if t.terminated || t.truncated {
+            break;
+        }
+    }
+    assert!(seen[1], "no flight within 8 s");
+}
+
+#[test]
+fn stage_bound_scale_out_of_range_is_named() {
+    for bad in [-0.1, 1.5, f64::NAN] {
+        let mut scale = [1.0; 4];
+        scale[2] = bad;
+        let s = JumpSettings {
+            stage_bound_scale: scale,
+            ..JumpSettings::default()
+        };
+        match JumpEnv::new(s) {
+            Err(EnvError::Setting { key, .. }) => assert_eq!(key, "stage_bound_scale[2]"),
+            other => panic!("{bad}: {:?}", other.err()),
+        }
+    }
+}
+
+#[test]
 fn stance_bound_scale_out_of_range_is_named() {
     for bad in [-0.1, 1.5, f64::NAN, f64::INFINITY] {
         let s = JumpSettings {

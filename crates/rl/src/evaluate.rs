@@ -11,7 +11,7 @@ use crate::rng::Rng;
 use crate::train::CHECKPOINT_FILE;
 use crate::trainer::penalized_reward;
 use crate::trainer_checkpoint::{read_config, read_dims};
-use lunar_env::{Env, Transition};
+use lunar_env::{Env, EpisodeStats, Transition};
 use serde::Serialize;
 use std::path::Path;
 
@@ -134,6 +134,15 @@ impl Actor for crate::ppo::PpoPolicy {
     }
 }
 
+/// One deterministic evaluation episode: its return and, on jump tasks, its jumps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EvalEpisode {
+    /// Sum of the environment's rewards.
+    pub ret: f64,
+    /// The episode's jumps ([`Env::episode_stats`]); `None` for tasks without jumps.
+    pub stats: Option<EpisodeStats>,
+}
+
 /// Deterministic (mean-action) evaluation of `actor`: episodes with seeds
 /// `EVAL_SEED_BASE + i`, run in parallel on `envs` (rayon; episode i on environment
 /// i mod `envs.len()`). Each episode depends on its seed alone, so the returns are the same
@@ -144,6 +153,19 @@ pub fn eval_episodes(
     episodes: u64,
     max_steps: u64,
 ) -> Result<Vec<f64>, RlError> {
+    Ok(eval_episode_stats(actor, envs, episodes, max_steps)?
+        .into_iter()
+        .map(|e| e.ret)
+        .collect())
+}
+
+/// [`eval_episodes`] with each episode's jumps as well.
+pub fn eval_episode_stats(
+    actor: &dyn Actor,
+    envs: &mut [Box<dyn Env>],
+    episodes: u64,
+    max_steps: u64,
+) -> Result<Vec<EvalEpisode>, RlError> {
     use rayon::prelude::*;
     if envs.is_empty() {
         return Err(RlError::config(
@@ -152,7 +174,7 @@ pub fn eval_episodes(
         ));
     }
     let e = envs.len();
-    let per_env: Vec<Result<Vec<(u64, f64)>, RlError>> = envs
+    let per_env: Vec<Result<Vec<(u64, EvalEpisode)>, RlError>> = envs
         .par_iter_mut()
         .enumerate()
         .map(|(k, env)| {
@@ -160,14 +182,21 @@ pub fn eval_episodes(
             (k as u64..episodes)
                 .step_by(e)
                 .map(|i| {
-                    run_episode(
+                    let end = run_episode(
                         env.as_mut(),
                         EVAL_SEED_BASE + i,
                         max_steps,
                         &mut *act,
                         &mut |_, _| false,
-                    )
-                    .map(|end| (i, end.ret))
+                    )?;
+                    let stats = env.episode_stats();
+                    Ok((
+                        i,
+                        EvalEpisode {
+                            ret: end.ret,
+                            stats,
+                        },
+                    ))
                 })
                 .collect()
         })
@@ -178,6 +207,39 @@ pub fn eval_episodes(
     }
     all.sort_by_key(|&(i, _)| i);
     Ok(all.into_iter().map(|(_, r)| r).collect())
+}
+
+/// The jump rows an evaluation adds to the training log (jump tasks only):
+/// `charts/eval_jumps` (mean jumps per episode), `charts/eval_fell` (fraction of episodes
+/// that fell), `charts/eval_apex` and `charts/eval_distance` (means over the episodes' jumps,
+/// left out when no episode jumped).
+pub fn eval_jump_rows(episodes: &[EvalEpisode]) -> Vec<(&'static str, f64)> {
+    let stats: Vec<EpisodeStats> = episodes.iter().filter_map(|e| e.stats).collect();
+    if stats.is_empty() {
+        return Vec::new();
+    }
+    let n = stats.len() as f64;
+    let jumps: usize = stats.iter().map(|s| s.jumps).sum();
+    let mut rows = vec![
+        ("charts/eval_jumps", jumps as f64 / n),
+        (
+            "charts/eval_fell",
+            stats.iter().filter(|s| s.fell).count() as f64 / n,
+        ),
+    ];
+    if jumps > 0 {
+        let weighted = |f: fn(&EpisodeStats) -> f64| {
+            stats
+                .iter()
+                .filter(|s| s.jumps > 0)
+                .map(|s| f(s) * s.jumps as f64)
+                .sum::<f64>()
+                / jumps as f64
+        };
+        rows.push(("charts/eval_apex", weighted(|s| s.mean_apex)));
+        rows.push(("charts/eval_distance", weighted(|s| s.mean_distance)));
+    }
+    rows
 }
 
 /// The critic against the truth on one deterministic episode: min_k Q_θk(s_t, a_t) next to

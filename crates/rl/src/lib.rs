@@ -37,8 +37,9 @@ pub use config::{Algo, MultitaskConfig, PpoConfig, TrainConfig};
 pub use env_factory::{EnvFactory, FnFactory, PendulumTasks};
 pub use error::RlError;
 pub use evaluate::{
-    Actor, EpisodeEnd, EvalSummary, Policy, QCheck, StepView, TaskEval, TaskPolicy, evaluate,
-    load_policy, load_policy_from, q_check, run_episode,
+    Actor, EpisodeEnd, EvalEpisode, EvalSummary, Policy, QCheck, StepView, TaskEval, TaskPolicy,
+    eval_episode_stats, eval_jump_rows, evaluate, load_policy, load_policy_from, q_check,
+    run_episode,
 };
 pub use policy_file::{
     BEST_POLICY_FILE, POLICY_FILE, PolicyFile, PolicyMeta, load_policy_file,

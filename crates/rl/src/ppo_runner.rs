@@ -19,7 +19,7 @@ use crate::checkpoint::{self, Reader, Writer};
 use crate::config::TrainConfig;
 use crate::env_factory::EnvFactory;
 use crate::error::RlError;
-use crate::evaluate::{EVAL_MAX_STEPS, eval_episodes};
+use crate::evaluate::{EVAL_MAX_STEPS, eval_episode_stats, eval_jump_rows};
 use crate::ppo::{Ppo, PpoStats};
 use crate::rng::{Rng, mix_seed};
 use crate::rollout::Rollout;
@@ -251,15 +251,19 @@ impl PpoRunner {
         let mut all = Vec::new();
         for k in 0..self.num_tasks() {
             let pol = &self.ppo.policies[k];
-            let r = eval_episodes(
+            let episodes = eval_episode_stats(
                 pol,
                 &mut self.eval_envs[k],
                 self.config.eval_episodes,
                 EVAL_MAX_STEPS,
             )?;
+            let r: Vec<f64> = episodes.iter().map(|e| e.ret).collect();
             let mean = r.iter().sum::<f64>() / r.len().max(1) as f64;
             self.last_eval[k] = Some(mean);
             self.log_row(k, "charts/eval_return", mean);
+            for (key, v) in eval_jump_rows(&episodes) {
+                self.log_row(k, key, v);
+            }
             all.push(r);
         }
         Ok(all)

@@ -7,7 +7,10 @@ use crate::common::Acting;
 use crate::config::TrainConfig;
 use crate::env_factory::EnvFactory;
 use crate::error::RlError;
-use crate::evaluate::{EVAL_MAX_STEPS, EVAL_SEED_BASE, TaskEval, eval_episodes, q_check};
+use crate::evaluate::{
+    EVAL_MAX_STEPS, EVAL_SEED_BASE, TaskEval, eval_episode_stats, eval_episodes, eval_jump_rows,
+    q_check,
+};
 use crate::replay::{Batch, ReplayBuffer};
 use crate::rng::{Rng, mix_seed};
 use crate::train::LOG_HEADER;
@@ -459,15 +462,18 @@ impl Trainer {
         if crossed(before, self.step, self.config.eval_every) {
             self.evaluated = true;
             for k in 0..self.num_tasks() {
-                let r = eval_episodes(
+                let episodes = eval_episode_stats(
                     &self.agents[k],
                     &mut self.eval_envs[k],
                     self.config.eval_episodes,
                     EVAL_MAX_STEPS,
                 )?;
-                let mean = r.iter().sum::<f64>() / r.len() as f64;
+                let mean = episodes.iter().map(|e| e.ret).sum::<f64>() / episodes.len() as f64;
                 self.last_eval[k] = Some(mean);
                 self.log_row(k, "charts/eval_return", mean);
+                for (key, v) in eval_jump_rows(&episodes) {
+                    self.log_row(k, key, v);
+                }
                 let check = q_check(
                     &mut self.agents[k],
                     self.eval_envs[k][0].as_mut(),

@@ -2,7 +2,9 @@
 //! any number of environments and threads.
 
 use lunar_env::{Env, JumpEnv, JumpSettings, ResetSettings};
-use lunar_rl::evaluate::{EVAL_SEED_BASE, eval_episodes, run_episode};
+use lunar_rl::evaluate::{
+    EVAL_SEED_BASE, eval_episode_stats, eval_episodes, eval_jump_rows, run_episode,
+};
 use lunar_rl::rng::Rng;
 use lunar_rl::{Agent, TrainConfig};
 
@@ -68,4 +70,60 @@ fn parallel_evaluation_equals_the_serial_episode_loop() {
         let bits: Vec<u64> = r.iter().map(|x| x.to_bits()).collect();
         assert_eq!(bits, serial, "{threads} threads, {envs} environments");
     }
+}
+
+#[test]
+fn evaluation_reports_each_episodes_jumps_as_the_env_counts_them() {
+    // MPTG alone (a zero action) jumps; the stats equal the environment's own metrics
+    let mut env = JumpEnv::new(JumpSettings {
+        time_limit: 8.0,
+        ..JumpSettings::default()
+    })
+    .unwrap();
+    let end = run_episode(
+        &mut env,
+        EVAL_SEED_BASE,
+        10_000,
+        &mut |_, a| a.fill(0.0),
+        &mut |_, _| false,
+    )
+    .unwrap();
+    let m = env.metrics();
+    assert!(!m.jumps.is_empty(), "the prior jumps within 8 s");
+    struct Zero;
+    impl lunar_rl::Actor for Zero {
+        fn acting(&self) -> lunar_rl::evaluate::ActFn<'_> {
+            Box::new(|_, a| a.fill(0.0))
+        }
+    }
+    let mut batch: Vec<Box<dyn Env>> = vec![Box::new(
+        JumpEnv::new(JumpSettings {
+            time_limit: 8.0,
+            ..JumpSettings::default()
+        })
+        .unwrap(),
+    )];
+    let eps = eval_episode_stats(&Zero, &mut batch, 1, 10_000).unwrap();
+    assert_eq!(eps[0].ret.to_bits(), end.ret.to_bits());
+    let s = eps[0].stats.expect("a jump task has stats");
+    assert_eq!(s.jumps, m.jumps.len());
+    assert_eq!(s.mean_apex.to_bits(), m.apex.mean.to_bits());
+    assert_eq!(s.mean_distance.to_bits(), m.distance.mean.to_bits());
+    assert_eq!(s.fell, m.fell);
+    let rows = eval_jump_rows(&eps);
+    let get = |k: &str| rows.iter().find(|(key, _)| *key == k).map(|(_, v)| *v);
+    assert_eq!(get("charts/eval_jumps"), Some(m.jumps.len() as f64));
+    assert_eq!(get("charts/eval_apex"), Some(m.apex.mean));
+    assert_eq!(
+        get("charts/eval_fell"),
+        Some(if m.fell { 1.0 } else { 0.0 })
+    );
+    // a task without jumps adds no rows
+    assert!(
+        eval_jump_rows(&[lunar_rl::EvalEpisode {
+            ret: 1.0,
+            stats: None
+        }])
+        .is_empty()
+    );
 }

@@ -61,6 +61,12 @@ pub struct EvalArgs {
     /// Allow writing into a directory holding committed (git-tracked) files.
     #[arg(long)]
     pub overwrite: bool,
+    /// Task settings (TOML, `lunar_env::JumpSettings` keys) merged onto the run's `[env]`
+    /// table before the episodes are built: evaluate the same policy under other conditions
+    /// (e.g. `[randomisation] pitch_kick = 0.1`). Keys that change the observation or action
+    /// sizes are refused by the policy's dimension check.
+    #[arg(long)]
+    pub settings: Option<PathBuf>,
 }
 
 /// Evaluation of one task.
@@ -467,6 +473,22 @@ pub fn run(args: EvalArgs) -> Result<()> {
     Ok(())
 }
 
+/// Merges the TOML file at `path` onto the policy's `[env]` table (`eval --settings`).
+fn override_env(policy: &mut Policy, path: &Path) -> Result<()> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("--settings {}", path.display()))?;
+    let top: toml::Table = toml::from_str(&text)
+        .with_context(|| format!("--settings {}: not TOML", path.display()))?;
+    let mut env = policy.config.env.clone().unwrap_or_default();
+    lunar_env::merge_tables(&mut env, &top);
+    policy.config.env = Some(env);
+    policy
+        .config
+        .validate()
+        .with_context(|| format!("--settings {}", path.display()))?;
+    Ok(())
+}
+
 /// Evaluate `args.run`, write metrics.json and the plots (into `--out`, default the run
 /// directory) and return the report. Everything is computed before anything is written.
 pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
@@ -484,6 +506,9 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     } else {
         load_policy(&args.run).with_context(|| format!("run {}", args.run.display()))?
     };
+    if let Some(path) = &args.settings {
+        override_env(&mut policy, path)?;
+    }
     let task = policy.config.task.clone();
     let algo = format!("{:?}", policy.config.algo).to_lowercase();
     let mut traces = Vec::new();

@@ -111,6 +111,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     for dir in &runs {
         let name = run_name(dir);
         let eval = EvalArgs {
+            settings: None,
             run: dir.clone(),
             episodes: args.episodes,
             seed: args.seed,
