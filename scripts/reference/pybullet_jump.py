@@ -40,7 +40,7 @@ needed), or a built binary given by `--lunar-leap PATH`.
 
 usage (regenerates the committed fixture for the default main points):
     python3 scripts/reference/pybullet_jump.py --out tests/fixtures/jump_pb.json
-options: [--main-points assets/mptg/default.toml] [--clock touchdown|open_loop] [--jumps 3]
+options: [--main-points assets/mptg/paper.toml] [--clock touchdown|open_loop] [--jumps 3]
          [--table-dt 0.00025] [--dt 0.001] [--lunar-leap PATH] [--urdf assets/a1/a1.urdf]
 The Rust side: crates/env/tests/pybullet_jump.rs (reads the fixture's own main points and clock).
 """
@@ -82,7 +82,7 @@ def run(urdf, prior, mode, hold_at, jumps, s):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--main-points", default=os.path.join(ROOT, "assets", "mptg", "default.toml"))
+    ap.add_argument("--main-points", default=os.path.join(ROOT, "assets", "mptg", "paper.toml"))
     ap.add_argument("--clock", choices=("touchdown", "open_loop"), default="touchdown")
     ap.add_argument("--jumps", type=int, default=3)
     ap.add_argument("--table-dt", type=float, default=2.5e-4)

@@ -4,7 +4,7 @@
 Drives the `lunar-leap` CLI only (no Python dependencies beyond the standard library):
 
 1. `lunar-leap optimize` refines the main points of ``--main-points`` (default
-   assets/mptg/default.toml) on the plane task;
+   assets/mptg/paper.toml) on the plane task;
 2. `lunar-leap rollout --policy mptg --jumps 20` runs the prior alone (open loop, zero residual)
    with the hand and with the optimised main points: Table 2's apex height and distance
    (mean ± std over the jumps of the episode), jumps completed and falls;
@@ -169,7 +169,7 @@ def svg_lines(path, rows, title):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--main-points", default="assets/mptg/default.toml")
+    ap.add_argument("--main-points", default="assets/mptg/paper.toml")
     ap.add_argument("--out", default="results/priors")
     ap.add_argument("--iterations", type=int, default=20)
     ap.add_argument("--cycles", type=int, default=None, help="objective cycles K (default: the optimiser's)")

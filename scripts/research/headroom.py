@@ -74,7 +74,7 @@ def table(out):
         "knee), scored by the task's return on 4 episodes (seeds 0–3, 1000 control steps, the "
         "reset noise of `assets/train/3m-drl-flight.toml`), 10 iterations × 16 candidates; then "
         "the prior and the best candidate on 20 unseen episodes (seeds 1000–1019). Prior: "
-        "`default` is `assets/mptg/default.toml`; `weak push` is `assets/mptg/weak-push.toml` (the "
+        "`default` is `assets/mptg/paper.toml`; `weak push` is `assets/mptg/weak-push.toml` (the "
         "default with the push shortened to 0.6, apex 0.81 m), through the recipe "
         "`assets/train/3m-drl-weak-prior.toml` (the same reset noise). Gain: the "
         "paired return difference per episode with its 95 % interval. Effort: Σ over the "

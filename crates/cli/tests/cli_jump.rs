@@ -291,8 +291,8 @@ fn rollout_trials_report_survival_clearance_return_and_terms() {
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     let t = &m["trials"];
     assert_eq!(t["n"], 3);
-    // the default prior under these mild perturbations survives every trial, two jumps each
-    // (measured: 3 of 3, 2 jumps, no fall; the bound was `survived <= 3`, which cannot fail)
+    // the default (splayed) prior under these mild perturbations survives every trial, two jumps each
+    // (measured: 3 of 3, 2 jumps, no fall, as the paper prior did; the bound was `survived <= 3`)
     assert_eq!(t["survived"], 3, "{t}");
     for p in t["per_trial"].as_array().unwrap() {
         assert_eq!(

@@ -16,7 +16,7 @@ fn tmp(name: &str) -> PathBuf {
 #[test]
 fn tiny_run_writes_every_output() {
     let out = tmp("tiny");
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let r = run(&[
         "optimize",
         "--main-points",
@@ -55,7 +55,7 @@ fn tiny_run_writes_every_output() {
     let m: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     // the SCP accepts a step only if the exact-penalty merit J + μ·max(0, g_τ − r̄) falls; J
-    // alone may rise when the start violates the torque constraint (the default prior does:
+    // alone may rise when the start violates the torque constraint (the paper prior does:
     // soft maximum 1.65 > 1)
     let scp = &m["config"]["scp"];
     let (mu, rbar) = (
@@ -146,7 +146,7 @@ fn infeasible_min_gap_fails_before_any_solve() {
     let out = tmp("gap");
     let cfg = out.join("opt.toml");
     std::fs::write(&cfg, "[scp]\nmin_gap = 0.6\n").unwrap();
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let r = run(&[
         "optimize",
         "--main-points",
@@ -166,7 +166,7 @@ fn infeasible_min_gap_fails_before_any_solve() {
 #[test]
 fn bad_params_and_unknown_config_keys_are_named() {
     let out = tmp("bad");
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let r = run(&[
         "optimize",
         "--main-points",
@@ -197,7 +197,7 @@ fn bad_params_and_unknown_config_keys_are_named() {
 #[test]
 fn robust_tiny_run_reports_every_scenario() {
     let out = tmp("robust");
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let r = run(&[
         "optimize",
         "--main-points",
@@ -244,7 +244,7 @@ fn robust_tiny_run_reports_every_scenario() {
 #[test]
 fn scenarios_without_robust_is_refused() {
     let out = tmp("scenarios");
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let r = run(&[
         "optimize",
         "--main-points",
@@ -261,7 +261,7 @@ fn scenarios_without_robust_is_refused() {
 /// `iterations.csv`, to 1e-8 relative) and record the mode in `metrics.json`.
 #[test]
 fn gradient_modes_agree() {
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let grad_norm = |mode: &str| -> f64 {
         let out = tmp(&format!("grad-{mode}"));
         let r = run(&[
@@ -305,7 +305,7 @@ fn gradient_modes_agree() {
 
 #[test]
 fn unknown_gradient_mode_is_rejected_by_the_parser() {
-    let mp = repo("assets/mptg/default.toml");
+    let mp = repo("assets/mptg/paper.toml");
     let out = tmp("grad-bogus");
     let r = run(&[
         "optimize",

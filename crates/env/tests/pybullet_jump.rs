@@ -18,7 +18,9 @@
 //! so the test checks the PD law, targets, reset and clock, not the contact model); the second
 //! bounds the default contact's gap (3 %, 50 ms) so that it cannot grow unnoticed.
 //!
-//! Regenerate the fixture after changing the default main points or task settings:
+//! "The default prior" below is the paper-shaped one (`assets/mptg/paper.toml`, the default when
+//! the fixture was made; the splayed default has its own fixture, below). Regenerate after
+//! changing those main points or the task settings:
 //! `python3 scripts/reference/pybullet_jump.py --out tests/fixtures/jump_pb.json`.
 
 use lunar_env::metrics::MIN_RISE;

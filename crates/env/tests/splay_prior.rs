@@ -1,6 +1,6 @@
 //! The splayed prior (`assets/mptg/splay.toml`, `MainPoints::hip_splay`): the feet stand wider,
-//! and MPTG alone survives the random ±0.01 rad per-step residual that fells the default
-//! (issue 9's robustness target; `results/priors/splay/README.md` holds the 20-trial table).
+//! and MPTG alone survives the random ±0.01 rad per-step residual that fells the paper-shaped
+//! prior (`MainPoints::paper_a1`, the default before the splayed one; issue 9's robustness target; `results/priors/splay/README.md` holds the 20-trial table).
 //! The splayed platform prior (`assets/mptg/platform-splay.toml`) likewise keeps every checkpoint.
 //! Release mode: about 20 s.
 
@@ -15,6 +15,20 @@ fn splayed() -> JumpSettings {
         main_points: MainPoints::from_toml_file(path).unwrap(),
         ..JumpSettings::default()
     }
+}
+
+/// The paper-shaped prior, hips at 0.
+fn paper() -> JumpSettings {
+    JumpSettings {
+        main_points: MainPoints::paper_a1(),
+        ..JumpSettings::default()
+    }
+}
+
+#[test]
+fn the_splayed_prior_is_the_default() {
+    assert_eq!(splayed(), JumpSettings::default());
+    assert_ne!(paper(), JumpSettings::default());
 }
 
 /// Lateral distance (m) between the right and left feet after the reset's settling (legs
@@ -33,10 +47,10 @@ fn stance(settings: JumpSettings) -> (f64, [f64; 4]) {
 fn splayed_prior_stands_wider_with_mirrored_hips() {
     let splay = splayed().main_points.hip_splay;
     assert!(splay > 0.1, "{splay}");
-    let (narrow, hips0) = stance(JumpSettings::default());
+    let (narrow, hips0) = stance(paper());
     let (wide, hips) = stance(splayed());
     for h in hips0 {
-        assert!(h.abs() < 0.01, "default hip {h}");
+        assert!(h.abs() < 0.01, "paper hip {h}");
     }
     for (h, sign) in hips.iter().zip([-1.0, 1.0, -1.0, 1.0]) {
         assert!(
@@ -61,10 +75,14 @@ fn residual(rad: f64) -> Perturbation {
 }
 
 #[test]
-fn splayed_prior_survives_the_residual_that_fells_the_default() {
+fn splayed_prior_survives_the_residual_that_fells_the_paper_prior() {
     let noise = residual(0.01);
     let wide = run_trials(&splayed(), &noise, 10, 20, 0).unwrap();
-    let narrow = run_trials(&JumpSettings::default(), &noise, 10, 20, 0).unwrap();
+    let narrow = run_trials(&paper(), &noise, 10, 20, 0).unwrap();
+    eprintln!(
+        "survived 20 jumps: splayed {}/10, paper {}/10",
+        wide.survived, narrow.survived
+    );
     assert!(
         wide.survived >= 9,
         "splayed: {}/10 survive 20 jumps",
@@ -72,7 +90,7 @@ fn splayed_prior_survives_the_residual_that_fells_the_default() {
     );
     assert!(
         narrow.survived <= 3,
-        "default: {}/10 survive 20 jumps",
+        "paper: {}/10 survive 20 jumps",
         narrow.survived
     );
     assert!(wide.apex.mean > 1.9, "splayed apex {:.3} m", wide.apex.mean);

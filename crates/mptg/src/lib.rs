@@ -14,7 +14,7 @@
 //! use lunar_mptg::{LegGeometry, MainPoints, Mptg};
 //! let mptg = Mptg::new(MainPoints::default_a1(), LegGeometry::a1()).unwrap();
 //! let q = mptg.joint_targets(0.0); // FR, FL, RR, RL × (hip, thigh, knee)
-//! assert_eq!(q[0], 0.0);
+//! assert_eq!(q[0], -0.1433); // the default's hips splayed outward (FR: right, so −)
 //! assert!((q[1] - 0.9).abs() < 0.05 && (q[2] + 1.8).abs() < 0.05);
 //! ```
 

@@ -73,11 +73,35 @@ fn is_zero(v: &f64) -> bool {
 }
 
 impl MainPoints {
-    /// The documented default lunar jump for the A1; identical to `assets/mptg/default.toml`
-    /// (see the comments there for the reasoning behind every number). Shape-preserving
-    /// (`pchip`); tuned for robustness with `lunar-env`'s plane task (its PD gains, velocity
-    /// feedforward and touchdown clock): MPTG alone jumps ≈ 2.16 m high and ≈ 3.4 m per jump.
+    /// The default lunar jump for the A1: the robust, splayed prior, identical to
+    /// `assets/mptg/default.toml` and `assets/mptg/splay.toml`. [`MainPoints::paper_a1`]'s shape
+    /// searched again with the hips 0.143 rad outward: MPTG alone jumps ≈ 2.10 m high and
+    /// ≈ 3.28 m per jump on `lunar-env`'s plane task, and survives a random ±0.01 rad per-step
+    /// residual in 18 of 20 trials of 20 jumps (the paper's shape: 1 of 20).
     pub fn default_a1() -> Self {
+        let p = |t, x, z| MainPoint { t, x, z };
+        Self {
+            period: 2.9125,
+            interpolant: Interpolant::Pchip,
+            points: vec![
+                p(0.0000, 0.0000, -0.2500),  // 1 initial posture
+                p(0.5078, 0.0002, -0.1993),  // 2 squat (the path's lowest point)
+                p(0.5857, -0.1291, -0.2920), // 3 bounce: extended, feet far behind
+                p(0.7471, -0.0123, -0.2332), // 4 flight: back to mid-length
+                p(1.7437, 0.0360, -0.3213),  // 5 pre-landing (the touchdown clock holds)
+                p(1.9246, 0.0244, -0.2029),  // 6 landing crouch
+            ],
+            hip_splay: 0.1433,
+        }
+    }
+
+    /// The paper-shaped lunar jump for the A1 (hips at 0, as in 3M-DRL); identical to
+    /// `assets/mptg/paper.toml` (see the comments there for the reasoning behind every number).
+    /// Shape-preserving (`pchip`); tuned with `lunar-env`'s plane task (its PD gains, velocity
+    /// feedforward and touchdown clock): MPTG alone jumps ≈ 2.16 m high and ≈ 3.4 m per jump,
+    /// but a random ±0.01 rad per-step residual fells it in 19 of 20 trials. The default until
+    /// [`MainPoints::default_a1`] replaced it.
+    pub fn paper_a1() -> Self {
         let p = |t, x, z| MainPoint { t, x, z };
         Self {
             period: 2.9585,
@@ -95,7 +119,7 @@ impl MainPoints {
     }
 
     /// The platform task's main points for the A1; identical to `assets/mptg/platform.toml`
-    /// (see the comments there). [`MainPoints::default_a1`] with the push more vertical (feet
+    /// (see the comments there). [`MainPoints::paper_a1`] with the push more vertical (feet
     /// less far behind the hips at point 3): MPTG alone jumps ≈ 1.55 m high and ≈ 1.34 m per
     /// jump, onto the middle of `lunar-env`'s 1 m platform 0.8 m ahead.
     pub fn platform_a1() -> Self {
@@ -104,7 +128,7 @@ impl MainPoints {
             period: 3.0044,
             interpolant: Interpolant::Pchip,
             points: vec![
-                p(0.0000, 0.0000, -0.2500),  // 1 initial posture (the default's)
+                p(0.0000, 0.0000, -0.2500),  // 1 initial posture (the paper's)
                 p(0.5041, 0.0239, -0.1878),  // 2 squat
                 p(0.6039, -0.0883, -0.2945), // 3 bounce: feet less far behind → steeper push
                 p(0.7504, -0.0028, -0.2190), // 4 flight

@@ -32,8 +32,11 @@ fn joint_targets_layout_and_cycle() {
     let q = m.joint_targets(t);
     assert_eq!(q.len(), N_JOINTS);
     let (thigh, knee) = m.leg_angles(t);
-    for leg in 0..4 {
-        assert_eq!(q[3 * leg], 0.0, "hip roll");
+    // legs FR, FL, RR, RL: the default's hips 0.1433 rad outward (right −, left +)
+    let splay = MainPoints::default_a1().hip_splay;
+    assert_eq!(splay, 0.1433);
+    for (leg, side) in [-1.0, 1.0, -1.0, 1.0].into_iter().enumerate() {
+        assert_eq!(q[3 * leg], side * splay, "hip ab/adduction");
         assert_eq!(q[3 * leg + 1], thigh);
         assert_eq!(q[3 * leg + 2], knee);
     }
@@ -160,10 +163,11 @@ fn dual_derivative_wrt_coordinate_and_period() {
 }
 
 /// `hip_splay` puts the hips at −splay on the right legs and +splay on the left (outward), the
-/// sagittal joints unchanged; it round-trips through TOML, and an absent key is the paper's 0.
+/// sagittal joints unchanged; it round-trips through TOML, and an absent key is the paper's 0
+/// (`paper_a1`; the default `default_a1` is splayed 0.1433 rad).
 #[test]
 fn hip_splay_sets_mirrored_outward_hips() {
-    let base = MainPoints::default_a1();
+    let base = MainPoints::paper_a1();
     assert_eq!(base.hip_splay, 0.0);
     assert!(!base.to_toml_string().contains("hip_splay"));
     let text = format!("hip_splay = 0.12\n{}", base.to_toml_string());

@@ -2,15 +2,31 @@
 
 use lunar_mptg::{Culprit, LegGeometry, LegJoint, MainPoint, MainPoints, Mptg, MptgError};
 
-fn default_toml_path() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/mptg/default.toml")
+fn asset(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../assets/mptg")
+        .join(name)
+}
+
+/// `assets/mptg/default.toml` is `default_a1()`, the splayed prior, and so is `splay.toml`, the
+/// name the recipes and committed runs give it; `paper.toml` is `paper_a1()`, hips at 0.
+#[test]
+fn default_toml_equals_default_a1() {
+    let from_file = MainPoints::from_toml_file(asset("default.toml")).unwrap();
+    assert_eq!(from_file, MainPoints::default_a1());
+    assert_eq!(from_file.hip_splay, 0.1433);
+    from_file.validate(&LegGeometry::a1()).unwrap();
+    let splay = MainPoints::from_toml_file(asset("splay.toml")).unwrap();
+    assert_eq!(splay, from_file);
 }
 
 #[test]
-fn default_toml_equals_default_a1() {
-    let from_file = MainPoints::from_toml_file(default_toml_path()).unwrap();
-    assert_eq!(from_file, MainPoints::default_a1());
+fn paper_toml_equals_paper_a1() {
+    let from_file = MainPoints::from_toml_file(asset("paper.toml")).unwrap();
+    assert_eq!(from_file, MainPoints::paper_a1());
+    assert_eq!(from_file.hip_splay, 0.0);
     from_file.validate(&LegGeometry::a1()).unwrap();
+    assert_ne!(from_file, MainPoints::default_a1());
 }
 
 #[test]
@@ -21,37 +37,40 @@ fn platform_toml_equals_platform_a1() {
     assert_eq!(from_file, MainPoints::platform_a1());
     from_file.validate(&LegGeometry::a1()).unwrap();
     assert_ne!(from_file, MainPoints::default_a1());
+    assert_ne!(from_file, MainPoints::paper_a1());
 }
 
 #[test]
 fn toml_round_trip() {
-    let mp = MainPoints::default_a1();
-    let text = mp.to_toml_string();
-    assert_eq!(MainPoints::from_toml_str(&text).unwrap(), mp);
+    for mp in [MainPoints::default_a1(), MainPoints::paper_a1()] {
+        let text = mp.to_toml_string();
+        assert_eq!(MainPoints::from_toml_str(&text).unwrap(), mp);
+    }
 }
 
 #[test]
 fn default_is_a_lunar_jump() {
-    let mp = MainPoints::default_a1();
-    assert_eq!(mp.interpolant, lunar_mptg::Interpolant::Pchip);
-    assert!((2.5..=3.5).contains(&mp.period));
-    let p = &mp.points;
-    assert!((p[0].z + 0.2486).abs() < 0.005, "initial near nominal");
-    assert!(p[1].z > p[0].z, "squat");
-    assert!(
-        p[2].z < -0.28 && p[2].x < -0.05,
-        "bounce extended, foot behind"
-    );
-    assert!(p[3].z > p[2].z, "retracted in flight");
-    assert!(
-        p[4].z < p[3].z && p[4].x > 0.0,
-        "extended, feet ahead before landing"
-    );
-    assert!(p[5].z > p[0].z, "landing crouch");
-    assert!(
-        p[5].t - p[4].t < 0.5,
-        "the crouch follows touchdown quickly"
-    );
+    for mp in [MainPoints::default_a1(), MainPoints::paper_a1()] {
+        assert_eq!(mp.interpolant, lunar_mptg::Interpolant::Pchip);
+        assert!((2.5..=3.5).contains(&mp.period));
+        let p = &mp.points;
+        assert!((p[0].z + 0.2486).abs() < 0.005, "initial near nominal");
+        assert!(p[1].z > p[0].z, "squat");
+        assert!(
+            p[2].z < -0.28 && p[2].x < -0.05,
+            "bounce extended, foot behind"
+        );
+        assert!(p[3].z > p[2].z, "retracted in flight");
+        assert!(
+            p[4].z < p[3].z && p[4].x > 0.0,
+            "extended, feet ahead before landing"
+        );
+        assert!(p[5].z > p[0].z, "landing crouch");
+        assert!(
+            p[5].t - p[4].t < 0.5,
+            "the crouch follows touchdown quickly"
+        );
+    }
 }
 
 /// The paper's cubic-spline gait (the previous default): the validation cases below rely on
@@ -290,7 +309,7 @@ fn spline_sample_beyond_a_joint_limit() {
 fn toml_errors_name_the_file_and_key() {
     let dir = std::env::temp_dir().join(format!("lunar_mptg_test_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let text = std::fs::read_to_string(default_toml_path()).unwrap();
+    let text = std::fs::read_to_string(asset("default.toml")).unwrap();
 
     // Unknown key inside a point.
     let bad = text.replacen("\nx = 0.0\n", "\nx = 0.0\nspeed = 2.0\n", 1);

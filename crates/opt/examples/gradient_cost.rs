@@ -2,7 +2,7 @@
 //! gradient modes (adjoint, forward-mode dual numbers, central finite differences).
 //!
 //! `cargo run --release -p lunar-opt --example gradient_cost -- [main_points.toml] [seconds] [reps]`
-//! (defaults: `assets/mptg/default.toml`, the default K = 5 cycles, 2 repetitions; `seconds`
+//! (defaults: `assets/mptg/paper.toml`, the default K = 5 cycles, 2 repetitions; `seconds`
 //! overrides the horizon). Prints a table per parameter set (6 = times; 18 = times, x, z; 72 =
 //! each leg its own times, x and z, `ParamSet::PerLeg`), the dual chunk sizes for reference
 //! (6 and 18 parameters), and one JSON line with every figure.
@@ -32,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
     let points = match args.get(1) {
         Some(p) => MainPoints::from_toml_file(p)?,
-        None => MainPoints::from_toml_file(format!("{root}/assets/mptg/default.toml"))?,
+        None => MainPoints::from_toml_file(format!("{root}/assets/mptg/paper.toml"))?,
     };
     let duration: Option<f64> = args.get(2).map(|s| s.parse()).transpose()?;
     let reps: usize = args

@@ -44,7 +44,9 @@ fn main_points_file(cfg: &TrainConfig, task: Task) -> Option<(&'static str, &str
 /// task's defaults (`JumpSettings::for_task`: the platform has its own main points), then the
 /// main points the config names for the task, if any (`main_points`, or
 /// `platform_main_points` on the platform): from the run directory's copy when `run` is given
-/// and holds one, else from the file the config names. Errors name the config value.
+/// and holds one, else from the file the config names. A run whose config names no plane
+/// points trained on the default of its day: [`plane_default_of_run`]. Errors name the config
+/// value.
 pub fn jump_settings(cfg: &TrainConfig, task: Task, run: Option<&Path>) -> Result<JumpSettings> {
     let mut settings = match &cfg.env {
         Some(table) => JumpSettings::from_toml_table_for(table, task, "the config's [env] table")
@@ -63,6 +65,8 @@ pub fn jump_settings(cfg: &TrainConfig, task: Task, run: Option<&Path>) -> Resul
             None => MainPoints::from_toml_file(p)
                 .with_context(|| format!("invalid config value `{key}`: {p}"))?,
         };
+    } else if let (Task::Plane, Some(r)) = (task, run) {
+        settings.main_points = plane_default_of_run(r)?;
     }
     settings
         .validate()
@@ -70,9 +74,34 @@ pub fn jump_settings(cfg: &TrainConfig, task: Task, run: Option<&Path>) -> Resul
     Ok(settings)
 }
 
+/// The plane points of a run whose config names none: the copy [`keep_main_points`] wrote of
+/// the default ([`MainPoints::default_a1`], the splayed prior) if the run holds one, else
+/// [`MainPoints::paper_a1`], the default when the run was made (runs from before the splayed
+/// default, e.g. `results/ablations/`, kept no copy of it).
+fn plane_default_of_run(run: &Path) -> Result<MainPoints> {
+    let copy = run.join(MAIN_POINTS_COPY);
+    if !copy.exists() {
+        return Ok(MainPoints::paper_a1());
+    }
+    MainPoints::from_toml_file(&copy).with_context(|| {
+        format!(
+            "invalid copy of the default main points: {}",
+            copy.display()
+        )
+    })
+}
+
 /// Copies the main-point files a fresh run's config names into its directory
-/// ([`MAIN_POINTS_COPY`], [`PLATFORM_MAIN_POINTS_COPY`]).
+/// ([`MAIN_POINTS_COPY`], [`PLATFORM_MAIN_POINTS_COPY`]); a run of the plane whose config
+/// names none keeps the default's points as [`MAIN_POINTS_COPY`], so that it still
+/// evaluates on them once the default changes.
 pub fn keep_main_points(cfg: &TrainConfig, out: &Path) -> Result<()> {
+    if cfg.main_points.is_none() && matches!(cfg.task.as_str(), "plane" | "both") {
+        std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+        let copy = out.join(MAIN_POINTS_COPY);
+        std::fs::write(&copy, MainPoints::default_a1().to_toml_string())
+            .with_context(|| format!("cannot write {}", copy.display()))?;
+    }
     let files = [
         (&cfg.main_points, MAIN_POINTS_COPY),
         (&cfg.platform_main_points, PLATFORM_MAIN_POINTS_COPY),
@@ -207,6 +236,32 @@ mod tests {
         let cfg = jump_cfg(None, Some("platform.toml"));
         let plane = jump_settings(&cfg, Task::Plane, None).unwrap();
         assert_eq!(plane.main_points, MainPoints::default_a1());
+    }
+
+    /// The splayed prior became the default: a committed run that names no plane points (and
+    /// kept no copy, e.g. `results/ablations/`) trained on the paper's, and still evaluates on
+    /// it; a fresh run keeps a copy of the default it trained on.
+    #[test]
+    fn a_run_without_plane_points_keeps_the_default_of_its_day() {
+        let old = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../results/ablations/runs/3m-drl/both/seed0");
+        let old_cfg =
+            TrainConfig::from_toml_str(&std::fs::read_to_string(old.join("config.toml")).unwrap())
+                .unwrap();
+        assert!(old_cfg.main_points.is_none() && !old.join(MAIN_POINTS_COPY).exists());
+        let plane = jump_settings(&old_cfg, Task::Plane, Some(&old)).unwrap();
+        assert_eq!(plane.main_points, MainPoints::paper_a1());
+        let platform = jump_settings(&old_cfg, Task::Platform, Some(&old)).unwrap();
+        assert_eq!(platform.main_points, MainPoints::platform_a1());
+
+        let dir = std::env::temp_dir().join(format!("lunar-tasks-default-{}", std::process::id()));
+        let cfg = jump_cfg(None, None);
+        keep_main_points(&cfg, &dir).unwrap();
+        let plane = jump_settings(&cfg, Task::Plane, Some(&dir)).unwrap();
+        assert_eq!(plane.main_points, MainPoints::default_a1());
+        let platform = jump_settings(&cfg, Task::Platform, Some(&dir)).unwrap();
+        assert_eq!(platform.main_points, MainPoints::platform_a1());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     /// Episode length in control steps of an environment acting with zero residuals.
