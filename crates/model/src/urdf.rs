@@ -649,7 +649,39 @@ struct Tree<'a> {
 /// Names and tree structure: unique names, known links, one parent per link, one root, no
 /// cycle (the error names the loop's joints).
 fn tree(robot: &urdf_rs::Robot) -> Result<Tree<'_>, ModelError> {
-    let (links, joints) = (&robot.links, &robot.joints);
+    let links = &robot.links;
+    let link_index = link_indices(links)?;
+    let (parent_joint, children) = parents(robot, &link_index)?;
+    let roots: Vec<usize> = (0..links.len())
+        .filter(|&i| parent_joint[i].is_none())
+        .collect();
+    if roots.len() > 1 {
+        return Err(ModelError::MultipleRoots {
+            roots: roots.iter().map(|&i| links[i].name.clone()).collect(),
+        });
+    }
+    let tree = Tree {
+        link_index,
+        parent_joint,
+        order: Vec::new(),
+    };
+    let Some(&root) = roots.first() else {
+        return Err(tree.cycle_error(robot, 0));
+    };
+    let order = tree.depth_first(robot, &children, root);
+    if order.len() < links.len() {
+        let mut reached = vec![false; links.len()];
+        for &l in &order {
+            reached[l] = true;
+        }
+        let start = (0..links.len()).find(|&l| !reached[l]).unwrap_or(0);
+        return Err(tree.cycle_error(robot, start));
+    }
+    Ok(Tree { order, ..tree })
+}
+
+/// Each link's index by name; a repeated name is an error naming it.
+fn link_indices(links: &[urdf_rs::Link]) -> Result<HashMap<&str, usize>, ModelError> {
     let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(links.len());
     for (i, l) in links.iter().enumerate() {
         if link_index.insert(l.name.as_str(), i).is_some() {
@@ -658,6 +690,20 @@ fn tree(robot: &urdf_rs::Robot) -> Result<Tree<'_>, ModelError> {
             });
         }
     }
+    Ok(link_index)
+}
+
+/// Each link's parent joint (`None`: a root) and each link's child joints, in <joint> order.
+type Parents = (Vec<Option<usize>>, Vec<Vec<usize>>);
+
+/// Each link's parent joint and each link's child joints (in <joint> order), checking that
+/// joint names are unique, their types supported, their links known, and that no link is its
+/// own parent or has two.
+fn parents(
+    robot: &urdf_rs::Robot,
+    link_index: &HashMap<&str, usize>,
+) -> Result<Parents, ModelError> {
+    let (links, joints) = (&robot.links, &robot.joints);
     let mut joint_seen: HashMap<&str, ()> = HashMap::with_capacity(joints.len());
     let mut parent_joint: Vec<Option<usize>> = vec![None; links.len()];
     let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
@@ -705,67 +751,64 @@ fn tree(robot: &urdf_rs::Robot) -> Result<Tree<'_>, ModelError> {
         parent_joint[c] = Some(ji);
         children[p].push(ji);
     }
-    let roots: Vec<usize> = (0..links.len())
-        .filter(|&i| parent_joint[i].is_none())
-        .collect();
-    if roots.len() > 1 {
-        return Err(ModelError::MultipleRoots {
-            roots: roots.iter().map(|&i| links[i].name.clone()).collect(),
-        });
+    Ok((parent_joint, children))
+}
+
+impl Tree<'_> {
+    /// The link of `joint`'s parent.
+    fn parent_link(&self, robot: &urdf_rs::Robot, joint: usize) -> usize {
+        self.link_index[robot.joints[joint].parent.link.as_str()]
     }
-    let cycle_error = |start: usize| {
+
+    /// Depth-first pre-order over the links reached from `root`, children in <joint> order
+    /// (iterative: no recursion limit).
+    fn depth_first(
+        &self,
+        robot: &urdf_rs::Robot,
+        children: &[Vec<usize>],
+        root: usize,
+    ) -> Vec<usize> {
+        let mut order = Vec::with_capacity(robot.links.len());
+        let mut stack = vec![root];
+        while let Some(l) = stack.pop() {
+            order.push(l);
+            for &j in children[l].iter().rev() {
+                stack.push(self.link_index[robot.joints[j].child.link.as_str()]);
+            }
+        }
+        order
+    }
+
+    /// The loop above `start` when every link has one parent but some are not reached from a
+    /// root: the error names a link on it, its parent joint and all of the loop's joints.
+    fn cycle_error(&self, robot: &urdf_rs::Robot, start: usize) -> ModelError {
+        let (links, joints) = (&robot.links, &robot.joints);
         // Every link has one parent here; walking up from `start` must revisit a link.
         let mut seen = vec![false; links.len()];
         let mut l = start;
         while !seen[l] {
             seen[l] = true;
-            match parent_joint[l] {
-                Some(j) => l = link_index[joints[j].parent.link.as_str()],
+            match self.parent_joint[l] {
+                Some(j) => l = self.parent_link(robot, j),
                 None => break,
             }
         }
         // `l` is on the loop: walk it once more to name all of its joints
         let mut loop_joints = Vec::new();
         let mut k = l;
-        while let Some(j) = parent_joint[k] {
+        while let Some(j) = self.parent_joint[k] {
             loop_joints.push(joints[j].name.clone());
-            k = link_index[joints[j].parent.link.as_str()];
+            k = self.parent_link(robot, j);
             if k == l || loop_joints.len() > links.len() {
                 break;
             }
         }
         ModelError::Cycle {
             link: links[l].name.clone(),
-            joint: parent_joint[l].map_or_else(String::new, |j| joints[j].name.clone()),
+            joint: self.parent_joint[l].map_or_else(String::new, |j| joints[j].name.clone()),
             loop_joints,
         }
-    };
-    let Some(&root) = roots.first() else {
-        return Err(cycle_error(0));
-    };
-
-    // Depth-first pre-order over links, children in <joint> order (iterative: no recursion limit).
-    let mut order = Vec::with_capacity(links.len());
-    let mut stack = vec![root];
-    while let Some(l) = stack.pop() {
-        order.push(l);
-        for &j in children[l].iter().rev() {
-            stack.push(link_index[joints[j].child.link.as_str()]);
-        }
     }
-    if order.len() < links.len() {
-        let mut reached = vec![false; links.len()];
-        for &l in &order {
-            reached[l] = true;
-        }
-        let start = (0..links.len()).find(|&l| !reached[l]).unwrap_or(0);
-        return Err(cycle_error(start));
-    }
-    Ok(Tree {
-        link_index,
-        parent_joint,
-        order,
-    })
 }
 
 /// The dynamics' bodies: every movable joint starts one, fixed joints weld their child into
