@@ -358,9 +358,168 @@ struct Problem<'a> {
     sigma: Vec<f64>,
     /// Foot-distance bounds `(d_lo, d_hi)` (m).
     reach: (f64, f64),
+    /// The subproblem's diagonal Hessian `P`: `ρ/σ_i²` on `d`, 0 on `s`.
+    weights: Vec<f64>,
 }
 
-impl Problem<'_> {
+/// The state of an SCP run between iterations.
+struct Run {
+    /// The current (last accepted) parameters.
+    theta: Vec<f64>,
+    /// The objective, torque ratio and gradients at `theta`.
+    eval: Evaluation,
+    /// Trust radius Δ (s).
+    radius: f64,
+    /// Trial rollouts so far.
+    rollouts: usize,
+    /// Gradient evaluations so far (the start's included).
+    gradients: usize,
+}
+
+impl<'a> Problem<'a> {
+    /// The fixed data of a run from `theta` (the objective's start), and the names of the gaps
+    /// relaxed to the start's own (see [`gap_floors`]).
+    fn new(
+        objective: &'a Objective,
+        settings: &'a ScpSettings,
+        theta: &[f64],
+    ) -> Result<(Self, Vec<String>), OptError> {
+        let set = objective.settings().params;
+        let period = objective.base().period;
+        settings.check_feasible(period)?;
+        let (floors, relaxed) = gap_floors(theta, period, settings.min_gap)?;
+        let sigma: Vec<f64> = (0..theta.len())
+            .map(|i| {
+                if set.is_time(i) {
+                    1.0
+                } else {
+                    settings.position_scale
+                }
+            })
+            .collect();
+        let mut weights: Vec<f64> = (sigma.iter())
+            .map(|s| settings.proximal_weight / (s * s))
+            .collect();
+        weights.push(0.0);
+        let problem = Problem {
+            objective,
+            settings,
+            period,
+            floors,
+            sigma,
+            reach: extension_bounds(objective.geometry(), settings.reach_margin),
+            weights,
+        };
+        Ok((problem, relaxed))
+    }
+
+    /// One iteration from `run`: the step subproblem, its trial and the trust-region update.
+    /// Returns the iteration's log entry, and why the run stops here if it does.
+    fn iterate(
+        &self,
+        run: &mut Run,
+        iteration: usize,
+    ) -> Result<(IterationLog, Option<Termination>), OptError> {
+        let settings = self.settings;
+        let phi = merit(&run.eval.terms, settings);
+        let solution = self.solve_step(run, iteration)?;
+        let status = format!("{:?}", solution.status);
+        let mut entry = self.entry(run, iteration, phi, &status);
+        if !matches!(
+            solution.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ) {
+            let stop = Termination::Solver { iteration, status };
+            return Ok((entry, Some(stop)));
+        }
+        let n = run.theta.len();
+        let d = &solution.x[..n];
+        entry.predicted = self.predicted(&run.eval, d, solution.x[n].max(0.0));
+        entry.step = (d.iter().zip(&self.sigma))
+            .map(|(d, s)| (d / s).abs())
+            .fold(0.0, f64::max);
+        if entry.predicted < settings.tol_predicted {
+            return Ok((entry, Some(Termination::Converged)));
+        }
+        let trial = self.trial(&run.theta, d);
+        let ratio = self.judge(&mut entry, phi, &trial, &mut run.rollouts);
+        run.radius = self.next_radius(run.radius, entry.accepted, ratio, entry.step);
+        if entry.accepted {
+            entry.theta.clone_from(&trial);
+            run.theta = trial;
+            run.eval =
+                (self.objective).evaluate(&run.theta, settings.gradient, settings.fd_step)?;
+            run.gradients += 1;
+        }
+        let collapsed = run.radius < settings.trust_radius_min;
+        Ok((
+            entry,
+            collapsed.then_some(Termination::TrustRegionCollapsed),
+        ))
+    }
+
+    /// The step subproblem (6) at `run`'s point, solved.
+    fn solve_step(&self, run: &Run, iteration: usize) -> Result<QpSolution, OptError> {
+        let (rows, rhs) = self.rows(&run.theta, &run.eval, run.radius)?;
+        let mut linear = run.eval.grad_objective.clone();
+        linear.push(self.settings.constraint_penalty);
+        let qp = StepQp {
+            weights: self.weights.clone(),
+            linear,
+            rows,
+            rhs,
+        };
+        qp.solve(self.settings.solver_max_iterations, iteration)
+    }
+
+    /// The log entry of an iteration at `run`'s point with merit `phi`, before its step.
+    fn entry(&self, run: &Run, iteration: usize, phi: f64, status: &str) -> IterationLog {
+        let terms = &run.eval.terms;
+        let grad = &run.eval.grad_objective;
+        IterationLog {
+            iteration,
+            objective: terms.objective,
+            merit: phi,
+            grad_norm: grad.iter().map(|g| g * g).sum::<f64>().sqrt(),
+            step: 0.0,
+            trust_radius: run.radius,
+            predicted: 0.0,
+            actual: f64::NAN,
+            ratio: f64::NAN,
+            accepted: false,
+            violation: (terms.torque_ratio - self.settings.torque_ratio_limit).max(0.0),
+            status: status.to_string(),
+            theta: run.theta.clone(),
+        }
+    }
+
+    /// Rolls out `trial` and records in `entry` its actual merit decrease from `phi`, the
+    /// ratio to the predicted one and whether it is accepted (an invalid trial is rejected,
+    /// its reason appended to the status). Returns the ratio (−∞ for an invalid trial).
+    fn judge(
+        &self,
+        entry: &mut IterationLog,
+        phi: f64,
+        trial: &[f64],
+        rollouts: &mut usize,
+    ) -> f64 {
+        let (accepted, ratio) = match self.evaluate_trial(trial, rollouts) {
+            Ok(tt) => {
+                let ared = phi - merit(&tt, self.settings);
+                let ratio = ared / entry.predicted;
+                entry.actual = ared;
+                entry.ratio = ratio;
+                (ared > 0.0 && ratio >= self.settings.accept_ratio, ratio)
+            }
+            Err(e) => {
+                entry.status = format!("{}; trial rejected: {e}", entry.status);
+                (false, f64::NEG_INFINITY)
+            }
+        };
+        entry.accepted = accepted;
+        ratio
+    }
+
     /// The rows `A u ≤ b` of (6) at `theta`, `u = (d, s)`: timing, the linearised torque limit
     /// with its slack, leg extension (positions optimised), trust region, joint limits.
     fn rows(
@@ -496,140 +655,38 @@ pub fn optimize_with(
                 .into(),
         ));
     }
-    let period = objective.base().period;
-    settings.check_feasible(period)?;
-    let mut theta = objective.theta0();
-    let (floors, relaxed) = gap_floors(&theta, period, settings.min_gap)?;
-    let sigma = (0..theta.len())
-        .map(|i| {
-            if set.is_time(i) {
-                1.0
-            } else {
-                settings.position_scale
-            }
-        })
-        .collect::<Vec<f64>>();
-    let problem = Problem {
-        objective,
-        settings,
-        period,
-        floors,
-        sigma,
-        reach: extension_bounds(objective.geometry(), settings.reach_margin),
-    };
-    let mut eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
-    let (mut rollouts, mut gradients) = (0usize, 1usize);
+    let theta = objective.theta0();
+    let (problem, relaxed) = Problem::new(objective, settings, &theta)?;
+    let eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
     let initial = eval.terms;
-    let mut radius = settings.trust_radius;
+    let mut run = Run {
+        theta,
+        eval,
+        radius: settings.trust_radius,
+        rollouts: 0,
+        gradients: 1,
+    };
     let mut log = Vec::new();
     let mut termination = Termination::MaxIterations;
-    // P: ρ/σ_i² on d, 0 on s.
-    let mut weights: Vec<f64> = (problem.sigma.iter())
-        .map(|s| settings.proximal_weight / (s * s))
-        .collect();
-    weights.push(0.0);
-
     for iteration in 1..=settings.max_iterations {
-        let terms = eval.terms;
-        let phi = merit(&terms, settings);
-        let (rows, rhs) = problem.rows(&theta, &eval, radius)?;
-        let mut linear = eval.grad_objective.clone();
-        linear.push(settings.constraint_penalty);
-        let qp = StepQp {
-            weights: weights.clone(),
-            linear,
-            rows,
-            rhs,
-        };
-        let solution = qp.solve(settings.solver_max_iterations, iteration)?;
-        let status_name = format!("{:?}", solution.status);
-        let mut entry = IterationLog {
-            iteration,
-            objective: terms.objective,
-            merit: phi,
-            grad_norm: eval
-                .grad_objective
-                .iter()
-                .map(|g| g * g)
-                .sum::<f64>()
-                .sqrt(),
-            step: 0.0,
-            trust_radius: radius,
-            predicted: 0.0,
-            actual: f64::NAN,
-            ratio: f64::NAN,
-            accepted: false,
-            violation: (terms.torque_ratio - settings.torque_ratio_limit).max(0.0),
-            status: status_name.clone(),
-            theta: theta.clone(),
-        };
-        if !matches!(
-            solution.status,
-            SolverStatus::Solved | SolverStatus::AlmostSolved
-        ) {
-            log.push(entry);
-            progress(log.last().expect("just pushed"));
-            termination = Termination::Solver {
-                iteration,
-                status: status_name,
-            };
-            break;
-        }
-        let n = theta.len();
-        let d = &solution.x[..n];
-        let pred = problem.predicted(&eval, d, solution.x[n].max(0.0));
-        let step = d
-            .iter()
-            .zip(&problem.sigma)
-            .map(|(d, s)| (d / s).abs())
-            .fold(0.0, f64::max);
-        entry.step = step;
-        entry.predicted = pred;
-        if pred < settings.tol_predicted {
-            log.push(entry);
-            progress(log.last().expect("just pushed"));
-            termination = Termination::Converged;
-            break;
-        }
-        let trial = problem.trial(&theta, d);
-        let (accepted, ratio) = match problem.evaluate_trial(&trial, &mut rollouts) {
-            Ok(tt) => {
-                let ared = phi - merit(&tt, settings);
-                let ratio = ared / pred;
-                entry.actual = ared;
-                entry.ratio = ratio;
-                (ared > 0.0 && ratio >= settings.accept_ratio, ratio)
-            }
-            Err(e) => {
-                entry.status = format!("{status_name}; trial rejected: {e}");
-                (false, f64::NEG_INFINITY)
-            }
-        };
-        entry.accepted = accepted;
-        radius = problem.next_radius(radius, accepted, ratio, step);
-        if accepted {
-            entry.theta.clone_from(&trial);
-            theta = trial;
-            eval = objective.evaluate(&theta, settings.gradient, settings.fd_step)?;
-            gradients += 1;
-        }
+        let (entry, stop) = problem.iterate(&mut run, iteration)?;
         log.push(entry);
         progress(log.last().expect("just pushed"));
-        if radius < settings.trust_radius_min {
-            termination = Termination::TrustRegionCollapsed;
+        if let Some(stop) = stop {
+            termination = stop;
             break;
         }
     }
-    let points = set.apply(objective.base(), &theta)?;
+    let points = set.apply(objective.base(), &run.theta)?;
     Ok(ScpResult {
-        theta,
+        theta: run.theta,
         points,
         initial,
-        last: eval.terms,
+        last: run.eval.terms,
         log,
         termination,
-        rollouts,
-        gradients,
+        rollouts: run.rollouts,
+        gradients: run.gradients,
         relaxed_gaps: relaxed,
         gap_floors: problem.floors,
     })
