@@ -73,8 +73,8 @@ def test_sb3_vec_env_reports_terminal_observations():
 
 
 # Options under which the fixed bang-bang actions below both fell (terminated) and ran out of
-# time (truncated, 1 s = 50 steps) on the first episodes: both kinds of end are checked.
-ENDING = {"action_bound": 0.6, "stance_bound_scale": 1.0, "time_limit": 1.0}
+# time (truncated, 1 s = 50 steps) on the default (splayed) prior: both kinds of end are checked.
+ENDING = {"action_bound": 0.6, "stance_bound_scale": 0.5, "time_limit": 1.0}
 
 
 def bang_bang(k, n, a):
