@@ -250,3 +250,20 @@ fn perturbation_errors_name_the_field() {
         assert!(e.contains(key), "{e}");
     }
 }
+
+/// `hip_splay = 0` was left out of the settings TOML (skipped as a default), so the paper's
+/// prior written out and read back merged onto the task's defaults came back with the
+/// default's splay (found by `fuzz_settings` once the splayed prior became the default).
+#[test]
+fn zero_hip_splay_survives_a_settings_round_trip() {
+    let s = JumpSettings {
+        main_points: lunar_mptg::MainPoints::paper_a1(),
+        ..JumpSettings::default()
+    };
+    assert_eq!(s.main_points.hip_splay, 0.0);
+    assert_ne!(JumpSettings::default().main_points.hip_splay, 0.0);
+    let text = s.to_toml_string();
+    let back = JumpSettings::from_toml_str(&text, "<round trip>").unwrap();
+    assert_eq!(back.main_points, s.main_points);
+    assert_eq!(back, s);
+}

@@ -64,12 +64,10 @@ pub struct MainPoints {
     /// legs stay alike up to the left/right mirror): the feet stand wider than the hips. The
     /// `(x, z)` of the points are then in the splayed thigh frame. 0 (the paper's, and the
     /// default when the key is absent): the legs in the sagittal planes of the hips.
-    #[serde(default, skip_serializing_if = "is_zero")]
+    /// Always written, 0 included: a settings file is merged onto the task's defaults (whose
+    /// prior is splayed), so a left-out key would read back as the default's splay.
+    #[serde(default)]
     pub hip_splay: f64,
-}
-
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
 }
 
 impl MainPoints {

@@ -163,14 +163,22 @@ fn dual_derivative_wrt_coordinate_and_period() {
 }
 
 /// `hip_splay` puts the hips at −splay on the right legs and +splay on the left (outward), the
-/// sagittal joints unchanged; it round-trips through TOML, and an absent key is the paper's 0
+/// sagittal joints unchanged; it round-trips through TOML (0 is written too, so that a settings
+/// file merged onto the splayed defaults keeps it), and an absent key is the paper's 0
 /// (`paper_a1`; the default `default_a1` is splayed 0.1433 rad).
 #[test]
 fn hip_splay_sets_mirrored_outward_hips() {
     let base = MainPoints::paper_a1();
     assert_eq!(base.hip_splay, 0.0);
-    assert!(!base.to_toml_string().contains("hip_splay"));
-    let text = format!("hip_splay = 0.12\n{}", base.to_toml_string());
+    let written = base.to_toml_string();
+    assert!(written.contains("hip_splay = 0.0"), "{written}");
+    let absent: String = written
+        .lines()
+        .filter(|l| !l.starts_with("hip_splay"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_eq!(MainPoints::from_toml_str(&absent).unwrap(), base);
+    let text = written.replace("hip_splay = 0.0", "hip_splay = 0.12");
     let splayed = MainPoints::from_toml_str(&text).unwrap();
     assert_eq!(splayed.hip_splay, 0.12);
     assert_eq!(
