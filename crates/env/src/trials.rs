@@ -69,13 +69,13 @@ impl Perturbation {
             .iter()
             .filter(|&&k| k > 0.0)
             .fold(1.0f64, |m, &k| m.min(k));
-        let stance = stance * stage;
+        let phase = stance * stage;
         let tightest = settings
             .action_bound_scale
             .iter()
             .filter(|&&k| k > 0.0)
             .fold(f64::INFINITY, |m, &k| {
-                m.min(k * settings.action_bound * stance)
+                m.min(k * settings.action_bound * phase)
             });
         if self.residual_noise > 0.0 && self.residual_noise > tightest {
             return Err(bad(

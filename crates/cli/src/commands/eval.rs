@@ -63,8 +63,7 @@ pub struct EvalArgs {
     pub overwrite: bool,
     /// Task settings (TOML, `lunar_env::JumpSettings` keys) merged onto the run's `[env]`
     /// table before the episodes are built: evaluate the same policy under other conditions
-    /// (e.g. `[randomisation] pitch_kick = 0.1`). Keys that change the observation or action
-    /// sizes are refused by the policy's dimension check.
+    /// (e.g. `[randomisation] pitch_kick = 0.1`). An unknown or bad key is an error naming it.
     #[arg(long)]
     pub settings: Option<PathBuf>,
 }
