@@ -8,9 +8,11 @@ of our engine, named in each docstring:
 - `Clock`: crates/mptg/src/clock.rs `PriorClock` (touchdown: held at point 5 in flight);
 - `Tracker`: crates/env/src/metrics.rs `JumpTracker` on the plane, plus the trunk attitude at
   each touchdown;
+- `StageMachine`: crates/env/src/stage.rs `StageMachine` (takeoff → flight → landing →
+  recovery), fed once per physics step as `JumpEnv::step` does, for `stage_bound_scale`;
 - `observation`: crates/env/src/jump.rs `write_obs` (53 slots, f32);
-- `residual`: `JumpEnv::joint_bound` × clip(action) (bounds from the contacts at the control
-  step's start, held over its substeps);
+- `residual`: `JumpEnv::joint_bound` × clip(action) (bounds from the contacts and the stage at
+  the control step's start, held over its substeps);
 - `pd_torque`: the simulator's explicit PD, τ = Kp(q* − q) − Kd q̇ clipped to the effort;
 - `load_policy`: SAC (tanh(μ)) and PPO (normalised observation, clip(μ)) from safetensors;
 - `reset_draws`: `JumpEnv::reset`'s noise (same order and bounds; numpy's generator, so the
@@ -39,6 +41,9 @@ OBS_DIM = 53
 # crates/env/src/jump.rs observation scales
 LIN_VEL_SCALE, ANG_VEL_SCALE, JOINT_VEL_SCALE = 0.5, 0.25, 0.05
 PRE_LANDING_POINT = 4  # 0-based index of point 5 (crates/mptg/src/clock.rs)
+STAGES = ("takeoff", "flight", "landing", "recovery")  # crates/env/src/stage.rs `Stage::index`
+# StageSettings::default() (crates/env/src/stage.rs), the `[env.stages]` table's defaults
+STAGE_SETTINGS = dict(contact_force=0.5, liftoff_time=0.1, settle_speed=0.05, settle_time=0.1)
 
 # JumpSettings::default() (crates/env/src/settings.rs) and its SimSettings; the Rust test checks
 # that the fixture's copy of these equals the current defaults.
@@ -167,12 +172,71 @@ class Clock:
         self.tau = start % self.period
 
     def advance(self, dt, touching):
+        """One physics step; True when the cycle wrapped (τ passed T back to 0)."""
         nxt = self.tau + dt
         holding = (self.mode == "touchdown" and not touching and self.tau <= self.hold_at
                    and nxt >= self.hold_at)
         if holding:
             nxt = self.hold_at
-        self.tau = nxt - self.period if nxt >= self.period else nxt
+        wrapped = nxt >= self.period
+        self.tau = nxt - self.period if wrapped else nxt
+        return wrapped
+
+
+class StageMachine:
+    """crates/env/src/stage.rs `StageMachine`: the stage (index into `STAGES`) from one sample
+    per physics step (t, trunk v_z in the world frame, the four foot normal forces, whether the
+    prior's cycle wrapped). Same rules and strict/non-strict comparisons:
+
+    - takeoff → flight: every foot force ≤ `contact_force` for more than `liftoff_time`, v_z > 0;
+    - flight → landing: v_z ≤ 0 or a foot in contact;
+    - landing → recovery: touched down since the apex and max(0, −v_z) < `settle_speed` for
+      more than `settle_time`;
+    - recovery → takeoff: the cycle wrapped since flight began (remembered from flight and
+      landing)."""
+
+    def __init__(self, settings=None):
+        self.s = dict(STAGE_SETTINGS, **(settings or {}))
+        self.reset(0.0)
+
+    def reset(self, t):
+        self.stage, self.entered_at = 0, t
+        self.airborne_since = self.settled_since = None
+        self.touched_down = self.pending_wrap = False
+
+    def _go(self, to, t):
+        self.stage, self.entered_at = to, t
+        self.airborne_since = self.settled_since = None
+        if to == 2:
+            self.touched_down = False
+        elif to in (0, 1):
+            self.pending_wrap = False
+        return to
+
+    def update(self, t, vz, forces, wrapped):
+        """Feeds one sample; returns the new stage index if it changed, else None."""
+        s = self.s
+        contact = any(f > s["contact_force"] for f in forces)
+        if self.stage != 0:
+            self.pending_wrap |= bool(wrapped)
+        if self.stage == 0:
+            if contact:
+                self.airborne_since = None
+                return None
+            if self.airborne_since is None:
+                self.airborne_since = t
+            return self._go(1, t) if t - self.airborne_since > s["liftoff_time"] and vz > 0.0 else None
+        if self.stage == 1:
+            return self._go(2, t) if vz <= 0.0 or contact else None
+        if self.stage == 2:
+            self.touched_down |= contact
+            if self.touched_down and -vz < s["settle_speed"]:
+                if self.settled_since is None:
+                    self.settled_since = t
+                return self._go(3, t) if t - self.settled_since > s["settle_time"] else None
+            self.settled_since = None
+            return None
+        return self._go(0, t) if self.pending_wrap else None
 
 
 class Tracker:
@@ -255,10 +319,11 @@ def observation(state, tau, period, effort, contact_force, ground_left=0.0):
     return obs.astype(np.float32)
 
 
-def joint_bounds(bound, scale, stance_scale, touching):
-    """`JumpEnv::joint_bound` for every joint: bound × type scale (hip, thigh, knee) × the
-    stance scale when a foot touches the ground at the control step's start."""
-    phase = stance_scale if touching else 1.0
+def joint_bounds(bound, scale, stance_scale, touching, stage_scale=1.0):
+    """`JumpEnv::joint_bound` for every joint: bound × type scale (hip, thigh, knee) × (the
+    stance scale when a foot touches the ground at the control step's start, else 1) × the
+    current stage's `stage_bound_scale` entry (`stage_scale`), in our order of operations."""
+    phase = (stance_scale if touching else 1.0) * stage_scale
     return np.array([bound * scale[j % 3] * phase for j in range(N_JOINTS)])
 
 
@@ -339,23 +404,31 @@ class Engine:
 
 
 def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound=None,
-                noise=None, seed=0, time_limit=None):
+                noise=None, seed=0, time_limit=None, stages=None, log=None):
     """One episode of `JumpEnv` (reset, then control steps of `control_dt` over physics steps of
     `dt`) on `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
     |pitch| > 90°) or the time limit. `policy` None is MPTG alone (zero residual); `bound` =
-    (action_bound, action_bound_scale, stance_bound_scale). Our fall rule (more than
-    `fall_contacts` penetrating non-foot contact points in a step) is recorded, not stopped at,
-    so that one run reports survival under both rules. Returns a dict."""
+    (action_bound, action_bound_scale, stance_bound_scale[, stage_bound_scale]); `stages` the
+    run's `[env.stages]` thresholds. Our fall rule (more than `fall_contacts` penetrating
+    non-foot contact points in a step) is recorded, not stopped at, so that one run reports
+    survival under both rules. Time is our env's, `steps·dt − t0` (the world's step count
+    from the spawn, minus the settle's), so that the stage and jump timers compare the same
+    floats as ours. `log`, a list, gets one dict per control step (t at its start, stage,
+    touching, the bounds' phase multiplier, max |residual|). Returns a dict."""
     dt = s["dt"]
     sub = int(round(s["control_dt"] / dt))
+    stage_scale = list(bound[3]) if bound is not None and len(bound) > 3 else [1.0] * 4
     rng = np.random.default_rng(seed)
     start, joint_noise, roll, pitch, kick = reset_draws(rng, noise or {})
     clock = Clock(clock_mode, prior.period, hold_at)
     clock.reset(start)
     pose = prior.array(clock.tau) + np.asarray(joint_noise)
     engine.place(pose, roll, pitch, s["spawn_clearance"])
-    for _ in range(int(round(s["settle_time"] / dt))):
+    settle = int(round(s["settle_time"] / dt))
+    for _ in range(settle):
         engine.step(pose, s["kp"], s["kd"])
+    t0 = settle * dt
+    machine = StageMachine(stages)
     if any(kick):
         engine.kick(kick[:3], kick[3:])
     forces, _, _ = engine.contacts()
@@ -370,9 +443,14 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
         if policy is not None:
             obs = observation(st, clock.tau, prior.period, engine.effort, s["contact_force"])
             touching = any(f > s["contact_force"] for f in forces)
-            res = residual(policy.act(obs), joint_bounds(*bound, touching))
+            phase = stage_scale[machine.stage]
+            res = residual(policy.act(obs), joint_bounds(*bound[:3], touching, phase))
             res_sq += float(np.mean(res ** 2))
             n_ctrl += 1
+            if log is not None:
+                log.append(dict(t=(settle + k) * dt - t0, stage=machine.stage, touching=touching,
+                                phase=(bound[2] if touching else 1.0) * phase,
+                                residual=float(np.max(np.abs(res)))))
         for _ in range(sub):
             tau = clock.tau
             a = prior.array(tau)
@@ -380,11 +458,12 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
                 a = a + ff * (prior.array(tau + dt) - prior.array(tau - dt)) / (2 * dt)
             engine.step(a + res, s["kp"], s["kd"])
             k += 1
-            t = round(k * dt, 9)
+            t = (settle + k) * dt - t0
             forces, other, body_down = engine.contacts()
             st = engine.state()
-            clock.advance(dt, any(f > s["contact_force"] for f in forces))
+            wrapped = clock.advance(dt, any(f > s["contact_force"] for f in forces))
             tracker.update(t, st["pos"], forces, st["rpy"])
+            machine.update(t, st["lin_vel"][2], forces, wrapped)
             if our_fall is None and other > s["fall_contacts"]:
                 our_fall = t
             tipped = abs(st["rpy"][0]) > 0.5 * math.pi or abs(st["rpy"][1]) > 0.5 * math.pi

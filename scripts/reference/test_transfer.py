@@ -112,6 +112,44 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
         self.assertGreater(np.max(np.abs(good - bad)), 1e-4)
 
 
+class StageMachineMatchesOurs(unittest.TestCase):
+    """The harness's stage machine and `stage_bound_scale` bounds against our JumpEnv at every
+    physics step of a learned-landing episode (lift-off, flight, apex, touchdown, recovery,
+    the next takeoff): tests/fixtures/transfer/stages_pen_seed1.json.gz, written by
+    crates/rl/examples/trace_stages.rs."""
+
+    TRACE = os.path.join(FIXTURES, "transfer", "stages_pen_seed1.json.gz")
+    RUN = os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1")
+
+    def test_stage_and_bound_agree_at_every_step(self):
+        bad, n, counts = transfer.check_stages(self.TRACE, self.RUN)
+        print(f"stages_pen_seed1: {n} physics steps, per stage {counts}, {len(bad)} mismatches")
+        self.assertEqual(bad, [])
+        self.assertGreater(n, 5000)
+
+    def test_trace_covers_a_full_jump(self):
+        tr = transfer.load_trace(self.TRACE)
+        runs = [tr["stage"][0]] + [b for a, b in zip(tr["stage"], tr["stage"][1:]) if a != b]
+        self.assertEqual("".join(runs), "01230", "takeoff, flight, landing, recovery, takeoff")
+        self.assertGreaterEqual(tr["jumps"], 1)
+        self.assertFalse(tr["fell"])
+        kinds = {max(tr["bounds"][i]) > 0.0 for i in tr["bound"]}
+        self.assertEqual(kinds, {False, True}, "the trace must hold zero and full bounds")
+
+    def test_a_wrong_threshold_is_caught(self):
+        """The check is not vacuous: a settle time 1 ms shorter shows up."""
+        env, _ = transfer.run_settings(self.RUN)
+        m = J.StageMachine(dict(env.get("stages", {}), settle_time=0.099))
+        bad, _, _ = transfer.check_stages(self.TRACE, self.RUN, m)
+        self.assertTrue(any(b[1] == "stage" for b in bad))
+
+    def test_stage_bound_scale_from_the_run(self):
+        env, _ = transfer.run_settings(self.RUN)
+        self.assertEqual(transfer.run_bound(env), (0.5, [1.0, 1.0, 1.0], 0.0, [0.0, 1.0, 1.0, 0.0]))
+        old, _ = transfer.run_settings(os.path.join(J.ROOT, "results", "ppo-plane", "seed0"))
+        self.assertEqual(transfer.run_bound(old)[3], [1.0, 1.0, 1.0, 1.0])
+
+
 class Tracker(unittest.TestCase):
     def test_touchdown_attitude_is_recorded(self):
         t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])
@@ -155,6 +193,34 @@ class MuJoCoJumps(unittest.TestCase):
         self.assertLess(abs(j["apex_height"] / fx["apex_height"] - 1.0), 0.05)
         self.assertLess(abs(j["liftoff_t"] - fx["liftoff_t"]), 0.015)
         self.assertIsNone(out["plain_fall_t"])
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class LandingPolicyInAnEngine(unittest.TestCase):
+    """`run_episode` applies `stage_bound_scale`: a learned-landing policy's residual is zero on
+    the ground and in takeoff and recovery, and acts in flight (MuJoCo, elliptic cone)."""
+
+    def test_residual_only_while_airborne(self):
+        run = os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1")
+        env, mp = transfer.run_settings(run)
+        prior = J.Prior.from_file(mp, LUNAR_LEAP)
+        _, points = J.read_main_points(mp)
+        policy = J.Policy(os.path.join(run, "policy.safetensors"))
+        e = E.make_engine("mujoco-elliptic", J.SETTINGS)
+        log = []
+        try:
+            out = J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS,
+                                policy, transfer.run_bound(env), env.get("reset", {}), 1000,
+                                stages=env.get("stages"), log=log)
+        finally:
+            e.close()
+        self.assertEqual(len(out["jumps"]), 1)
+        stages = {r["stage"] for r in log}
+        self.assertTrue({0, 1, 2} <= stages, stages)
+        for r in log:
+            if r["stage"] in (0, 3) or r["touching"]:
+                self.assertEqual(r["residual"], 0.0, r)
+        self.assertGreater(max(r["residual"] for r in log if r["stage"] == 1), 0.0)
 
 
 if __name__ == "__main__":

@@ -3,9 +3,11 @@
 with our JumpEnv's observation, residual bounds, PD law, clock and reset (scripts/reference/
 jumping.py; engines in engines.py).
 
-A controller is `mptg` (the run's prior alone) or a policy file. Its run directory's
-config.toml gives the `[env]` settings (action_bound, stance_bound_scale, `[env.reset]` noise)
-and main_points.toml the prior; for `mptg` the first `--run` is used. Engines: `pybullet`,
+A controller is `mptg:RUN` (the run's prior alone) or a policy file. Its run directory's
+config.toml gives the `[env]` settings (action_bound, action_bound_scale, stance_bound_scale,
+stage_bound_scale, `[env.stages]` thresholds, time_limit, `[env.reset]` noise; JumpSettings'
+defaults where absent) and main_points.toml the prior. `[env.randomisation]` is not applied
+(episodes are unperturbed: pitch_kick 0, as our K = 0 evaluations). Engines: `pybullet`,
 `mujoco-default` (pyramidal cone, solref 0.02), `mujoco-elliptic`, `mujoco-stiff` (solref 0.005).
 
 Per jump: apex, distance, lift-off and touchdown times, trunk roll and pitch at touchdown. Per
@@ -19,6 +21,8 @@ usage:
         [--jumps 20] [--seed 1000] [--lunar-leap target/release/lunar-leap]
     python3 scripts/reference/transfer.py --check-trace TRACE.json --run RUN --policy FILE
         (TRACE from `cargo run --release -p lunar-rl --example trace_jump`)
+    python3 scripts/reference/transfer.py --check-stages TRACE.json[.gz] --run RUN
+        (TRACE from `cargo run --release -p lunar-rl --example trace_stages`)
     python3 scripts/reference/transfer.py --table runs/transfer/grid.json > table.md
 """
 import argparse
@@ -34,7 +38,9 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import jumping as J  # noqa: E402
 
-DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0)
+# JumpSettings::default()'s values of the keys the harness reads (crates/env/src/settings.rs)
+DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0,
+                   stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0)
 
 
 def run_settings(run):
@@ -43,6 +49,13 @@ def run_settings(run):
         cfg = tomllib.load(f)
     env = dict(DEFAULT_ENV, **cfg.get("env", {}))
     return env, os.path.join(run, "main_points.toml")
+
+
+def run_bound(env):
+    """`run_episode`'s bound tuple of a run's `[env]` table: (action_bound, action_bound_scale,
+    stance_bound_scale, stage_bound_scale)."""
+    return (float(env["action_bound"]), [float(x) for x in env["action_bound_scale"]],
+            float(env["stance_bound_scale"]), [float(x) for x in env["stage_bound_scale"]])
 
 
 def controller(spec):
@@ -90,8 +103,10 @@ def grid(a):
         prior = priors[mp_file]
         _, points = J.read_main_points(mp_file)
         hold_at = points[J.PRE_LANDING_POINT]["t"] if len(points) > J.PRE_LANDING_POINT else prior.period
-        bound = (env["action_bound"], env["action_bound_scale"], env["stance_bound_scale"])
+        bound = run_bound(env)
         noise = env.get("reset", {})
+        # as `lunar-leap eval --jumps N`: the run's time limit, raised to room for N jumps
+        limit = max(float(env["time_limit"]), J.time_for_jumps(a.jumps, prior.period))
         for eng in a.engines:
             t0 = time.time()
             eps = []
@@ -99,7 +114,8 @@ def grid(a):
                 e = E.make_engine(eng, J.SETTINGS)
                 try:
                     eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
-                                             policy, bound, noise, a.seed + i))
+                                             policy, bound, noise, a.seed + i, limit,
+                                             env.get("stages")))
                 finally:
                     e.close()
             cell = dict(controller=label, run=run, engine=eng, summary=summarise(eps, a.jumps),
@@ -189,6 +205,45 @@ def check_trace(trace_path, run, policy_path):
     return worst, len(tr["steps"])
 
 
+def load_trace(path):
+    """A trace JSON, gzip'ed if its name ends in .gz."""
+    if path.endswith(".gz"):
+        import gzip
+        with gzip.open(path, "rt") as f:
+            return json.load(f)
+    return J.load_json(path)
+
+
+def check_stages(trace_path, run, machine=None):
+    """The harness's stage machine and bounds against a trace of our JumpEnv at every physics
+    step (`cargo run --release -p lunar-rl --example trace_stages`): the run's config gives
+    the bounds and thresholds, the trace the machine's input. Returns (mismatches, steps,
+    stage counts): `mismatches` lists (step, what, ours, harness), empty when all agree
+    exactly (time, stage, every joint's bound)."""
+    tr = load_trace(trace_path)
+    env, _ = run_settings(run)
+    bound = run_bound(env)
+    machine = machine or J.StageMachine(env.get("stages"))
+    dt, cf = tr["dt"], machine.s["contact_force"]
+    settle = int(round(tr["settle_time"] / dt))
+    bounds = [np.asarray(b) for b in tr["bounds"]]
+    bad, counts = [], [0] * 4
+    for i, (t, vz, forces) in enumerate(zip(tr["t"], tr["vz"], tr["forces"])):
+        mine_t = (settle + i + 1) * dt - settle * dt
+        if mine_t != t:
+            bad.append((i, "t", t, mine_t))
+        machine.update(t, vz, forces, tr["wrapped"][i] == "1")
+        counts[machine.stage] += 1
+        ours = int(tr["stage"][i])
+        if machine.stage != ours:
+            bad.append((i, "stage", ours, machine.stage))
+        touching = any(f > cf for f in forces)
+        b = J.joint_bounds(*bound[:3], touching, bound[3][machine.stage])
+        if not np.array_equal(b, bounds[tr["bound"][i + 1]]):
+            bad.append((i, "bound", bounds[tr["bound"][i + 1]].tolist(), b.tolist()))
+    return bad, len(tr["t"]), counts
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--controllers", nargs="+")
@@ -201,12 +256,17 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--table", help="print the markdown table of a grid JSON")
     ap.add_argument("--check-trace")
+    ap.add_argument("--check-stages", help="a trace of `--example trace_stages` (with --run)")
     ap.add_argument("--run")
     ap.add_argument("--policy")
     a = ap.parse_args()
     if a.table:
         sys.stdout.write(table(J.load_json(a.table)))
         return 0
+    if a.check_stages:
+        bad, n, counts = check_stages(a.check_stages, a.run)
+        print(f"{n} physics steps, steps per stage {counts}: {len(bad)} mismatches {bad[:5]}")
+        return 1 if bad else 0
     if a.check_trace:
         worst, n = check_trace(a.check_trace, a.run, a.policy)
         print(f"{n} control steps: " + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
