@@ -241,22 +241,35 @@ class StageMachine:
 
 class Tracker:
     """crates/env/src/metrics.rs `JumpTracker` on flat ground (support height 0); each jump also
-    records the trunk roll and pitch at touchdown."""
+    records the trunk roll and pitch at touchdown, and each flight the trunk pitch 1 s and 2 s
+    after its feet left the ground (`flights`, with the trunk-frame pitch rate at 1 s; the spin
+    the push left, measured also in flights that tip over before touching down)."""
+
+    PROBES = (1.0, 2.0)
 
     def __init__(self, contact_force, liftoff_time, min_rise, xy0):
         self.f, self.tl, self.rise = contact_force, liftoff_time, min_rise
-        self.jumps, self.last_xy = [], list(xy0)
+        self.jumps, self.last_xy, self.flights = [], list(xy0), []
         self.air, self.in_flight, self.apex = None, False, (-math.inf, 0.0)
+        self.probed = 0
 
-    def update(self, t, pos, forces, rpy=(0.0, 0.0, 0.0)):
+    def update(self, t, pos, forces, rpy=(0.0, 0.0, 0.0), pitch_rate=0.0):
         if not any(f > self.f for f in forces):
             if self.air is None:
                 self.air = (t, pos[0], pos[1], pos[2])
             if not self.in_flight and t - self.air[0] > self.tl:
                 self.in_flight = True
+            if self.in_flight and self.probed < len(self.PROBES) and t - self.air[0] >= self.PROBES[self.probed]:
+                if self.probed == 0:
+                    self.flights.append(dict(liftoff_t=self.air[0], pitch_1s=rpy[1], pitch_rate_1s=pitch_rate,
+                                             pitch_2s=None))
+                else:
+                    self.flights[-1]["pitch_2s"] = rpy[1]
+                self.probed += 1
             if pos[2] > self.apex[0]:
                 self.apex = (pos[2], t)
             return
+        self.probed = 0
         if self.in_flight and self.apex[0] - self.air[3] > self.rise:
             dist = math.hypot(pos[0] - self.last_xy[0], pos[1] - self.last_xy[1])
             self.jumps.append(dict(index=len(self.jumps) + 1, liftoff_t=self.air[0], touchdown_t=t,
@@ -462,7 +475,7 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
             forces, other, body_down = engine.contacts()
             st = engine.state()
             wrapped = clock.advance(dt, any(f > s["contact_force"] for f in forces))
-            tracker.update(t, st["pos"], forces, st["rpy"])
+            tracker.update(t, st["pos"], forces, st["rpy"], float(st["ang_vel"][1]))
             machine.update(t, st["lin_vel"][2], forces, wrapped)
             if our_fall is None and other > s["fall_contacts"]:
                 our_fall = t
@@ -474,7 +487,7 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
             break
     done = tracker.jumps
     ours = [j for j in done if our_fall is None or j["touchdown_t"] <= our_fall]
-    return dict(seed=seed, jumps=done, our_fall_t=our_fall, plain_fall_t=plain_fall,
+    return dict(seed=seed, jumps=done, flights=tracker.flights, our_fall_t=our_fall, plain_fall_t=plain_fall,
                 jumps_ours=len(ours), jumps_plain=len(done), duration=k * dt,
                 survived_ours=our_fall is None and len(done) >= jumps,
                 survived_plain=plain_fall is None and len(done) >= jumps,

@@ -93,6 +93,16 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
     def test_ppo_trace(self):
         self.check("trace_ppo_seed0.json", "results/ppo-plane/seed0", "results/ppo-plane/seed0/policy.safetensors")
 
+    def test_landing_trace(self):
+        """A learned-landing policy (stage_bound_scale [0, 1, 1, 0], stance 0): the residual is
+        zero through the push and ±0.5 rad from the flight stage on."""
+        self.check("trace_pen_seed1.json", "results/learned-landing/pen-seed1",
+                   "results/learned-landing/pen-seed1/policy.safetensors")
+        tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_pen_seed1.json"))
+        acting = [max(map(abs, r["residual"])) > 0.0 for r in tr["steps"]]
+        self.assertEqual({r["stage"] for r in tr["steps"]}, {0, 1})
+        self.assertTrue(any(acting) and not all(acting))
+
     def test_trace_covers_stance_and_flight(self):
         tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json"))
         contacts = [any(r["state"]["foot_contact"]) for r in tr["steps"]]
@@ -161,6 +171,44 @@ class Tracker(unittest.TestCase):
         self.assertEqual((t.jumps[0]["touchdown_roll"], t.jumps[0]["touchdown_pitch"]), (0.01, 0.3))
 
 
+class FlightProbes(unittest.TestCase):
+    def test_pitch_is_read_1_s_and_2_s_after_lift_off(self):
+        t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])
+        t.update(0.0, [0, 0, 0.27], [5, 5, 5, 5])
+        for k in range(1, 301):  # airborne from t = 0.01 s, pitch = t
+            t.update(k * 0.01, [0, 0, 0.3 + 0.01 * k], [0, 0, 0, 0], (0.0, k * 0.01, 0.0), 0.7)
+        self.assertEqual(len(t.flights), 1)
+        f = t.flights[0]
+        self.assertAlmostEqual(f["pitch_1s"], 1.01)
+        self.assertAlmostEqual(f["pitch_2s"], 2.01)
+        self.assertEqual(f["pitch_rate_1s"], 0.7)
+
+
+class Table(unittest.TestCase):
+    def test_our_engine_rows_come_first(self):
+        """`--table --ours`: each controller's row of our engine (a touchdown_attitude JSON)
+        above its rows of the other engines; an episode short of 20 jumps is not counted."""
+        import tempfile
+        jump = dict(liftoff_t=0.6, touchdown_t=6.0, apex_height=5.9, distance=3.2, touchdown_roll=0.0,
+                    touchdown_pitch=-0.05)
+        ours = dict(run="r", policy="mptg", jumps=2, episodes=[
+            dict(seed=1000, fell=False, jumps=[jump, jump], flights=[dict(pitch_1s=-0.1, pitch_2s=-0.05)]),
+            dict(seed=1001, fell=True, jumps=[jump], flights=[])])
+        cell = dict(controller="MPTG alone", engine="pybullet", summary=transfer.summarise(
+            [dict(jumps=[], flights=[dict(pitch_1s=0.4, pitch_2s=0.9)], survived_ours=False,
+                  survived_plain=False, jumps_ours=0, jumps_plain=0, residual_rms=0.0)], 2))
+        with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+            json.dump(ours, f)
+        try:
+            rows = transfer.table(dict(cells=[cell]), [transfer.ours_cell(f.name)]).splitlines()[2:]
+        finally:
+            os.unlink(f.name)
+        self.assertTrue(rows[0].startswith("| MPTG alone | ours | 1/2 | — |"), rows[0])
+        self.assertIn("-0.100 / -0.050", rows[0])
+        self.assertTrue(rows[1].startswith("| MPTG alone | pybullet | 0/1 | 0/1 |"), rows[1])
+        self.assertIn("+0.400 / +0.900", rows[1])
+
+
 class Regressions(unittest.TestCase):
     def test_pybullet_jump_20_jumps_time_limit(self):
         """`pybullet_jump.py --jumps 20` stopped at 16 jumps: its limit (jumps + 2)·T + 10
@@ -193,6 +241,22 @@ class MuJoCoJumps(unittest.TestCase):
         self.assertLess(abs(j["apex_height"] / fx["apex_height"] - 1.0), 0.05)
         self.assertLess(abs(j["liftoff_t"] - fx["liftoff_t"]), 0.015)
         self.assertIsNone(out["plain_fall_t"])
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class PriorTargetsMatchOurs(unittest.TestCase):
+    """The harness's prior (the `mptg show` table, linear in τ, with the velocity feedforward)
+    gives our JumpEnv's PD targets: the splayed pchip push of sustained-r3 (learned landing)
+    and the plane prior (PPO)."""
+
+    def test_targets(self):
+        for name, run in (("trace_pen_seed1.json", "results/learned-landing/pen-seed1"),
+                          ("trace_ppo_seed0.json", "results/ppo-plane/seed0")):
+            worst, n = transfer.check_targets(os.path.join(FIXTURES, "transfer", name),
+                                              os.path.join(J.ROOT, run), LUNAR_LEAP)
+            print(f"{name}: PD targets within {worst:.1e} rad over {n} control steps")
+            self.assertGreater(n, 40)
+            self.assertLess(worst, 1e-4)
 
 
 @unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")

@@ -23,7 +23,9 @@ usage:
         (TRACE from `cargo run --release -p lunar-rl --example trace_jump`)
     python3 scripts/reference/transfer.py --check-stages TRACE.json[.gz] --run RUN
         (TRACE from `cargo run --release -p lunar-rl --example trace_stages`)
-    python3 scripts/reference/transfer.py --table runs/transfer/grid.json > table.md
+    python3 scripts/reference/transfer.py --table runs/transfer/grid.json [more.json] \\
+        [--ours OURS.json ...] > table.md
+        (OURS from `cargo run --release -p lunar-rl --example touchdown_attitude`)
 """
 import argparse
 import json
@@ -74,6 +76,7 @@ def summarise(episodes, jumps):
         xs = [j[key] for j in all_j]
         return (float(np.mean(xs)), float(np.std(xs))) if xs else (float("nan"), float("nan"))
     first = [e["jumps"][0] for e in episodes if e["jumps"]]
+    flight_1 = [e["flights"][0] for e in episodes if e.get("flights")]
     return dict(
         episodes=len(episodes),
         survived_ours=sum(e["survived_ours"] for e in episodes),
@@ -86,6 +89,13 @@ def summarise(episodes, jumps):
         liftoff_1=float(np.mean([j["liftoff_t"] for j in first])) if first else float("nan"),
         touchdown_1=float(np.mean([j["touchdown_t"] for j in first])) if first else float("nan"),
         residual_rms=float(np.mean([e["residual_rms"] for e in episodes])),
+        apex_1=float(np.mean([j["apex_height"] for j in first])) if first else float("nan"),
+        touchdown_pitch_1=((float(np.mean([j["touchdown_pitch"] for j in first])),
+                            float(np.std([j["touchdown_pitch"] for j in first])))
+                           if first else (float("nan"), float("nan"))),
+        pitch_1s_1=float(np.mean([f["pitch_1s"] for f in flight_1])) if flight_1 else float("nan"),
+        pitch_2s_1=float(np.mean([f["pitch_2s"] for f in flight_1 if f["pitch_2s"] is not None]))
+        if any(f["pitch_2s"] is not None for f in flight_1) else float("nan"),
         jumps=jumps,
     )
 
@@ -152,26 +162,59 @@ def label(controller):
     parts = controller.replace("\\", "/").split("/")
     if len(parts) >= 3 and parts[-1].endswith(".safetensors"):
         run, seed = parts[-3], parts[-2]
-        kind = {"3m-drl": "SAC", "ppo-plane": "PPO", "ppo-plane-randomised-200k": "PPO randomised, 200k steps"}.get(run, run)
+        kind = {"3m-drl": "SAC", "ppo-plane": "PPO", "ppo-plane-randomised-200k": "PPO randomised, 200k steps",
+                "learned-landing": "PPO landing"}.get(run, run)
         kept = " (kept)" if parts[-1].startswith("policy_best") else ""
         return f"{kind} {seed}{kept}"
     return controller
 
 
-def table(data):
-    """Markdown table of a grid JSON."""
-    lines = ["| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps: ours / plain "
-             "| apex (m) | distance (m) | touchdown pitch (rad): mean / max abs | touchdown roll (rad) "
-             "| lift-off 1 (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for c in data["cells"]:
+def ours_cell(path):
+    """A grid cell of our engine from `cargo run --release -p lunar-rl --example
+    touchdown_attitude` (its episodes end at our fall rule; the plain rule is not measured)."""
+    d = J.load_json(path)
+    jumps = d["jumps"]
+    eps = [dict(jumps=e["jumps"], flights=e["flights"], survived_ours=not e["fell"] and len(e["jumps"]) >= jumps,
+                survived_plain=False, jumps_ours=len(e["jumps"]), jumps_plain=float("nan"),
+                residual_rms=float("nan")) for e in d["episodes"]]
+    s = summarise(eps, jumps)
+    s["survived_plain"] = None
+    name = "MPTG alone" if d["policy"] == "mptg" else d["policy"]
+    return dict(controller=name, run=d["run"], engine="ours", summary=s)
+
+
+def table(data, ours=()):
+    """Markdown table of a grid JSON (or a list of them), each controller's rows of our engine
+    (`ours`, cells of `ours_cell`) first. The first flight's apex and pitch rate 1 s after
+    lift-off are shown when the grid recorded them."""
+    grids = data if isinstance(data, list) else [data]
+    cells = [c for g in grids for c in g["cells"]]
+    extra = any("pitch_1s_1" in c["summary"] for c in cells)
+    head = ("| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps: ours / plain "
+            "| apex (m) | distance (m) | touchdown pitch (rad): mean / max abs | touchdown roll (rad) "
+            "| lift-off 1 (s) |")
+    lines = [head + (" apex, jump 1 (m) | touchdown pitch, jump 1 (rad) "
+                     "| flight 1: pitch 1 s / 2 s after lift-off (rad) |" if extra else ""),
+             "|---" * (13 if extra else 10) + "|"]
+    groups = {}
+    for c in cells:
+        groups.setdefault(label(c["controller"]), []).append(c)
+    order = [c for name, g in groups.items()
+             for c in [o for o in ours if label(o["controller"]) == name] + g]
+    for c in order:
         s = c["summary"]
-        lines.append(
-            f"| {label(c['controller'])} | {c['engine']} | {s['survived_ours']}/{s['episodes']} | "
-            f"{s['survived_plain']}/{s['episodes']} | {s['jumps_ours']:.1f} / {s['jumps_plain']:.1f} | "
-            f"{s['apex'][0]:.3f} ± {s['apex'][1]:.3f} | {s['distance'][0]:.3f} | "
-            f"{s['touchdown_pitch'][0]:+.3f} / {s['max_abs_touchdown_pitch']:.3f} | "
-            f"{s['touchdown_roll'][0]:+.3f} | {s['liftoff_1']:.3f} |")
+        plain = "—" if s["survived_plain"] is None else f"{s['survived_plain']}/{s['episodes']}"
+        row = (f"| {label(c['controller'])} | {c['engine']} | {s['survived_ours']}/{s['episodes']} | "
+               f"{plain} | {s['jumps_ours']:.1f} / {s['jumps_plain']:.1f} | "
+               f"{s['apex'][0]:.3f} ± {s['apex'][1]:.3f} | {s['distance'][0]:.3f} | "
+               f"{s['touchdown_pitch'][0]:+.3f} / {s['max_abs_touchdown_pitch']:.3f} | "
+               f"{s['touchdown_roll'][0]:+.3f} | {s['liftoff_1']:.3f} |")
+        if extra:
+            tp = s.get("touchdown_pitch_1", (float("nan"), float("nan")))
+            row += (f" {s.get('apex_1', float('nan')):.3f} | {tp[0]:+.3f} ± {tp[1]:.3f} | "
+                    f"{s.get('pitch_1s_1', float('nan')):+.3f} / {s.get('pitch_2s_1', float('nan')):+.3f} |")
+        lines.append(row.replace("+nan ± nan", "—").replace("nan ± nan", "—").replace("+nan", "—")
+                     .replace("nan", "—"))
     return "\n".join(lines) + "\n"
 
 
@@ -184,7 +227,8 @@ def check_trace(trace_path, run, policy_path):
     eff = np.asarray(tr["effort"])
     s = J.SETTINGS
     worst = dict(obs=0.0, action=0.0, residual=0.0, pd=0.0)
-    prev_state, prev_tau = None, None
+    prev_state, prev_tau, prev_stage = None, None, 0
+    stage_scale = tr.get("stage_bound_scale", [1.0] * 4)
     for row in tr["steps"]:
         st = row["state"]
         if prev_state is not None:
@@ -193,7 +237,7 @@ def check_trace(trace_path, run, policy_path):
                                                                  np.asarray(row["obs"], dtype=np.float64)))))
             touching = any(prev_state["foot_contact"])
             bounds = J.joint_bounds(tr["action_bound"], tr["action_bound_scale"], tr["stance_bound_scale"],
-                                    touching)
+                                    touching, stage_scale[prev_stage])
             res = J.residual(row["action"], bounds)
             worst["residual"] = max(worst["residual"], float(np.max(np.abs(res - np.asarray(row["residual"])))))
         act = policy.act(np.asarray(row["obs"], dtype=np.float32))
@@ -201,8 +245,32 @@ def check_trace(trace_path, run, policy_path):
                                                                    np.asarray(row["action"])))))
         pd = J.pd_torque(s["kp"], s["kd"], row["targets"], st["q"], st["qd"], eff)
         worst["pd"] = max(worst["pd"], float(np.max(np.abs(pd - np.asarray(row["pd_tau"])))))
-        prev_state, prev_tau = st, row["tau"]
+        prev_state, prev_tau, prev_stage = st, row["tau"], row.get("stage", 0)
     return worst, len(tr["steps"])
+
+
+def check_targets(trace_path, run, lunar_leap=None):
+    """Max difference (rad) of the harness's PD targets (its prior table from `mptg show`,
+    linear in τ, velocity feedforward, plus the trace's residual) against our JumpEnv's last
+    physics step of every control step of a `trace_jump` trace. Steps whose last physics step
+    held or wrapped the clock are skipped (τ before it is not τ after − dt). Returns
+    (worst, steps compared)."""
+    tr = J.load_json(trace_path)
+    _, mp_file = run_settings(run)
+    prior = J.Prior.from_file(mp_file, lunar_leap)
+    _, points = J.read_main_points(mp_file)
+    hold_at = points[J.PRE_LANDING_POINT]["t"] if len(points) > J.PRE_LANDING_POINT else prior.period
+    s = J.SETTINGS
+    dt, ff = s["dt"], s["kd"] / s["kp"] if s["velocity_feedforward"] else 0.0
+    worst, n = 0.0, 0
+    for row in tr["steps"]:
+        tau = row["tau"] - dt
+        if tau < 0.0 or abs(row["tau"] - hold_at) < 1e-12:
+            continue
+        a = prior.array(tau) + ff * (prior.array(tau + dt) - prior.array(tau - dt)) / (2 * dt)
+        worst = max(worst, float(np.max(np.abs(a + np.asarray(row["residual"]) - np.asarray(row["targets"])))))
+        n += 1
+    return worst, n
 
 
 def load_trace(path):
@@ -254,14 +322,16 @@ def main():
     ap.add_argument("--table-dt", type=float, default=2.5e-4)
     ap.add_argument("--lunar-leap", default=None)
     ap.add_argument("--out")
-    ap.add_argument("--table", help="print the markdown table of a grid JSON")
+    ap.add_argument("--table", nargs="+", help="print the markdown table of grid JSONs")
+    ap.add_argument("--ours", nargs="*", default=[],
+                    help="with --table: our engine's rows (JSONs of the example touchdown_attitude)")
     ap.add_argument("--check-trace")
     ap.add_argument("--check-stages", help="a trace of `--example trace_stages` (with --run)")
     ap.add_argument("--run")
     ap.add_argument("--policy")
     a = ap.parse_args()
     if a.table:
-        sys.stdout.write(table(J.load_json(a.table)))
+        sys.stdout.write(table([J.load_json(t) for t in a.table], [ours_cell(o) for o in a.ours]))
         return 0
     if a.check_stages:
         bad, n, counts = check_stages(a.check_stages, a.run)

@@ -7,9 +7,10 @@
 //! RUN_DIR holds the run's `config.toml` (its `[env]` table) and `main_points.toml`; the
 //! policy's first task is the plane's. Per control step the trace holds the observation the
 //! policy saw (`obs`), its action, the residual the env added (`residual`), the robot state
-//! after the step (`state`, [`RobotState`]), the prior clock's `tau` after the step, the PD
-//! targets of the last physics step (`targets`) and, for the PD check, our actuation's torques
-//! for the world's (q, v) after the step and those targets (`pd_tau`).
+//! after the step (`state`, [`RobotState`]), the prior clock's `tau` and the stage after the
+//! step (`stage`, [`lunar_env::Stage::index`]), the PD targets of the last physics step
+//! (`targets`) and, for the PD check, our actuation's torques for the world's (q, v) after the
+//! step and those targets (`pd_tau`).
 
 use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Task};
 use lunar_mptg::MainPoints;
@@ -60,6 +61,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "residual": env.residual(),
             "state": env.state(),
             "tau": env.clock().tau(),
+            "stage": env.stage().index(),
             "targets": env.targets(),
             "pd_tau": pd,
         }));
@@ -76,6 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "action_bound": s.action_bound,
         "action_bound_scale": s.action_bound_scale,
         "stance_bound_scale": s.stance_bound_scale,
+        "stage_bound_scale": s.stage_bound_scale,
         "contact_force": s.stages.contact_force,
         "period": s.main_points.period,
         "effort": env.world().actuation().effort,

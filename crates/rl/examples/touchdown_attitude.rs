@@ -1,0 +1,157 @@
+//! Our engine's trunk roll and pitch at every touchdown of a run's policy (or MPTG alone), the
+//! figure the transfer harness records in the other engines (`scripts/reference/transfer.py`).
+//!
+//! `cargo run --release -p lunar-rl --example touchdown_attitude -- RUN_DIR POLICY_FILE|mptg OUT.json [EPISODES] [SEED] [JUMPS]`
+//!
+//! The episodes are `lunar-leap eval --episodes EPISODES --seed SEED --jumps JUMPS` with the
+//! run's `[env]` and `pitch_kick = 0` (the harness applies no randomisation), read at every
+//! physics step: the env runs with `control_dt = dt`, the policy acts every `control_dt` of the
+//! run, and the residual of each control step is fixed at its start as ours does
+//! (`stage_bound_scale` and `stance_bound_scale` set to 1 in the stepping env, the run's
+//! multiplier, here 0 or 1, applied to the held action). With multipliers in {0, 1} the
+//! trajectory is the run's own bit for bit: the JSON's `apex` per jump equals
+//! `eval`'s `jump_heights`. Each flight also gives the trunk pitch 1 s and 2 s after the feet
+//! left the ground, and the trunk-frame pitch rate at 1 s (`flights`). Default 10 episodes,
+//! seed 1000, 20 jumps.
+
+use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Task, time_for_jumps};
+use lunar_mptg::MainPoints;
+use std::path::PathBuf;
+
+/// A flight's pitch is read this long after its feet left the ground (s), as the harness's
+/// `Tracker.PROBES`.
+const PROBES: [f64; 2] = [1.0, 2.0];
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 3 {
+        return Err(
+            "usage: touchdown_attitude RUN_DIR POLICY_FILE|mptg OUT.json [EPISODES] [SEED] [JUMPS]"
+                .into(),
+        );
+    }
+    let run = PathBuf::from(&args[0]);
+    let episodes: u64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(10);
+    let seed: u64 = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(1000);
+    let jumps: usize = args.get(5).map(|s| s.parse()).transpose()?.unwrap_or(20);
+    let mut policy = match args[1].as_str() {
+        "mptg" => None,
+        p => Some(lunar_rl::load_policy_from(&PathBuf::from(p))?),
+    };
+    let config: toml::Table = toml::from_str(&std::fs::read_to_string(run.join("config.toml"))?)?;
+    let env_table = config
+        .get("env")
+        .and_then(|v| v.as_table())
+        .cloned()
+        .unwrap_or_default();
+    let mut run_settings = JumpSettings::from_toml_table_for(&env_table, Task::Plane, "[env]")?;
+    run_settings.main_points = MainPoints::from_toml_file(run.join("main_points.toml"))?;
+    run_settings.randomisation.pitch_kick = 0.0;
+    run_settings.time_limit = run_settings
+        .time_limit
+        .max(time_for_jumps(jumps, run_settings.main_points.period));
+    run_settings.validate()?;
+    let multipliers = run_settings
+        .stage_bound_scale
+        .iter()
+        .chain([&run_settings.stance_bound_scale]);
+    if multipliers.into_iter().any(|&m| m != 0.0 && m != 1.0) {
+        return Err(
+            "a stage or stance bound scale other than 0 or 1 is not replayed exactly".into(),
+        );
+    }
+    let every = (run_settings.control_dt / run_settings.sim.dt).round() as usize;
+    let mut settings = run_settings.clone();
+    settings.control_dt = settings.sim.dt;
+    settings.stage_bound_scale = [1.0; 4];
+    settings.stance_bound_scale = 1.0;
+    let mut env = JumpEnv::new(settings)?;
+    let mut obs = vec![0.0f32; OBS_DIM];
+    let mut action = vec![0.0f32; env.act_dim()];
+    let mut held = vec![0.0f32; env.act_dim()];
+    let mut out = Vec::new();
+    for e in 0..episodes {
+        env.reset(seed + e, &mut obs)?;
+        let (mut rows, mut flights) = (Vec::new(), Vec::new());
+        let (mut air_since, mut probed) = (None::<f64>, 0);
+        for k in 0.. {
+            if k % every == 0 {
+                if let Some(p) = policy.as_mut() {
+                    p.act(0, &obs, &mut action);
+                }
+                let touching = env.state().foot_contact.iter().any(|&c| c);
+                let stance = if touching {
+                    run_settings.stance_bound_scale
+                } else {
+                    1.0
+                };
+                let phase = stance * run_settings.stage_bound_scale[env.stage().index()];
+                for (h, a) in held.iter_mut().zip(&action) {
+                    *h = if phase == 0.0 {
+                        0.0
+                    } else {
+                        a.clamp(-1.0, 1.0)
+                    };
+                }
+            }
+            let tr = env.step(&held, &mut obs)?;
+            let st = env.state();
+            if st.foot_contact.iter().any(|&c| c) {
+                (air_since, probed) = (None, 0);
+            } else {
+                let since = *air_since.get_or_insert(st.t);
+                let due = PROBES.get(probed).is_some_and(|&p| st.t - since >= p);
+                if env.tracker().in_flight() && due {
+                    if probed == 0 {
+                        flights.push(serde_json::json!({
+                            "liftoff_t": since,
+                            "pitch_1s": st.rpy[1],
+                            "pitch_rate_1s": st.ang_vel[1],
+                            "pitch_2s": null,
+                        }));
+                    } else if let Some(f) = flights.last_mut() {
+                        f["pitch_2s"] = serde_json::json!(st.rpy[1]);
+                    }
+                    probed += 1;
+                }
+            }
+            let done = env.tracker().jumps();
+            if done.len() > rows.len() {
+                let j = &done[done.len() - 1];
+                let rpy = env.state().rpy;
+                rows.push(serde_json::json!({
+                    "liftoff_t": j.liftoff_t,
+                    "touchdown_t": j.touchdown_t,
+                    "apex_height": j.apex_height,
+                    "distance": j.distance,
+                    "touchdown_roll": rpy[0],
+                    "touchdown_pitch": rpy[1],
+                }));
+            }
+            if done.len() >= jumps || tr.terminated || tr.truncated {
+                break;
+            }
+        }
+        println!(
+            "episode {}: {} jumps, fell {}",
+            seed + e,
+            rows.len(),
+            env.fell()
+        );
+        out.push(serde_json::json!({
+            "seed": seed + e,
+            "fell": env.fell(),
+            "jumps": rows,
+            "flights": flights,
+        }));
+    }
+    let doc = serde_json::json!({
+        "generator": "cargo run --release -p lunar-rl --example touchdown_attitude",
+        "run": run.display().to_string(),
+        "policy": args[1],
+        "jumps": jumps,
+        "episodes": out,
+    });
+    std::fs::write(&args[2], serde_json::to_string(&doc)?)?;
+    Ok(())
+}
