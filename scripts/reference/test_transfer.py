@@ -209,6 +209,21 @@ class Table(unittest.TestCase):
         self.assertIn("+0.400 / +0.900", rows[1])
 
 
+class CommittedTables(unittest.TestCase):
+    """`--table` rewrites the committed tables from their committed JSONs."""
+
+    def test_tables_are_reproduced(self):
+        t = os.path.join(J.ROOT, "results", "transfer")
+        with open(os.path.join(t, "table.md")) as f:
+            self.assertEqual(transfer.table(J.load_json(os.path.join(t, "transfer.json"))), f.read())
+        d = os.path.join(t, "landing")
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg", "pen-seed0", "pen-seed1", "pen-seed2")]
+        grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("pybullet", "mujoco")]
+        with open(os.path.join(d, "table.md")) as f:
+            self.assertEqual(transfer.table(grids, ours), f.read())
+
+
 class Regressions(unittest.TestCase):
     def test_pybullet_jump_20_jumps_time_limit(self):
         """`pybullet_jump.py --jumps 20` stopped at 16 jumps: its limit (jumps + 2)·T + 10

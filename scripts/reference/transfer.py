@@ -184,8 +184,8 @@ def ours_cell(path):
 
 
 def table(data, ours=()):
-    """Markdown table of a grid JSON (or a list of them), each controller's rows of our engine
-    (`ours`, cells of `ours_cell`) first. The first flight's apex and pitch rate 1 s after
+    """Markdown table of a grid JSON (or a list of them) in its cells' order; with `ours` (cells
+    of `ours_cell`), grouped by controller, our engine's row first. The first flight's apex and pitch rate 1 s after
     lift-off are shown when the grid recorded them."""
     grids = data if isinstance(data, list) else [data]
     cells = [c for g in grids for c in g["cells"]]
@@ -199,8 +199,9 @@ def table(data, ours=()):
     groups = {}
     for c in cells:
         groups.setdefault(label(c["controller"]), []).append(c)
+    # with our engine's rows: grouped by controller; without: the grids' own order
     order = [c for name, g in groups.items()
-             for c in [o for o in ours if label(o["controller"]) == name] + g]
+             for c in [o for o in ours if label(o["controller"]) == name] + g] if ours else cells
     for c in order:
         s = c["summary"]
         plain = "—" if s["survived_plain"] is None else f"{s['survived_plain']}/{s['episodes']}"
