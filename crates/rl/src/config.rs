@@ -31,6 +31,7 @@
 //! eval_episodes = 10
 //! log_every = 1000
 //! checkpoint_every = 10000   # 0 = only at the end
+//! # init_from = "runs/a"     # PPO: start the learner from that run's checkpoint.bin
 //! keep_best = false          # policy_best.safetensors: the best evaluation's policy
 //! keep_best_per_task = false # with keep_best: each task's best evaluation, not the mean's
 //!
@@ -230,6 +231,14 @@ pub struct TrainConfig {
     /// Read by the caller, kept in the run's config like `main_points`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub platform_main_points: Option<String>,
+    /// PPO: start the learner (actor, critic, observation statistics, optimiser moments and
+    /// adaptive rate) from the `checkpoint.bin` in this run directory, a curriculum step (e.g.
+    /// a stronger prior after a weaker one). The step count, the environments and the random
+    /// streams start fresh. The saved run must be PPO with the same `hidden`, task count and
+    /// observation and action sizes. Read once when the run starts, not on `--resume`. None:
+    /// a fresh learner.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub init_from: Option<String>,
     /// The jump tasks' settings (TOML table `[env]`, the format of `lunar_env::JumpSettings`:
     /// action bound, reset noise, time limit, reward weights, PD, contact, …), merged key by
     /// key onto the task's defaults by the caller. Kept in the run's `config.toml`, so `eval`
@@ -355,6 +364,7 @@ impl Default for TrainConfig {
             task: "pendulum".into(),
             main_points: None,
             platform_main_points: None,
+            init_from: None,
             env: None,
             algo: Algo::V1,
             seed: 0,
@@ -573,6 +583,17 @@ impl TrainConfig {
                 "num_envs",
                 format!("must be in 1..={MAX_ENVS}, got {}", self.num_envs),
             ));
+        }
+        if let Some(dir) = &self.init_from {
+            if self.algo != Algo::Ppo {
+                return Err(RlError::config(
+                    "init_from",
+                    "is PPO's (the checkpoint of a PPO run); SAC runs start fresh",
+                ));
+            }
+            if dir.trim().is_empty() {
+                return Err(RlError::config("init_from", "must name a run directory"));
+            }
         }
         if self.algo == Algo::Ppo {
             self.ppo.validate()?;

@@ -295,6 +295,55 @@ impl PpoRunner {
         w.buf
     }
 
+    /// Replace the fresh learner with the one saved in a PPO checkpoint payload (`init_from`):
+    /// parameters, optimiser moments, observation statistics and rate. Counters, environments
+    /// and random streams stay fresh. On an error the runner is unchanged.
+    pub fn warm_start(&mut self, payload: &[u8], path: &Path) -> Result<(), RlError> {
+        let culprit =
+            |reason: String| RlError::config("init_from", format!("{}: {reason}", path.display()));
+        let mut r = Reader::new(payload);
+        let saved = crate::trainer_checkpoint::read_config(&mut r).map_err(culprit)?;
+        if saved.algo != crate::Algo::Ppo {
+            return Err(culprit(format!("is a {:?} run, not PPO", saved.algo)));
+        }
+        if saved.hidden != self.config.hidden {
+            return Err(culprit(format!(
+                "hidden {:?} differs from this run's {:?}",
+                saved.hidden, self.config.hidden
+            )));
+        }
+        if saved.ppo.shared_critic != self.config.ppo.shared_critic {
+            return Err(culprit("ppo.shared_critic differs from this run's".into()));
+        }
+        let (n, o, a) = crate::trainer_checkpoint::read_dims(&mut r).map_err(culprit)?;
+        let here = (
+            self.num_tasks(),
+            self.envs[0].obs_dim(),
+            self.envs[0].act_dim(),
+        );
+        if (n, o, a) != here {
+            return Err(culprit(format!(
+                "tasks / obs / act sizes ({n}, {o}, {a}) differ from this run's {here:?}"
+            )));
+        }
+        let mut ppo = self.ppo.clone();
+        (|| -> Result<(), String> {
+            for _ in 0..4 {
+                r.u64()?; // step, iteration, episodes, log bytes
+            }
+            r.opt_f64()?; // last episode return
+            for _ in 0..n {
+                r.opt_f64()?; // last evaluation per task
+            }
+            r.rng()?; // action and update streams
+            r.rng()?;
+            ppo.load(&mut r)
+        })()
+        .map_err(culprit)?;
+        self.ppo = ppo;
+        Ok(())
+    }
+
     /// Rebuild a run from a checkpoint payload; `config` may differ from the saved one only in
     /// `total_steps`.
     pub fn from_checkpoint(
@@ -369,7 +418,12 @@ pub fn train_ppo(
         run
     } else {
         refuse_existing_run(out_dir)?;
-        let run = PpoRunner::new(config, factory)?;
+        let mut run = PpoRunner::new(config, factory)?;
+        if let Some(dir) = &config.init_from {
+            let path = Path::new(dir).join(CHECKPOINT_FILE);
+            let payload = checkpoint::load_file(&path)?;
+            run.warm_start(&payload, &path)?;
+        }
         start_run_dir(config, out_dir)?;
         run
     };
