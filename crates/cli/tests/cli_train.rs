@@ -590,3 +590,70 @@ fn env_table_goes_into_the_run_and_eval_takes_a_seed() {
     assert!(!r2.exists(), "nothing written");
     let _ = std::fs::remove_dir_all(d);
 }
+
+#[test]
+fn init_from_flag_starts_a_ppo_run_from_another_and_refuses_sac() {
+    let d = tmp("initfrom");
+    let cfg = config(
+        &d,
+        "algo = \"ppo\"\nnum_envs = 2\neval_every = 0\ncheckpoint_every = 0\n[ppo]\nrollout_steps = 32\nminibatches = 2\n",
+    );
+    let (src, warm) = (d.join("src"), d.join("warm"));
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--steps",
+        "128",
+        "--out",
+        p(&src),
+        "--quiet",
+    ]));
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--steps",
+        "128",
+        "--out",
+        p(&warm),
+        "--quiet",
+        "--init-from",
+        p(&src),
+    ]));
+    let saved = std::fs::read_to_string(warm.join("config.toml")).unwrap();
+    assert!(
+        saved.contains(&format!("init_from = \"{}\"", p(&src))),
+        "the run's config names its source:\n{saved}"
+    );
+    let never = d.join("never");
+    let e = run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--steps",
+        "128",
+        "--out",
+        p(&never),
+        "--quiet",
+        "--init-from",
+        p(&d.join("missing")),
+    ]);
+    assert_fails_naming(&e, "missing");
+    let e = run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--algo",
+        "v2",
+        "--steps",
+        "128",
+        "--out",
+        p(&never),
+        "--init-from",
+        p(&src),
+    ]);
+    assert_fails_naming(&e, "init_from");
+    assert!(!never.exists(), "a refused run makes no directory");
+    let _ = std::fs::remove_dir_all(d);
+}

@@ -103,6 +103,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
                 quiet: false,
                 main_points: None,
                 platform_main_points: None,
+                init_from: None,
             })
             .with_context(|| format!("training seed {k}"))?;
         }

@@ -88,6 +88,10 @@ pub struct TrainArgs {
     /// `platform_main_points`; with `--task both` each task runs on its own prior).
     #[arg(long)]
     pub platform_main_points: Option<PathBuf>,
+    /// PPO: start the learner from this run directory's checkpoint (overrides the config's
+    /// `init_from`, a curriculum step; kept in the run's config).
+    #[arg(long)]
+    pub init_from: Option<PathBuf>,
 }
 
 /// The configuration: file (or default / the run's own on resume), then flag overrides.
@@ -136,6 +140,9 @@ pub fn resolve_config(args: &TrainArgs) -> Result<(TrainConfig, PathBuf)> {
     }
     if let Some(p) = &args.platform_main_points {
         cfg.platform_main_points = Some(p.display().to_string());
+    }
+    if let Some(p) = &args.init_from {
+        cfg.init_from = Some(p.display().to_string());
     }
     cfg.validate().with_context(|| format!("config {origin}"))?;
     if !TASKS.contains(&cfg.task.as_str()) {
