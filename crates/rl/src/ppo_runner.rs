@@ -25,7 +25,7 @@ use crate::rng::{Rng, mix_seed};
 use crate::rollout::Rollout;
 use crate::train::{
     CHECKPOINT_FILE, LOG_FILE, LOG_HEADER, Progress, TIMING_FILE, TrainSummary, append, cut_log,
-    refuse_existing_run, start_run_dir,
+    refuse_existing_run, resume_run_dir, start_run_dir,
 };
 use crate::trainer::penalized_reward;
 use crate::trainer_checkpoint::{read_batches, restore_batches, save_batches};
@@ -415,6 +415,7 @@ pub fn train_ppo(
         let payload = checkpoint::load_file(&ckpt)?;
         let run = PpoRunner::from_checkpoint(config, factory, &payload, &ckpt)?;
         cut_log(&log_path, run.log_bytes)?;
+        resume_run_dir(config, out_dir)?;
         run
     } else {
         refuse_existing_run(out_dir)?;

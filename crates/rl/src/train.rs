@@ -131,6 +131,12 @@ pub(crate) fn start_run_dir(config: &TrainConfig, out_dir: &Path) -> Result<(), 
     std::fs::write(&timing, "step,charts/sps,wall_seconds\n").map_err(|e| RlError::io(&timing, e))
 }
 
+/// On resume, record the run's new `total_steps` in its `config.toml` (the only key a resume
+/// may change), so the directory states what was trained.
+pub(crate) fn resume_run_dir(config: &TrainConfig, out_dir: &Path) -> Result<(), RlError> {
+    checkpoint::write_atomic(&out_dir.join("config.toml"), config.to_toml().as_bytes())
+}
+
 /// Train for `config.total_steps` environment steps in `out_dir`, or continue the run there
 /// when `resume` (the config may then change only `total_steps`). Calls `progress` at every
 /// episode end and at the end. Nothing in `out_dir` is touched before the config, the tasks
@@ -160,6 +166,7 @@ pub fn train(
             &out_dir.join(crate::BEST_POLICY_FILE),
         )?;
         cut_log(&log_path, tr.log_bytes)?;
+        resume_run_dir(config, out_dir)?;
     } else {
         refuse_existing_run(out_dir)?;
         tr = Trainer::new(config, factory)?;

@@ -335,3 +335,37 @@ fn multitask_updates_only_the_current_task_and_switches_every_r_episodes() {
         }
     }
 }
+
+/// Regression: a run continued with `--resume` to more steps kept the first `total_steps` in
+/// its `config.toml`, so the directory misstated what was trained.
+#[test]
+fn resumed_run_with_more_steps_records_its_new_total() {
+    for algo in [Algo::V2, Algo::Ppo] {
+        let dir = tmp(&format!("new-total-{algo:?}"));
+        let mut cfg = small(algo, 0, 1000);
+        if algo == Algo::Ppo {
+            cfg.num_envs = 2;
+            cfg.ppo.rollout_steps = 64;
+            cfg.ppo.minibatches = 2;
+        }
+        run(&cfg, &dir, false).unwrap();
+        let more = TrainConfig {
+            total_steps: 2000,
+            ..cfg.clone()
+        };
+        let summary = run(&more, &dir, true).unwrap();
+        assert!(summary.steps >= 2000, "{algo:?}: trained {}", summary.steps);
+        let saved = TrainConfig::load(&dir.join("config.toml")).unwrap();
+        assert_eq!(saved.total_steps, 2000, "{algo:?}");
+        assert_eq!(
+            TrainConfig {
+                total_steps: 1000,
+                ..saved
+            }
+            .to_toml(),
+            cfg.to_toml(),
+            "{algo:?}: nothing else changes"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
