@@ -598,62 +598,28 @@ fn init_from_flag_starts_a_ppo_run_from_another_and_refuses_sac() {
         &d,
         "algo = \"ppo\"\nnum_envs = 2\neval_every = 0\ncheckpoint_every = 0\n[ppo]\nrollout_steps = 32\nminibatches = 2\n",
     );
+    // `train` on the tiny PPO config into `out`, with `extra` flags
+    let train = |out: &Path, extra: &[&str]| {
+        let mut args = vec!["train", "--config", p(&cfg), "--steps", "128", "--quiet"];
+        args.extend(["--out", p(out)]);
+        args.extend(extra);
+        run(&args)
+    };
     let (src, warm) = (d.join("src"), d.join("warm"));
-    ok(&run(&[
-        "train",
-        "--config",
-        p(&cfg),
-        "--steps",
-        "128",
-        "--out",
-        p(&src),
-        "--quiet",
-    ]));
-    ok(&run(&[
-        "train",
-        "--config",
-        p(&cfg),
-        "--steps",
-        "128",
-        "--out",
-        p(&warm),
-        "--quiet",
-        "--init-from",
-        p(&src),
-    ]));
+    ok(&train(&src, &[]));
+    ok(&train(&warm, &["--init-from", p(&src)]));
     let saved = std::fs::read_to_string(warm.join("config.toml")).unwrap();
     assert!(
         saved.contains(&format!("init_from = \"{}\"", p(&src))),
         "the run's config names its source:\n{saved}"
     );
     let never = d.join("never");
-    let e = run(&[
-        "train",
-        "--config",
-        p(&cfg),
-        "--steps",
-        "128",
-        "--out",
-        p(&never),
-        "--quiet",
-        "--init-from",
-        p(&d.join("missing")),
-    ]);
-    assert_fails_naming(&e, "missing");
-    let e = run(&[
-        "train",
-        "--config",
-        p(&cfg),
-        "--algo",
-        "v2",
-        "--steps",
-        "128",
-        "--out",
-        p(&never),
-        "--init-from",
-        p(&src),
-    ]);
-    assert_fails_naming(&e, "init_from");
+    let missing = d.join("missing");
+    assert_fails_naming(&train(&never, &["--init-from", p(&missing)]), "missing");
+    assert_fails_naming(
+        &train(&never, &["--algo", "v2", "--init-from", p(&src)]),
+        "init_from",
+    );
     assert!(!never.exists(), "a refused run makes no directory");
     let _ = std::fs::remove_dir_all(d);
 }

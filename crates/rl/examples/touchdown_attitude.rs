@@ -14,8 +14,9 @@
 //! left the ground, and the trunk-frame pitch rate at 1 s (`flights`). Default 10 episodes,
 //! seed 1000, 20 jumps.
 
-use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Task, time_for_jumps};
-use lunar_mptg::MainPoints;
+mod common;
+
+use lunar_env::{Env, JumpEnv, OBS_DIM, time_for_jumps};
 use std::path::PathBuf;
 
 /// A flight's pitch is read this long after its feet left the ground (s), as the harness's
@@ -38,14 +39,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "mptg" => None,
         p => Some(lunar_rl::load_policy_from(&PathBuf::from(p))?),
     };
-    let config: toml::Table = toml::from_str(&std::fs::read_to_string(run.join("config.toml"))?)?;
-    let env_table = config
-        .get("env")
-        .and_then(|v| v.as_table())
-        .cloned()
-        .unwrap_or_default();
-    let mut run_settings = JumpSettings::from_toml_table_for(&env_table, Task::Plane, "[env]")?;
-    run_settings.main_points = MainPoints::from_toml_file(run.join("main_points.toml"))?;
+    let mut run_settings = common::plane_run_settings(&run)?;
     run_settings.randomisation.pitch_kick = 0.0;
     run_settings.time_limit = run_settings
         .time_limit

@@ -12,8 +12,9 @@
 //! (`targets`) and, for the PD check, our actuation's torques for the world's (q, v) after the
 //! step and those targets (`pd_tau`).
 
-use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Task};
-use lunar_mptg::MainPoints;
+mod common;
+
+use lunar_env::{Env, JumpEnv, OBS_DIM};
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -25,14 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps: usize = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(300);
     let seed: u64 = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(1000);
     let mut policy = lunar_rl::load_policy_from(&PathBuf::from(&args[1]))?;
-    let config: toml::Table = toml::from_str(&std::fs::read_to_string(run.join("config.toml"))?)?;
-    let env_table = config
-        .get("env")
-        .and_then(|v| v.as_table())
-        .cloned()
-        .unwrap_or_default();
-    let mut settings = JumpSettings::from_toml_table_for(&env_table, Task::Plane, "[env]")?;
-    settings.main_points = MainPoints::from_toml_file(run.join("main_points.toml"))?;
+    let settings = common::plane_run_settings(&run)?;
     settings.validate()?;
     let mut env = JumpEnv::new(settings)?;
     let mut obs = vec![0.0f32; OBS_DIM];

@@ -13,8 +13,9 @@
 //! recovery has returned to takeoff, or at a fall. Per step: `t`, `vz`, `forces`, `wrapped`
 //! (0/1), `stage` (a digit string), `bound` (an index into the distinct `bounds` vectors).
 
-use lunar_env::{Env, JumpEnv, JumpSettings, OBS_DIM, Stage, Task};
-use lunar_mptg::MainPoints;
+mod common;
+
+use lunar_env::{Env, JumpEnv, OBS_DIM, Stage};
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -26,14 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seed: u64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(1000);
     let margin: f64 = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(0.2);
     let mut policy = lunar_rl::load_policy_from(&PathBuf::from(&args[1]))?;
-    let config: toml::Table = toml::from_str(&std::fs::read_to_string(run.join("config.toml"))?)?;
-    let env_table = config
-        .get("env")
-        .and_then(|v| v.as_table())
-        .cloned()
-        .unwrap_or_default();
-    let mut settings = JumpSettings::from_toml_table_for(&env_table, Task::Plane, "[env]")?;
-    settings.main_points = MainPoints::from_toml_file(run.join("main_points.toml"))?;
+    let mut settings = common::plane_run_settings(&run)?;
     let every = (settings.control_dt / settings.sim.dt).round() as usize;
     settings.control_dt = settings.sim.dt;
     settings.validate()?;
