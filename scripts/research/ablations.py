@@ -85,10 +85,15 @@ def train_argv(binary, run, state):
     return argv + (["--resume"] if state == "resume" else [])
 
 
+EVAL_SETTINGS = "eval-settings.toml"  # the spec's [eval.settings], handed to eval --settings
+
+
 def eval_argv(binary, run):
     e = run.eval
     argv = [binary, "eval", "--run", run.dir, "--episodes", str(e["episodes"])]
     argv += ["--jumps", str(e["jumps"]), "--seed", str(e["seed"])]
+    if "settings" in e:
+        argv += ["--settings", os.path.join(run.dir, EVAL_SETTINGS)]
     return argv + ([] if e["plots"] else ["--no-plots"]) + (["--best"] if e["best"] else [])
 
 
@@ -115,6 +120,9 @@ def job_of(binary, run):
         ]
     if state != "done" or not run_state.eval_current(run.dir, run.eval, run.total_steps):
         record = json.dumps(run_state.eval_record(run.eval, run.total_steps)) + "\n"
+        if "settings" in run.eval:
+            text = experiment_spec.to_toml(run.eval["settings"])
+            steps.append(write_step(path(EVAL_SETTINGS), text))
         steps += [
             cmd_step("eval", eval_argv(binary, run), path("eval.log")),
             write_step(path(run_state.EVAL_DONE), record),

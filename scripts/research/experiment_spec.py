@@ -16,7 +16,9 @@ from dataclasses import dataclass, field
 TRAIN_MODES = ("both", "separate")
 # The jump tasks a run can train (`both`: the two together).
 JUMP_TASKS = ("plane", "platform")
-EVAL_KEYS = ("episodes", "jumps", "seed", "plots", "best")
+# `settings`: a table of task settings merged onto each run's [env] (`eval --settings`), e.g.
+# `{ randomisation = { pitch_kick = 0.0 } }` to test without the run's training kick.
+EVAL_KEYS = ("episodes", "jumps", "seed", "plots", "best", "settings")
 # A variant's published figures (`[variants.NAME.paper]`), per task: numbers on the plane,
 # checkpoints passed (true/false) on the platform.
 PAPER_KEYS = {
@@ -122,6 +124,8 @@ def _eval(v, where):
             raise SpecError(f"{where}: `{k}` must be an integer >= 1")
     if not isinstance(out["seed"], int) or out["seed"] < 0:
         raise SpecError(f"{where}: `seed` must be an integer >= 0")
+    if "settings" in out and not isinstance(out["settings"], dict):
+        raise SpecError(f"{where}: `settings` must be a table (task settings for eval --settings)")
     return out
 
 

@@ -39,6 +39,7 @@ import tables  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 SPEC = os.path.join(ROOT, "assets", "experiments", "paper.toml")
+HEIGHT_SPEC = os.path.join(ROOT, "assets", "experiments", "learned-height.toml")
 BIN = os.path.join(ROOT, "target", "release", "lunar-leap")
 RAY_START_SECONDS = 120
 # The Ray head's dashboard process (started even with --include-dashboard=false, for its
@@ -128,6 +129,51 @@ class SpecTest(unittest.TestCase):
         # the base's [env] keys survive the overrides
         self.assertEqual(sac["env"]["reset"], base["env"]["reset"])
 
+    def test_the_learned_height_spec_is_the_ppo_recipe_with_one_change_each(self):
+        spec = experiment_spec.load(HEIGHT_SPEC, ROOT)
+        runs = experiment_spec.plan(spec, self.tmp)
+        # one task, four variants, three seeds; no sharing variant (nothing to unshare)
+        self.assertEqual(len(runs), 4 * 3)
+        by = {(r.variant, r.seed): r.config for r in runs}
+        with open(os.path.join(ROOT, "assets", "train", "height-blend-0.1.toml"), "rb") as f:
+            recipe = tomllib.load(f)
+        # 3M-DRL is the recipe itself (the budget restates its own values)
+        self.assertEqual(by[("3m-drl", 1)], {**recipe, "seed": 1})
+        for (variant, _), cfg in by.items():
+            self.assertNotIn("learning_starts", cfg)  # PPO: no SAC budget keys
+            self.assertEqual(cfg["env"]["randomisation"], recipe["env"]["randomisation"])
+            self.assertEqual(cfg["env"]["stage_bound_scale"], [0.0, 1.0, 1.0, 0.0])
+        self.assertEqual(by[("no-mptg", 0)]["env"]["action_mode"], "no_mptg")
+        self.assertNotIn("reward", by[("no-mptg", 0)]["env"])
+        self.assertEqual(by[("no-multistage", 2)]["env"]["reward"], {"kind": "generic"})
+        self.assertNotIn("action_mode", by[("no-multistage", 2)]["env"])
+        self.assertEqual(by[("baseline", 0)]["env"]["action_mode"], "no_mptg")
+        self.assertEqual(by[("baseline", 0)]["env"]["reward"], {"kind": "generic"})
+        # the last policy, tested without the training kick
+        self.assertFalse(runs[0].eval["best"])
+        self.assertEqual(runs[0].eval["settings"], {"randomisation": {"pitch_kick": 0.0}})
+
+    def test_eval_settings_are_written_and_handed_to_eval(self):
+        spec = experiment_spec.load(HEIGHT_SPEC, ROOT)
+        run = experiment_spec.plan(spec, self.tmp, variants=["no-mptg"], seeds=[0])[0]
+        job, state = ablations.job_of("/bin/lunar-leap", run)
+        self.assertEqual(state, "fresh")
+        writes = {os.path.basename(s["path"]): s["text"] for s in job["steps"] if s["kind"] == "write"}
+        text = writes[ablations.EVAL_SETTINGS]
+        self.assertEqual(tomllib.loads(text), {"randomisation": {"pitch_kick": 0.0}})
+        argv = [s for s in job["steps"] if s.get("what") == "eval"][0]["argv"]
+        at = argv.index("--settings")
+        self.assertEqual(argv[at + 1], os.path.join(run.dir, ablations.EVAL_SETTINGS))
+        self.assertNotIn("--best", argv)
+        # written before eval runs
+        kinds = [s.get("what", os.path.basename(s.get("path", ""))) for s in job["steps"]]
+        self.assertLess(kinds.index(ablations.EVAL_SETTINGS), kinds.index("eval"))
+        # the paper's spec has no eval settings: no --settings
+        paper = experiment_spec.plan(self.spec, self.tmp, seeds=[0])[0]
+        job, _ = ablations.job_of("/bin/lunar-leap", paper)
+        argv = [s for s in job["steps"] if s.get("what") == "eval"][0]["argv"]
+        self.assertNotIn("--settings", argv)
+
     def test_written_configs_read_back_equal(self):
         for run in experiment_spec.plan(self.spec, self.tmp, smoke=True):
             text = experiment_spec.to_toml(run.config)
@@ -150,6 +196,8 @@ class SpecTest(unittest.TestCase):
             '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\nbudget = 1\n': (
                 "budget"
             ),
+            '[eval]\nsettings = 0.05\n[variants.a]\nbase = "assets/train/3m-drl.toml"\n'
+            'train = "both"\n': "`settings`",
         }
         for body, culprit in cases.items():
             with self.assertRaises(experiment_spec.SpecError) as e:
