@@ -74,7 +74,8 @@ def report(runs_dir, out, binary=DEFAULT_BIN, snapshots_on=True):
     eval_args = first_eval_args(records)
     os.makedirs(out, exist_ok=True)
     write(os.path.join(out, "table2.md"), tables.table2(plan, summary, eval_args))
-    write(os.path.join(out, "table3.md"), tables.table3(plan, summary, eval_args))
+    if "platform" in plan["tasks"]:  # a plane-only study has no Table 3
+        write(os.path.join(out, "table3.md"), tables.table3(plan, summary, eval_args))
     write(os.path.join(out, "summary.json"), json.dumps(summary, indent=1) + "\n")
     verdicts = claims.evaluate(plan, summary)
     write(os.path.join(out, "claims.md"), claims.markdown(plan, verdicts, missing))
@@ -107,7 +108,7 @@ def main(argv=None):
         return 2
     n = sum(len(seeds) for per in study["missing"].values() for seeds in per.values())
     print(
-        f"wrote {args.out}: table2.md, table3.md, claims.md, summary.json, study.json, "
+        f"wrote {args.out}: table2.md, {'table3.md, ' if 'platform' in study['tasks'] else ''}claims.md, summary.json, study.json, "
         f"training_curves.png, violins.png, {len(study['trunk_paths'])} trunk paths, "
         f"{len(study.get('snapshots', {}))} snapshot strips"
         + (f" ({n} task runs not evaluated yet)" if n else "")

@@ -6,6 +6,7 @@ continuous figures are reported as mean ± half-width of the 95 % Student-t inte
 counts (falls, platform checkpoints) as sums over seeds × episodes. Standard library only.
 """
 
+import json
 import os
 import sys
 
@@ -83,6 +84,11 @@ def fmt_count(c):
     return f"{c['count']} / {c['episodes']} ({100.0 * c['count'] / c['episodes']:.0f} %)"
 
 
+def _settings_arg(settings):
+    """The end of eval's command: ` --settings S` and S's content (JSON), or the backtick."""
+    return f" --settings S` (S = `{json.dumps(settings)}`)" if settings else "`"
+
+
 def _header(title, plan, eval_args, notes):
     lines = [f"# {title}", ""]
     if plan.get("smoke"):
@@ -97,7 +103,8 @@ def _header(title, plan, eval_args, notes):
         lines.append(
             f"Evaluation: `lunar-leap eval --episodes {eval_args['episodes']} "
             f"--jumps {eval_args['jumps']} --seed {eval_args['seed']}"
-            f"{' --best' if eval_args.get('best') else ''}` per run (deterministic policy"
+            f"{' --best' if eval_args.get('best') else ''}"
+            f"{_settings_arg(eval_args.get('settings'))} per run (deterministic policy"
             f"{', the best training evaluation' if eval_args.get('best') else ', the last'}"
             "; seeds training never used)."
         )

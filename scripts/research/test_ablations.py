@@ -394,6 +394,17 @@ class TablesTest(unittest.TestCase):
         self.assertIn("| B | 0 (missing 0, 1, 2) | — | — | — | — |", t3)
 
 
+    def test_the_evaluation_line_names_the_eval_settings(self):
+        args = {"episodes": 10, "jumps": 20, "seed": 1000, "best": False}
+        t2 = tables.table2(self.plan, self.summary, args)
+        self.assertIn("--seed 1000` per run (deterministic policy, the last;", t2)
+        kick = {"randomisation": {"pitch_kick": 0.0}}
+        t2 = tables.table2(self.plan, self.summary, {**args, "settings": kick})
+        self.assertIn(
+            '--seed 1000 --settings S` (S = `{"randomisation": {"pitch_kick": 0.0}}`) per run', t2
+        )
+
+
 def entry(height, distance, completed=None, episodes=30, **checkpoints):
     """A summary.json entry with these seed-mean figures and counts."""
     iv = lambda x: {"mean": x, "half_width": None, "n": 1, "values": [x]}  # noqa: E731
@@ -648,6 +659,34 @@ class SmokeTest(unittest.TestCase):
                 ):
                     self.assertEqual(fa.read(), fb.read(), f"{a.name} {f}")
         self.check_report(local)
+
+    def test_plane_only_ppo_spec_with_eval_settings_then_report(self):
+        """learned-height.toml's smoke: PPO budgets, one task, eval --settings, no Table 3."""
+        out = os.path.join(self.tmp, "height")
+        argv = [sys.executable, os.path.join(HERE, "ablations.py"), "--spec", HEIGHT_SPEC]
+        r = cli(argv + ["--smoke", "--jobs", "1", "--out", out, "--bin", BIN], env=self.env)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("4 of 4 runs done", r.stdout)
+        spec = experiment_spec.load(HEIGHT_SPEC, ROOT)
+        for run in experiment_spec.plan(spec, out, smoke=True):
+            with open(os.path.join(run.dir, "eval.log")) as f:
+                self.assertIn(f"--settings {run.dir}/{ablations.EVAL_SETTINGS}", f.read())
+            with open(os.path.join(run.dir, "metrics.json")) as f:
+                self.assertEqual(json.load(f)["algo"], "ppo")
+        report = os.path.join(self.tmp, "height-report")
+        r = cli([sys.executable, os.path.join(HERE, "report.py"), "--runs", out, "--out", report,
+                 "--no-snapshots"])
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(report, "table3.md")))
+        with open(os.path.join(report, "table2.md")) as f:
+            t2 = f.read()
+        self.assertIn('--settings S` (S = `{"randomisation": {"pitch_kick": 0.0}}`)', t2)
+        for v in spec.variants:
+            self.assertEqual(t2.count(f"| {v.label} | 1 |"), 1, v.label)
+        with open(os.path.join(report, "claims.md")) as f:
+            claims_md = f.read()
+        for c in spec.claims:
+            self.assertIn(f"| {c['text']} | **", claims_md)
 
     def check_report(self, runs_dir):
         out = os.path.join(self.tmp, "report")
