@@ -11,7 +11,10 @@
 //! its scale in [`TermScales`]), weights per stage from TOML ([`StageWeights`]) and
 //! `r_fall = contact_penalty` (−100) in the control period that ends in a fall (more than
 //! [`JumpSettings::fall_contacts`](crate::JumpSettings::fall_contacts) non-foot contact points,
-//! the rule that terminates the episode). The core factor `c_core` is the paper's linear
+//! the rule that terminates the episode). Our addition, off by default:
+//! `r_rebound = rebound_penalty` in every recovery-stage control period that ends with no foot
+//! on the ground (the robot bouncing back up after a landing, which the jump counter counts as
+//! a short jump; see [`RewardSettings::rebound_penalty`]). The core factor `c_core` is the paper's linear
 //! takeoff term `(v_z + v_x)/s_v` in takeoff and `exp(−α·u_core)` elsewhere. The paper names
 //! the terms per stage and their rank (core / important / marginal) but not every formula;
 //! **the formulas below are our reconstruction**:
@@ -196,6 +199,12 @@ pub struct RewardSettings {
     pub alpha: f64,
     /// Added in the control period that ends in a fall. Default −100 (3M-DRL).
     pub contact_penalty: f64,
+    /// Added in every recovery-stage control period that ends with all four feet off the
+    /// ground: a rebound after the landing (our addition, not the paper's). Default 0 (off,
+    /// and then not written out, so settings files without it read and write as before);
+    /// must be finite and ≤ 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub rebound_penalty: f64,
     /// Target apex `H*`: trunk height above the surface left (m). Default 2.0 m (the paper's
     /// learned plane-jump height, Table 2).
     pub target_apex: f64,
@@ -219,6 +228,7 @@ impl Default for RewardSettings {
             kind: RewardKind::Multistage,
             alpha: 0.3,
             contact_penalty: -100.0,
+            rebound_penalty: 0.0,
             target_apex: 2.0,
             scales: TermScales::default(),
             takeoff: StageWeights::jumping(),
@@ -228,6 +238,11 @@ impl Default for RewardSettings {
             generic: GenericWeights::default(),
         }
     }
+}
+
+/// `serde` skip rule of [`RewardSettings::rebound_penalty`].
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 fn bad(key: String, value: f64, reason: &str) -> EnvError {
@@ -253,6 +268,13 @@ impl RewardSettings {
                 "reward.contact_penalty".into(),
                 self.contact_penalty,
                 "must be finite",
+            ));
+        }
+        if !(self.rebound_penalty.is_finite() && self.rebound_penalty <= 0.0) {
+            return Err(bad(
+                "reward.rebound_penalty".into(),
+                self.rebound_penalty,
+                "must be finite and <= 0 (a penalty)",
             ));
         }
         if !(self.target_apex.is_finite() && self.target_apex > 0.0) {
@@ -334,7 +356,7 @@ pub struct MultistageReward {
 }
 
 /// Breakdown names of [`MultistageReward`], in [`MultistageReward::errors`] order per stage.
-pub const MULTISTAGE_TERMS: [&str; 13] = [
+pub const MULTISTAGE_TERMS: [&str; 14] = [
     "reward/takeoff/velocity",
     "reward/takeoff/attitude",
     "reward/takeoff/energy",
@@ -348,7 +370,13 @@ pub const MULTISTAGE_TERMS: [&str; 13] = [
     "reward/recovery/attitude",
     "reward/recovery/energy",
     "reward/contact",
+    "reward/rebound",
 ];
+
+/// Index of `reward/contact` in [`MULTISTAGE_TERMS`].
+const CONTACT_TERM: usize = 12;
+/// Index of `reward/rebound` in [`MULTISTAGE_TERMS`].
+const REBOUND_TERM: usize = 13;
 
 impl MultistageReward {
     /// The three factors `(c_core, c_important, c_marginal)` of the context's stage (module
@@ -408,7 +436,10 @@ impl Reward for MultistageReward {
             out[base + k] = wk * f[k];
         }
         if c.fell {
-            out[MULTISTAGE_TERMS.len() - 1] = st.contact_penalty;
+            out[CONTACT_TERM] = st.contact_penalty;
+        }
+        if c.stage == Stage::Recovery && !c.state.foot_contact.iter().any(|&f| f) {
+            out[REBOUND_TERM] = st.rebound_penalty;
         }
         out.iter().sum()
     }

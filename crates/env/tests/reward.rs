@@ -56,9 +56,9 @@ impl Case {
         }
     }
 
-    fn eval(&self) -> (f64, [f64; 13]) {
+    fn eval(&self) -> (f64, [f64; MULTISTAGE_TERMS.len()]) {
         let r = MultistageReward::default();
-        let mut out = [f64::NAN; 13];
+        let mut out = [f64::NAN; MULTISTAGE_TERMS.len()];
         let total = r.compute(&self.ctx(), &mut out);
         (total, out)
     }
@@ -321,7 +321,7 @@ fn weights_come_from_toml() {
     s.validate().unwrap();
     let r = MultistageReward { settings: s };
     let c = Case::new(Stage::Flight);
-    let mut out = [0.0; 13];
+    let mut out = [0.0; MULTISTAGE_TERMS.len()];
     let total = r.compute(&c.ctx(), &mut out);
     assert_eq!(total, 2.0);
     assert_eq!(
@@ -366,4 +366,63 @@ fn generic_energy_term() {
     c2.state.lin_vel = c.state.lin_vel;
     let mut out2 = [0.0; 2];
     assert_eq!(r.compute(&c2.ctx(), &mut out2), total);
+}
+
+/// The rebound penalty (our addition): off by default; when set, it fires in a recovery period
+/// that ends with every foot off the ground, and nowhere else (not in flight, not with one
+/// foot down).
+#[test]
+fn rebound_penalty_fires_only_airborne_in_recovery() {
+    let k = index("reward/rebound");
+    let settings = RewardSettings {
+        rebound_penalty: -2.0,
+        ..RewardSettings::default()
+    };
+    let r = MultistageReward { settings };
+    let eval = |c: &Case| {
+        let mut out = [f64::NAN; MULTISTAGE_TERMS.len()];
+        let total = r.compute(&c.ctx(), &mut out);
+        (total, out)
+    };
+    for stage in Stage::ALL {
+        let mut c = Case::new(stage);
+        let (down, out) = eval(&c);
+        assert_eq!(out[k], 0.0, "{stage}: feet down");
+        c.state.foot_contact = [false, false, true, false];
+        assert_eq!(eval(&c).1[k], 0.0, "{stage}: one foot down is no rebound");
+        c.state.foot_contact = [false; 4];
+        let (up, out) = eval(&c);
+        if stage == Stage::Recovery {
+            assert_eq!(out[k], -2.0);
+            assert!((up - out.iter().sum::<f64>()).abs() < 1e-12);
+            assert!(up < down);
+        } else {
+            assert_eq!(out[k], 0.0, "{stage}: airborne outside recovery");
+        }
+    }
+    // Off by default: the same airborne recovery period earns nothing extra.
+    let mut c = Case::new(Stage::Recovery);
+    c.state.foot_contact = [false; 4];
+    assert_eq!(c.eval().1[k], 0.0);
+}
+
+/// A positive rebound "penalty" or a NaN is refused by name; the default is not written out, so
+/// a settings file without the key writes as before.
+#[test]
+fn rebound_penalty_is_validated_and_default_is_not_written() {
+    for bad in [0.5, f64::NAN, f64::NEG_INFINITY] {
+        let s = RewardSettings {
+            rebound_penalty: bad,
+            ..RewardSettings::default()
+        };
+        let err = s.validate().unwrap_err().to_string();
+        assert!(err.contains("reward.rebound_penalty"), "{err}");
+    }
+    let text = toml::to_string(&RewardSettings::default()).unwrap();
+    assert!(!text.contains("rebound_penalty"), "{text}");
+    let s: RewardSettings = toml::from_str("rebound_penalty = -1.5\n").unwrap();
+    s.validate().unwrap();
+    assert_eq!(s.rebound_penalty, -1.5);
+    let back: RewardSettings = toml::from_str(&toml::to_string(&s).unwrap()).unwrap();
+    assert_eq!(back, s);
 }
