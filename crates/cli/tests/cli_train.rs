@@ -623,3 +623,53 @@ fn init_from_flag_starts_a_ppo_run_from_another_and_refuses_sac() {
     assert!(!never.exists(), "a refused run makes no directory");
     let _ = std::fs::remove_dir_all(d);
 }
+
+/// `snapshot_every` writes `policies/policy-<step>.safetensors`, and `eval --policy FILE`
+/// evaluates that snapshot (its step in the report), not the run's last policy; `--policy`
+/// with `--best` and a missing file are refused by name.
+#[test]
+fn eval_policy_flag_evaluates_a_snapshot() {
+    let d = tmp("snapshot");
+    let cfg = config(
+        &d,
+        "algo = \"ppo\"\nnum_envs = 2\neval_every = 0\ncheckpoint_every = 0\nsnapshot_every = 64\n[ppo]\nrollout_steps = 32\nminibatches = 2\n",
+    );
+    let r = d.join("run");
+    ok(&run(&[
+        "train",
+        "--config",
+        p(&cfg),
+        "--steps",
+        "192",
+        "--quiet",
+        "--out",
+        p(&r),
+    ]));
+    let snap = r.join("policies").join("policy-0000000064.safetensors");
+    assert!(snap.exists(), "{}", snap.display());
+    assert!(r.join("policies/policy-0000000128.safetensors").exists());
+    let eval = |extra: &[&str], out: &str| {
+        let o = d.join(out);
+        let mut args = vec!["eval", "--run", p(&r), "--episodes", "1", "--no-plots"];
+        args.extend(["--out", p(&o)]);
+        args.extend(extra);
+        run(&args)
+    };
+    let step_of = |out: &str| -> u64 {
+        let m: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(d.join(out).join("metrics.json")).unwrap(),
+        )
+        .unwrap();
+        m["trained_steps"].as_u64().unwrap()
+    };
+    ok(&eval(&["--policy", p(&snap)], "e64"));
+    assert_eq!(step_of("e64"), 64);
+    ok(&eval(&[], "elast"));
+    assert_eq!(step_of("elast"), 192);
+    assert_fails_naming(&eval(&["--policy", p(&snap), "--best"], "x"), "--best");
+    assert_fails_naming(
+        &eval(&["--policy", p(&d.join("none.safetensors"))], "y"),
+        "none.safetensors",
+    );
+    let _ = std::fs::remove_dir_all(d);
+}

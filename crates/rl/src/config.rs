@@ -33,6 +33,7 @@
 //! checkpoint_every = 10000   # 0 = only at the end
 //! # init_from = "runs/a"     # PPO: start the learner from that run's checkpoint.bin
 //! keep_best = false          # policy_best.safetensors: the best evaluation's policy
+//! # snapshot_every = 250000  # PPO: policies/policy-<step>.safetensors every this many steps
 //! keep_best_per_task = false # with keep_best: each task's best evaluation, not the mean's
 //!
 //! [multitask]
@@ -337,6 +338,12 @@ pub struct TrainConfig {
     /// Default false.
     #[serde(skip_serializing_if = "is_false")]
     pub keep_best_per_task: bool,
+    /// PPO: write the policy every this many env steps to
+    /// `policies/policy-<step>.safetensors` in the run directory (the step zero-padded to 10
+    /// digits), so that a selection rule can be applied afterwards on validation seeds (PPO
+    /// has no `keep_best`). It changes nothing in the training. Default 0: no snapshots.
+    #[serde(skip_serializing_if = "is_zero_u64")]
+    pub snapshot_every: u64,
     /// Algorithm 2 settings.
     pub multitask: MultitaskConfig,
     /// Environments stepped together per task (a [`lunar_env::VecEnv`]): PPO's batch width;
@@ -398,6 +405,7 @@ impl Default for TrainConfig {
             checkpoint_every: 10_000,
             keep_best: false,
             keep_best_per_task: false,
+            snapshot_every: 0,
             multitask: MultitaskConfig::default(),
             num_envs: 1,
             ppo: PpoConfig::default(),
@@ -407,6 +415,10 @@ impl Default for TrainConfig {
 
 fn is_false(b: &bool) -> bool {
     !*b
+}
+
+fn is_zero_u64(x: &u64) -> bool {
+    *x == 0
 }
 
 /// Largest accepted `buffer_size` (1e8 transitions; 4 GB at Pendulum's sizes, 50 GB at the
@@ -613,6 +625,11 @@ impl TrainConfig {
                     "is SAC's (policy_best.safetensors); PPO reports its last policy",
                 ));
             }
+        } else if self.snapshot_every > 0 {
+            return Err(RlError::config(
+                "snapshot_every",
+                "is PPO's (SAC keeps its best policy with keep_best)",
+            ));
         }
         if self.multitask.switch_every_episodes == 0 {
             return Err(RlError::config(

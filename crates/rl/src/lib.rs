@@ -46,7 +46,7 @@ pub use policy_file::{
     load_policy_safetensors, read_policy, write_agents, write_policy,
 };
 pub use ppo::{Ppo, PpoPolicy};
-pub use ppo_runner::{PpoRunner, train_ppo};
+pub use ppo_runner::{PpoRunner, SNAPSHOT_DIR, snapshot_path, train_ppo};
 pub use replay::{Batch, ReplayBuffer};
 pub use rng::Rng;
 pub use sac_v1::SacV1;

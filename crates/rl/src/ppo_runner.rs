@@ -453,9 +453,13 @@ pub fn train_ppo(
     };
     let mut saved_at = None;
     let every = config.checkpoint_every;
+    let snap_every = config.snapshot_every;
     while run.step < config.total_steps {
         let before = run.step;
         run.iterate()?;
+        if snap_every > 0 && before / snap_every != run.step / snap_every {
+            write_snapshot(&run, &names, out_dir)?;
+        }
         append(&log_path, &run.take_log())?;
         let report = Progress {
             step: run.step,
@@ -486,4 +490,24 @@ pub fn train_ppo(
         last_eval_return: run.last_eval.clone(),
         wall_seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// Directory of the policy snapshots of `snapshot_every`, in the run directory.
+pub const SNAPSHOT_DIR: &str = "policies";
+
+/// The snapshot file of the policy at `step`: `policies/policy-<step>.safetensors`, the step
+/// zero-padded to 10 digits so that the names sort by step.
+pub fn snapshot_path(out_dir: &Path, step: u64) -> std::path::PathBuf {
+    out_dir
+        .join(SNAPSHOT_DIR)
+        .join(format!("policy-{step:010}.safetensors"))
+}
+
+/// Writes the current policy as a snapshot (same format as `policy.safetensors`).
+fn write_snapshot(run: &PpoRunner, names: &[&'static str], out_dir: &Path) -> Result<(), RlError> {
+    let path = snapshot_path(out_dir, run.step);
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| RlError::io(dir, e))?;
+    }
+    crate::ppo_policy_file::write_ppo_policy(&path, &run.ppo.policies, &run.config, names, run.step)
 }

@@ -55,6 +55,11 @@ pub struct EvalArgs {
     /// `keep_best`) instead of its last one.
     #[arg(long)]
     pub best: bool,
+    /// Evaluate this policy file (e.g. a snapshot `policies/policy-<step>.safetensors` of
+    /// `snapshot_every`) instead of the run's last one; the run directory still gives the
+    /// log for the curve. Not with `--best`.
+    #[arg(long)]
+    pub policy: Option<PathBuf>,
     /// Write metrics.json and the plots here (created) instead of the run directory.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -499,7 +504,12 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     }
     let out = args.out.clone().unwrap_or_else(|| args.run.clone());
     crate::commands::common::refuse_tracked_dir(&out, args.overwrite)?;
-    let mut policy = if args.best {
+    if args.policy.is_some() && args.best {
+        bail!("--policy and --best both name the policy to evaluate: give one");
+    }
+    let mut policy = if let Some(path) = &args.policy {
+        load_policy_from(path).with_context(|| format!("policy {}", path.display()))?
+    } else if args.best {
         let path = args.run.join(lunar_rl::BEST_POLICY_FILE);
         load_policy_from(&path).with_context(|| format!("best policy {}", path.display()))?
     } else {

@@ -113,6 +113,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
         let name = run_name(dir);
         let eval = EvalArgs {
             settings: None,
+            policy: None,
             run: dir.clone(),
             episodes: args.episodes,
             seed: args.seed,
