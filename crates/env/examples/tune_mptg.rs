@@ -29,7 +29,10 @@
 //! `platform-check` prints the checkpoint counts, apex, distance, landing x and clearance on
 //! seeds 0… (never searched), without and with a ±0.003, ±0.006 and ±0.01 rad residual noise
 //! (`PLATFORM_NOISE` sets the search's noisy scenario, default ±0.003 rad; `SEARCH_SPLAY=1`
-//! also searches `hip_splay`). Without a
+//! also searches `hip_splay`; `PLATFORM_TUNE_JUMPS` the jumps per episode, default
+//! [`PLATFORM_JUMPS`]; `PLATFORM_SEED` the search's first seed, default 1000, so that a search
+//! can keep clear of test seeds; `PLATFORM_ALSO=SETTINGS.toml` also scores every candidate on
+//! those settings, e.g. another box height, and averages the two scores). Without a
 //! settings file the platform modes use `JumpSettings::for_task(Task::Platform)` with that
 //! reset noise.
 
@@ -197,8 +200,14 @@ fn summary(reports: &[TrialsReport]) -> String {
 }
 
 /// Jumps of a platform episode: onto the platform, off it, then the ground jumps (one more
-/// than the checkpoint's 2, for margin).
+/// than the checkpoint's 2, for margin), unless `PLATFORM_TUNE_JUMPS` sets another.
 const PLATFORM_JUMPS: usize = 5;
+
+/// Jumps of a platform episode: [`PLATFORM_JUMPS`] or `PLATFORM_TUNE_JUMPS` (at least 3).
+fn platform_jumps() -> usize {
+    env_or("PLATFORM_TUNE_JUMPS", PLATFORM_JUMPS).max(3)
+}
+
 /// Landing-position margin (m) beyond which the platform score gives no more credit.
 const LANDING_GOAL: f64 = 0.25;
 /// Half the fore-aft foot span (m): the trunk's touchdown x must keep this from either edge
@@ -233,7 +242,7 @@ struct PlatformTrial {
 }
 
 fn platform_trial(env: &mut JumpEnv, seed: u64, noise: f64) -> Option<PlatformTrial> {
-    let (m, _) = noisy_episode(env, seed, noise, PLATFORM_JUMPS, |_, _| {}).ok()?;
+    let (m, _) = noisy_episode(env, seed, noise, platform_jumps(), |_, _| {}).ok()?;
     let c = m.checkpoints.unwrap_or_default();
     let first = m.jumps.first();
     Some(PlatformTrial {
@@ -268,7 +277,7 @@ fn platform_trials(
     s.main_points = points.clone();
     s.time_limit = s
         .time_limit
-        .max(time_for_jumps(PLATFORM_JUMPS, points.period));
+        .max(time_for_jumps(platform_jumps(), points.period));
     let mut env = JumpEnv::new(s).ok()?;
     (0..n as u64)
         .map(|i| platform_trial(&mut env, seed + i, noise))
@@ -291,11 +300,11 @@ fn landing_margin(settings: &JumpSettings, x: f64) -> f64 {
 }
 
 /// Per trial: one per checkpoint passed (the ground jumps count by fraction of the episode's
-/// [`PLATFORM_JUMPS`] − 2), one without a
+/// [`platform_jumps`] − 2), one without a
 /// fall, plus the landing margin (credit up to [`LANDING_GOAL`]) and the clearance (up to
 /// [`CLEARANCE_GOAL`]), each in [−1, 1]; averaged.
 fn platform_score(settings: &JumpSettings, trials: &[PlatformTrial]) -> f64 {
-    let req = (PLATFORM_JUMPS - 2) as f64;
+    let req = (platform_jumps() - 2) as f64;
     let total: f64 = trials
         .iter()
         .map(|t| {
@@ -315,9 +324,9 @@ fn platform_score(settings: &JumpSettings, trials: &[PlatformTrial]) -> f64 {
     total / trials.len().max(1) as f64
 }
 
-/// Platform scenarios: (trials, residual noise); search seeds start at 1000 (the acceptance
-/// figures use seeds 0…19). The second scenario's noise is [`PLATFORM_NOISE`] unless the
-/// environment variable `PLATFORM_NOISE` (rad) sets another.
+/// Platform scenarios: (trials, residual noise); search seeds start at 1000, or at
+/// `PLATFORM_SEED` (the acceptance figures use seeds 0…19). The second scenario's noise is
+/// [`PLATFORM_NOISE`] unless the environment variable `PLATFORM_NOISE` (rad) sets another.
 fn platform_scenarios() -> [(usize, f64); 2] {
     [(6, 0.0), (4, env_or("PLATFORM_NOISE", PLATFORM_NOISE))]
 }
@@ -332,7 +341,10 @@ fn platform_evaluate(
     let all: Option<Vec<Vec<PlatformTrial>>> = platform_scenarios()
         .par_iter()
         .enumerate()
-        .map(|(k, &(n, noise))| platform_trials(settings, points, n, 1000 + 100 * k as u64, noise))
+        .map(|(k, &(n, noise))| {
+            let seed0 = env_or("PLATFORM_SEED", 1000u64) + 100 * k as u64;
+            platform_trials(settings, points, n, seed0, noise)
+        })
         .collect();
     let all = all?;
     let flat: Vec<&PlatformTrial> = all.iter().flatten().collect();
@@ -382,6 +394,37 @@ fn platform_summaries(settings: &JumpSettings, all: &[Vec<PlatformTrial>]) -> St
         .map(|t| platform_summary(settings, t))
         .collect::<Vec<_>>()
         .join(" || ")
+}
+
+/// The settings a platform search scores on: `settings`, then the one named by the
+/// environment variable `PLATFORM_ALSO` (a TOML path, e.g. another box height), if set.
+fn platform_boxes(settings: JumpSettings) -> Vec<JumpSettings> {
+    let mut boxes = vec![settings];
+    if let Ok(p) = std::env::var("PLATFORM_ALSO") {
+        boxes.push(JumpSettings::from_toml_file(&p).expect("PLATFORM_ALSO settings"));
+    }
+    boxes
+}
+
+/// [`platform_evaluate`] on every settings of `boxes`: the mean of their scores.
+fn platform_evaluate_boxes(
+    boxes: &[JumpSettings],
+    points: &MainPoints,
+) -> Option<(f64, Vec<Vec<Vec<PlatformTrial>>>)> {
+    let each: Option<Vec<_>> = boxes.iter().map(|s| platform_evaluate(s, points)).collect();
+    let each = each?;
+    let score = each.iter().map(|(sc, _)| sc).sum::<f64>() / each.len().max(1) as f64;
+    Some((score, each.into_iter().map(|(_, all)| all).collect()))
+}
+
+/// [`platform_summaries`] per settings of `boxes`, each after its box height.
+fn platform_summaries_boxes(boxes: &[JumpSettings], all: &[Vec<Vec<PlatformTrial>>]) -> String {
+    boxes
+        .iter()
+        .zip(all)
+        .map(|(s, a)| format!("[{} m] {}", s.platform.height, platform_summaries(s, a)))
+        .collect::<Vec<_>>()
+        .join(" ### ")
 }
 
 fn mutate(best: &MainPoints, rng: &mut ChaCha8Rng) -> MainPoints {
@@ -492,9 +535,10 @@ fn main() {
         "platform-score" => {
             let settings = settings_at(3);
             let points = load(args.get(2), settings.main_points.clone());
-            match platform_evaluate(&settings, &points) {
+            let boxes = platform_boxes(settings);
+            match platform_evaluate_boxes(&boxes, &points) {
                 Some((sc, all)) => {
-                    println!("score {sc:.3} | {}", platform_summaries(&settings, &all))
+                    println!("score {sc:.3} | {}", platform_summaries_boxes(&boxes, &all))
                 }
                 None => println!("invalid main points or simulation failure"),
             }
@@ -526,13 +570,14 @@ fn main() {
             let seed: u64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
             let settings = settings_at(5);
             let start = load(args.get(4), settings.main_points.clone());
+            let boxes = platform_boxes(settings);
             search(
                 start,
                 iters,
                 seed,
                 args.get(6),
-                |c| platform_evaluate(&settings, c),
-                |r| platform_summaries(&settings, r),
+                |c| platform_evaluate_boxes(&boxes, c),
+                |r| platform_summaries_boxes(&boxes, r),
             );
         }
         other => eprintln!(
