@@ -39,6 +39,7 @@ import tables  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 SPEC = os.path.join(ROOT, "assets", "experiments", "paper.toml")
+HEIGHT_SPEC = os.path.join(ROOT, "assets", "experiments", "learned-height.toml")
 BIN = os.path.join(ROOT, "target", "release", "lunar-leap")
 RAY_START_SECONDS = 120
 # The Ray head's dashboard process (started even with --include-dashboard=false, for its
@@ -128,6 +129,51 @@ class SpecTest(unittest.TestCase):
         # the base's [env] keys survive the overrides
         self.assertEqual(sac["env"]["reset"], base["env"]["reset"])
 
+    def test_the_learned_height_spec_is_the_ppo_recipe_with_one_change_each(self):
+        spec = experiment_spec.load(HEIGHT_SPEC, ROOT)
+        runs = experiment_spec.plan(spec, self.tmp)
+        # one task, four variants, three seeds; no sharing variant (nothing to unshare)
+        self.assertEqual(len(runs), 4 * 3)
+        by = {(r.variant, r.seed): r.config for r in runs}
+        with open(os.path.join(ROOT, "assets", "train", "height-blend-0.1.toml"), "rb") as f:
+            recipe = tomllib.load(f)
+        # 3M-DRL is the recipe itself (the budget restates its own values)
+        self.assertEqual(by[("3m-drl", 1)], {**recipe, "seed": 1})
+        for (variant, _), cfg in by.items():
+            self.assertNotIn("learning_starts", cfg)  # PPO: no SAC budget keys
+            self.assertEqual(cfg["env"]["randomisation"], recipe["env"]["randomisation"])
+            self.assertEqual(cfg["env"]["stage_bound_scale"], [0.0, 1.0, 1.0, 0.0])
+        self.assertEqual(by[("no-mptg", 0)]["env"]["action_mode"], "no_mptg")
+        self.assertNotIn("reward", by[("no-mptg", 0)]["env"])
+        self.assertEqual(by[("no-multistage", 2)]["env"]["reward"], {"kind": "generic"})
+        self.assertNotIn("action_mode", by[("no-multistage", 2)]["env"])
+        self.assertEqual(by[("baseline", 0)]["env"]["action_mode"], "no_mptg")
+        self.assertEqual(by[("baseline", 0)]["env"]["reward"], {"kind": "generic"})
+        # the last policy, tested without the training kick
+        self.assertFalse(runs[0].eval["best"])
+        self.assertEqual(runs[0].eval["settings"], {"randomisation": {"pitch_kick": 0.0}})
+
+    def test_eval_settings_are_written_and_handed_to_eval(self):
+        spec = experiment_spec.load(HEIGHT_SPEC, ROOT)
+        run = experiment_spec.plan(spec, self.tmp, variants=["no-mptg"], seeds=[0])[0]
+        job, state = ablations.job_of("/bin/lunar-leap", run)
+        self.assertEqual(state, "fresh")
+        writes = {os.path.basename(s["path"]): s["text"] for s in job["steps"] if s["kind"] == "write"}
+        text = writes[ablations.EVAL_SETTINGS]
+        self.assertEqual(tomllib.loads(text), {"randomisation": {"pitch_kick": 0.0}})
+        argv = [s for s in job["steps"] if s.get("what") == "eval"][0]["argv"]
+        at = argv.index("--settings")
+        self.assertEqual(argv[at + 1], os.path.join(run.dir, ablations.EVAL_SETTINGS))
+        self.assertNotIn("--best", argv)
+        # written before eval runs
+        kinds = [s.get("what", os.path.basename(s.get("path", ""))) for s in job["steps"]]
+        self.assertLess(kinds.index(ablations.EVAL_SETTINGS), kinds.index("eval"))
+        # the paper's spec has no eval settings: no --settings
+        paper = experiment_spec.plan(self.spec, self.tmp, seeds=[0])[0]
+        job, _ = ablations.job_of("/bin/lunar-leap", paper)
+        argv = [s for s in job["steps"] if s.get("what") == "eval"][0]["argv"]
+        self.assertNotIn("--settings", argv)
+
     def test_written_configs_read_back_equal(self):
         for run in experiment_spec.plan(self.spec, self.tmp, smoke=True):
             text = experiment_spec.to_toml(run.config)
@@ -150,6 +196,8 @@ class SpecTest(unittest.TestCase):
             '[variants.a]\nbase = "assets/train/3m-drl.toml"\ntrain = "both"\nbudget = 1\n': (
                 "budget"
             ),
+            '[eval]\nsettings = 0.05\n[variants.a]\nbase = "assets/train/3m-drl.toml"\n'
+            'train = "both"\n': "`settings`",
         }
         for body, culprit in cases.items():
             with self.assertRaises(experiment_spec.SpecError) as e:
@@ -344,6 +392,17 @@ class TablesTest(unittest.TestCase):
             "| A | 3 | 27 / 30 (90 %) | 15 / 30 (50 %) | 3 / 30 (10 %) | 3 / 30 (10 %) |", t3
         )
         self.assertIn("| B | 0 (missing 0, 1, 2) | — | — | — | — |", t3)
+
+
+    def test_the_evaluation_line_names_the_eval_settings(self):
+        args = {"episodes": 10, "jumps": 20, "seed": 1000, "best": False}
+        t2 = tables.table2(self.plan, self.summary, args)
+        self.assertIn("--seed 1000` per run (deterministic policy, the last;", t2)
+        kick = {"randomisation": {"pitch_kick": 0.0}}
+        t2 = tables.table2(self.plan, self.summary, {**args, "settings": kick})
+        self.assertIn(
+            '--seed 1000 --settings S` (S = `{"randomisation": {"pitch_kick": 0.0}}`) per run', t2
+        )
 
 
 def entry(height, distance, completed=None, episodes=30, **checkpoints):
@@ -600,6 +659,34 @@ class SmokeTest(unittest.TestCase):
                 ):
                     self.assertEqual(fa.read(), fb.read(), f"{a.name} {f}")
         self.check_report(local)
+
+    def test_plane_only_ppo_spec_with_eval_settings_then_report(self):
+        """learned-height.toml's smoke: PPO budgets, one task, eval --settings, no Table 3."""
+        out = os.path.join(self.tmp, "height")
+        argv = [sys.executable, os.path.join(HERE, "ablations.py"), "--spec", HEIGHT_SPEC]
+        r = cli(argv + ["--smoke", "--jobs", "1", "--out", out, "--bin", BIN], env=self.env)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("4 of 4 runs done", r.stdout)
+        spec = experiment_spec.load(HEIGHT_SPEC, ROOT)
+        for run in experiment_spec.plan(spec, out, smoke=True):
+            with open(os.path.join(run.dir, "eval.log")) as f:
+                self.assertIn(f"--settings {run.dir}/{ablations.EVAL_SETTINGS}", f.read())
+            with open(os.path.join(run.dir, "metrics.json")) as f:
+                self.assertEqual(json.load(f)["algo"], "ppo")
+        report = os.path.join(self.tmp, "height-report")
+        r = cli([sys.executable, os.path.join(HERE, "report.py"), "--runs", out, "--out", report,
+                 "--no-snapshots"])
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(report, "table3.md")))
+        with open(os.path.join(report, "table2.md")) as f:
+            t2 = f.read()
+        self.assertIn('--settings S` (S = `{"randomisation": {"pitch_kick": 0.0}}`)', t2)
+        for v in spec.variants:
+            self.assertEqual(t2.count(f"| {v.label} | 1 |"), 1, v.label)
+        with open(os.path.join(report, "claims.md")) as f:
+            claims_md = f.read()
+        for c in spec.claims:
+            self.assertIn(f"| {c['text']} | **", claims_md)
 
     def check_report(self, runs_dir):
         out = os.path.join(self.tmp, "report")
