@@ -42,6 +42,11 @@ fn tmp(name: &str) -> PathBuf {
 
 fn quiet(_: &lunar_rl::Progress) {}
 
+/// Trains (or with `resume`, continues) the Pendulum run `cfg` in `dir`.
+fn train_to(cfg: &TrainConfig, dir: &Path, resume: bool) {
+    train(cfg, &PendulumTasks::single(), dir, resume, &mut quiet).unwrap();
+}
+
 /// The snapshot files of a run, sorted by name.
 fn snapshots(dir: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(dir.join(SNAPSHOT_DIR))
@@ -57,7 +62,7 @@ fn snapshots_are_written_at_each_interval_and_change_nothing() {
     let cfg = pendulum_config(8192, 3000);
     let batch = cfg.num_envs as u64 * cfg.ppo.rollout_steps as u64;
     let out = tmp("every");
-    train(&cfg, &PendulumTasks::single(), &out, false, &mut quiet).unwrap();
+    train_to(&cfg, &out, false);
     let files = snapshots(&out);
     // The first step at or past each multiple of 3000 that a batch ends on.
     let want: Vec<u64> = (1..=8192u64 / 3000)
@@ -70,14 +75,7 @@ fn snapshots_are_written_at_each_interval_and_change_nothing() {
         assert_eq!(p.trained_steps, *step, "{}", f.display());
     }
     let plain = tmp("plain");
-    train(
-        &pendulum_config(8192, 0),
-        &PendulumTasks::single(),
-        &plain,
-        false,
-        &mut quiet,
-    )
-    .unwrap();
+    train_to(&pendulum_config(8192, 0), &plain, false);
     assert!(!plain.join(SNAPSHOT_DIR).exists(), "off by default");
     // Snapshots change nothing in the training, and the one at 6144 steps is what a
     // 6144-step run ends with.
@@ -86,45 +84,17 @@ fn snapshots_are_written_at_each_interval_and_change_nothing() {
         &plain.join("policy.safetensors"),
     );
     let short = tmp("short");
-    train(
-        &pendulum_config(6144, 0),
-        &PendulumTasks::single(),
-        &short,
-        false,
-        &mut quiet,
-    )
-    .unwrap();
+    train_to(&pendulum_config(6144, 0), &short, false);
     assert_same_actions(&files[1], &short.join("policy.safetensors"));
 }
 
 #[test]
 fn a_resumed_run_writes_the_same_snapshots() {
     let whole = tmp("whole");
-    train(
-        &pendulum_config(8192, 2048),
-        &PendulumTasks::single(),
-        &whole,
-        false,
-        &mut quiet,
-    )
-    .unwrap();
+    train_to(&pendulum_config(8192, 2048), &whole, false);
     let split = tmp("split");
-    train(
-        &pendulum_config(4096, 2048),
-        &PendulumTasks::single(),
-        &split,
-        false,
-        &mut quiet,
-    )
-    .unwrap();
-    train(
-        &pendulum_config(8192, 2048),
-        &PendulumTasks::single(),
-        &split,
-        true,
-        &mut quiet,
-    )
-    .unwrap();
+    train_to(&pendulum_config(4096, 2048), &split, false);
+    train_to(&pendulum_config(8192, 2048), &split, true);
     let (a, b) = (snapshots(&whole), snapshots(&split));
     assert_eq!(a.len(), 4);
     assert_eq!(a.len(), b.len());
