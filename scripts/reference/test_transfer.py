@@ -88,7 +88,7 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
         self.assertLessEqual(worst["pd"], 1e-9)
 
     def test_sac_trace(self):
-        self.check("trace_sac_seed0.json", "results/3m-drl/seed0", "results/3m-drl/seed0/policy_best.safetensors")
+        self.check("trace_sac_seed0.json", "results/history/3m-drl-sac/seed0", "results/history/3m-drl-sac/seed0/policy_best.safetensors")
 
     def test_ppo_trace(self):
         self.check("trace_ppo_seed0.json", "results/ppo-plane/seed0", "results/ppo-plane/seed0/policy.safetensors")

@@ -16,7 +16,7 @@ physics step) and a plain one (trunk or hip on the ground, |roll| or |pitch| > 9
 
 usage:
     python3 scripts/reference/transfer.py --out runs/transfer/grid.json \\
-        --controllers mptg:results/3m-drl/seed0 results/3m-drl/seed0/policy_best.safetensors ... \\
+        --controllers mptg:results/history/3m-drl-sac/seed0 results/history/3m-drl-sac/seed0/policy_best.safetensors ... \\
         [--engines pybullet mujoco-default mujoco-elliptic mujoco-stiff] [--episodes 10] \\
         [--jumps 20] [--seed 1000] [--lunar-leap target/release/lunar-leap]
     python3 scripts/reference/transfer.py --check-trace TRACE.json --run RUN --policy FILE

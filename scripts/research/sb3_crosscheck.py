@@ -4,7 +4,7 @@
 SAC: SB3's SAC with the paper's hyperparameters (lr 3e-4, buffer 1e6, batch 256, gamma 0.99,
 tau 0.005, fixed entropy coefficient 0.005, 2x256 ReLU) on the 3M-DRL recipe's plane
 environment (assets/train/3m-drl.toml: splayed prior, residual bounds, reset noise), at our plane
-budget (80 000 steps: the plane's half of results/3m-drl's 160 000-step two-task runs), against
+budget (80 000 steps: the plane's half of results/history/3m-drl-sac's 160 000-step two-task runs), against
 those committed runs' policies (kept and last).
 
 PPO: SB3's PPO with ppo-plane.toml's values (16 batched envs through lunar_leap.sb3_vec_env,
@@ -44,7 +44,7 @@ import lunar_leap
 
 ROOT = Path(__file__).resolve().parents[2]
 RECIPES = {"sac": "assets/train/3m-drl.toml", "ppo": "assets/train/ppo-plane.toml"}
-COMMITTED = {"sac": "results/3m-drl/seed{}", "ppo": "results/ppo-plane/seed{}"}
+COMMITTED = {"sac": "results/history/3m-drl-sac/seed{}", "ppo": "results/ppo-plane/seed{}"}
 DEFAULT_STEPS = {"sac": 80_000, "ppo": 204_800}
 EVAL_SEED = 1000
 BUFFER_FIELDS = ["observations", "next_observations", "actions", "rewards", "dones", "timeouts"]

@@ -1,7 +1,7 @@
-//! Committed results are read-only to commands: `eval`, `render` and `reproduce` on a committed
-//! run (`results/3m-drl/seed0`…) leave `git status` of `results/` as it was, refuse a `--out`
-//! inside committed results with an error naming it, and write where `--out` (or their
-//! default under `runs/`) says. Needs a git checkout: outside one the tests say so and pass,
+//! Committed results are read-only to commands: `eval`, `render` and `reproduce` on committed
+//! runs (the headline `results/3m-drl/headline.toml`, `results/history/3m-drl-sac/seed0`…)
+//! leave `git status` of `results/` as it was, refuse a `--out` inside committed results with
+//! an error naming it, and write where `--out` (or their default under `runs/`) says. Needs a git checkout: outside one the tests say so and pass,
 //! except under `CI=true` (CI clones the repository), where they fail.
 
 mod common;
@@ -57,7 +57,7 @@ fn ok(o: &Output) {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
-const SEED0: &str = "results/3m-drl/seed0";
+const SEED0: &str = "results/history/3m-drl-sac/seed0";
 
 #[test]
 fn eval_render_reproduce_leave_committed_results_untouched() {
@@ -93,24 +93,81 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
     let png = tmp("render").join("seed0.png");
     ok(&render(png.to_str().unwrap()));
     assert!(png.exists());
-    // reproduce, on its defaults (the committed results/3m-drl/seed0..2), from a directory
-    // whose results/ is the repository's: everything goes to its runs/reproduce
+    // reproduce, on its defaults (the headline spec results/3m-drl/headline.toml), from a
+    // directory whose results/ is the repository's: everything goes to its runs/reproduce
     let cwd = tmp("reproduce");
     std::os::unix::fs::symlink(repo("results"), cwd.join("results")).unwrap();
     let args = ["reproduce", "--no-plots", "--episodes", "1", "--jumps", "1"];
     ok(&run_in(&cwd, &args));
-    let table = cwd.join("runs/reproduce/table.md");
-    assert!(table.exists(), "no {}", table.display());
-    assert!(cwd.join("runs/reproduce/seed2/metrics.json").exists());
+    let text = std::fs::read_to_string(cwd.join("runs/reproduce/table.md")).unwrap();
+    for want in [
+        "## Table 2 — plane (1 jumps per episode)",
+        "| 3M-DRL (paper) | one run | – | 20 | 2.0012 ± 0.0575 | 2.7421 ± 0.0705 | – |",
+        "| ours, selected | seed1, `policy-0001250304.safetensors` (1250304 steps) | 1/1 |",
+        "| ours, last | seed1, `policy.safetensors` (2000896 steps) | 1/1 |",
+        "| ours, last | seed0, `policy.safetensors` (2000896 steps) = the selected | 1/1 |",
+        "| **ours, selected** | mean over 3 seeds (every jump pooled) | 3/3 |",
+        "| **ours, last** | mean over 3 seeds (every jump pooled) | 3/3 |",
+        "| MPTG alone | the learners' prior (every seed) | 1/1 |",
+        "| MPTG alone, best sustained open loop | `blend-0.02.toml` | 1/1 |",
+        "## Table 3 — platform",
+        "| 3M-DRL (paper) | one run | 1 m (the paper's) | ✓ | ✓ | ✓ | – | – |",
+        "| 3M-DRL (paper) | – | 1.5 m | not in the paper |",
+        "| ours | seed2, `policy.safetensors` (2000896 steps) | 1.5 m | 1/1 |",
+        "| MPTG alone | the prior (every seed) | 1 m (the paper's) | 1/1 |",
+        "## The residual: where it acts",
+    ] {
+        assert!(text.contains(want), "missing `{want}` in\n{text}");
+    }
+    // one evaluation per policy file: seed 1's last policy is its own, seed 2's is the selected
+    let dir = cwd.join("runs/reproduce");
+    assert!(dir.join("seed2/plane-selected/metrics.json").exists());
+    assert!(dir.join("seed1/plane-last/metrics.json").exists());
+    assert!(!dir.join("seed2/plane-last").exists());
+    assert!(dir.join("seed0/platform-1/metrics.json").exists());
+    // the SAC headline, moved: its spec and its runs give the same rows
+    let sac = |given: &[&str], out: &str| -> String {
+        let short = [
+            "--no-plots",
+            "--episodes",
+            "1",
+            "--jumps",
+            "1",
+            "--out",
+            out,
+        ];
+        ok(&run_in(&cwd, &[&["reproduce"], given, &short[..]].concat()));
+        std::fs::read_to_string(cwd.join(out).join("table.md")).unwrap()
+    };
+    let by_spec = sac(&["--headline", "results/history/3m-drl-sac"], "runs/sac");
+    assert!(by_spec.contains("| 3M-DRL (ours) | seed2 ("), "{by_spec}");
+    let seeds = ["seed0", "seed1", "seed2"].map(|s| format!("results/history/3m-drl-sac/{s}"));
+    let runs: Vec<&str> = ["--runs"]
+        .into_iter()
+        .chain(seeds.iter().map(String::as_str))
+        .collect();
+    assert_eq!(sac(&runs, "runs/sac-runs"), by_spec);
     // into committed results: refused, naming the path, before any evaluation
+    let o = run_in(&root, &["reproduce", "--out", "results/3m-drl"]);
+    assert_fails_naming(&o, "results/3m-drl");
     let o = run_in(
         &root,
-        &["reproduce", "--runs", SEED0, "--out", "results/3m-drl"],
+        &[
+            "reproduce",
+            "--runs",
+            SEED0,
+            "--out",
+            "results/history/3m-drl-sac",
+        ],
     );
-    assert_fails_naming(&o, "results/3m-drl");
-    let table = "results/3m-drl/table.md";
-    let o = run_in(&root, &["reproduce", "--runs", SEED0, "--table", table]);
-    assert_fails_naming(&o, table);
+    assert_fails_naming(&o, "results/history/3m-drl-sac");
+    for table in [
+        "results/3m-drl/table.md",
+        "results/history/3m-drl-sac/table.md",
+    ] {
+        let o = run_in(&root, &["reproduce", "--table", table]);
+        assert_fails_naming(&o, table);
+    }
     assert_eq!(results_status().unwrap(), before, "results/ changed");
 }
 

@@ -179,7 +179,7 @@ fn run_and_policy_are_exclusive_and_run_must_hold_the_task() {
         "--policy",
         "mptg",
         "--run",
-        "results/3m-drl/seed1",
+        "results/history/3m-drl-sac/seed1",
         "--task",
         "plane",
         "--out",
@@ -202,7 +202,7 @@ fn run_and_policy_are_exclusive_and_run_must_hold_the_task() {
 
 #[test]
 fn the_committed_learned_policy_renders_both_tasks() {
-    let run_dir = repo("results/3m-drl/seed1");
+    let run_dir = repo("results/history/3m-drl-sac/seed1");
     let kept = lunar_rl::read_policy(&run_dir.join(lunar_rl::BEST_POLICY_FILE)).unwrap();
     assert_ne!(
         kept.task_steps[0], kept.task_steps[1],

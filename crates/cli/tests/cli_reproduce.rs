@@ -102,3 +102,56 @@ fn eval_best_needs_the_kept_best_policy() {
     assert_fails_naming(&out, "policy_best.safetensors");
     assert!(!dir.exists());
 }
+
+/// A headline spec naming a policy file that is not there: an error naming the key and the
+/// file, before anything is evaluated or written.
+#[test]
+fn reproduce_names_a_bad_headline_spec_and_writes_nothing() {
+    let dir = tmp("spec");
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = repo(".");
+    let root = root.display();
+    let spec = dir.join("headline.toml");
+    let text = std::fs::read_to_string(repo("results/3m-drl/headline.toml"))
+        .unwrap()
+        .replace("\"../", &format!("\"{root}/results/"))
+        .replace(
+            "b0.1S-seed2/policy.safetensors\"   #",
+            "b0.1S-seed2/policy-0000000001.safetensors\"   #",
+        );
+    std::fs::write(&spec, text).unwrap();
+    let out = dir.join("out");
+    let table = dir.join("table.md");
+    let (spec_s, out_s, table_s) = (
+        spec.to_str().unwrap().to_string(),
+        out.to_str().unwrap().to_string(),
+        table.to_str().unwrap().to_string(),
+    );
+    let args = |extra: &[&str]| -> std::process::Output {
+        let mut a = vec!["reproduce", "--headline", &spec_s, "--no-plots"];
+        a.extend_from_slice(&["--out", &out_s, "--table", &table_s]);
+        a.extend_from_slice(extra);
+        run(&a)
+    };
+    let o = args(&[]);
+    assert_fails_naming(&o, "seeds[2].plane_selected");
+    assert_fails_naming(&o, "policy-0000000001.safetensors");
+    assert!(!out.exists() && !table.exists());
+    // --last belongs to --runs; --headline and --runs exclude each other (a usage error)
+    std::fs::write(
+        &spec,
+        std::fs::read_to_string(repo("results/3m-drl/headline.toml"))
+            .unwrap()
+            .replace("\"../", &format!("\"{root}/results/")),
+    )
+    .unwrap();
+    assert_fails_naming(&args(&["--last"]), "--last");
+    let fixture = repo("tests/fixtures/actor_check");
+    let o = args(&["--runs", fixture.to_str().unwrap()]);
+    common::assert_exit_naming(&o, 2, "--runs");
+    // validation seeds overlapping the test seeds are refused before any training
+    let o = args(&["--train", "--seed", "3005"]);
+    assert_fails_naming(&o, "overlap the test seeds");
+    assert!(!out.exists() && !table.exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -29,7 +29,7 @@ fn rollout(policy: &str, extra: &[&str], out: &Path) -> serde_json::Value {
 
 #[test]
 fn rollout_of_a_run_directory_is_evals_episode() {
-    let seed0 = repo("results/3m-drl/seed0");
+    let seed0 = repo("results/history/3m-drl-sac/seed0");
     let r = rollout(seed0.to_str().unwrap(), &["--best"], &tmp("run"));
     let e = tmp("eval");
     let o = run(&[
@@ -84,7 +84,7 @@ fn rollout_policy_errors_are_named() {
     let o = run(&["rollout", "--task", "plane", "--best", "--out", "/tmp/x"]);
     assert_exit_naming(&o, 1, "--best");
     // --settings cannot replace a run's settings
-    let seed0 = repo("results/3m-drl/seed0");
+    let seed0 = repo("results/history/3m-drl-sac/seed0");
     let o = run(&[
         "rollout",
         "--task",
@@ -100,7 +100,7 @@ fn rollout_policy_errors_are_named() {
 }
 
 fn eval_with(settings: Option<&str>, name: &str) -> std::process::Output {
-    let seed0 = repo("results/3m-drl/seed0");
+    let seed0 = repo("results/history/3m-drl-sac/seed0");
     let out = tmp(name);
     let mut args = vec![
         "eval".to_string(),

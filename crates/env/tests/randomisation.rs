@@ -7,17 +7,21 @@ use serde_json::Value;
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
 
-/// The 3M-DRL recipe's plane settings (results/3m-drl/seed0: its `[env]` and prior).
+/// The 3M-DRL recipe's plane settings (results/history/3m-drl-sac/seed0: its `[env]` and prior).
 fn recipe() -> JumpSettings {
     let cfg: toml::Table = toml::from_str(
-        &std::fs::read_to_string(format!("{ROOT}/results/3m-drl/seed0/config.toml")).unwrap(),
+        &std::fs::read_to_string(format!(
+            "{ROOT}/results/history/3m-drl-sac/seed0/config.toml"
+        ))
+        .unwrap(),
     )
     .unwrap();
     let env = cfg["env"].as_table().unwrap().clone();
     let mut s = JumpSettings::from_toml_table_for(&env, Task::Plane, "[env]").unwrap();
-    s.main_points =
-        MainPoints::from_toml_file(format!("{ROOT}/results/3m-drl/seed0/main_points.toml"))
-            .unwrap();
+    s.main_points = MainPoints::from_toml_file(format!(
+        "{ROOT}/results/history/3m-drl-sac/seed0/main_points.toml"
+    ))
+    .unwrap();
     s
 }
 

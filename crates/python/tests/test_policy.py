@@ -15,7 +15,7 @@ RUNS = [
     # lunar-leap eval --run runs/ppo-plane/seed0 --jumps 20 --seed 1000
     ("results/ppo-plane/seed0", False, 0, "plane", 1000),
     # lunar-leap reproduce (eval --best --seed 1000 --jumps 20 per run and task)
-    ("results/3m-drl/seed0", True, 0, "plane", 1000),
+    ("results/history/3m-drl-sac/seed0", True, 0, "plane", 1000),
 ]
 
 
@@ -44,7 +44,7 @@ def test_policy_return_equals_the_cli_evaluation(run, best, k, task, seed, capsy
 
 def test_sampled_actions_are_bounded_seeded_and_differ_from_the_mean():
     obs, _ = gym.make("LunarLeap/Plane-v0").reset(seed=0)
-    for run in ["results/ppo-plane/seed0", "results/3m-drl/seed0"]:
+    for run in ["results/ppo-plane/seed0", "results/history/3m-drl-sac/seed0"]:
         p = lunar_leap.Policy(str(ROOT / run))
         mean = p.act(obs)
         p.seed(3)

@@ -493,17 +493,9 @@ fn override_env(policy: &mut Policy, path: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Evaluate `args.run`, write metrics.json and the plots (into `--out`, default the run
-/// directory) and return the report. Everything is computed before anything is written.
-pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
-    if args.episodes == 0 {
-        bail!("--episodes must be > 0");
-    }
-    if args.jumps == 0 {
-        bail!("--jumps must be > 0");
-    }
-    let out = args.out.clone().unwrap_or_else(|| args.run.clone());
-    crate::commands::common::refuse_tracked_dir(&out, args.overwrite)?;
+/// The policy `args` names (`--policy`, `--best` or the run's last), with `--settings` merged
+/// onto its `[env]` table.
+fn load(args: &EvalArgs) -> Result<Policy> {
     if args.policy.is_some() && args.best {
         bail!("--policy and --best both name the policy to evaluate: give one");
     }
@@ -518,6 +510,55 @@ pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
     if let Some(path) = &args.settings {
         override_env(&mut policy, path)?;
     }
+    Ok(policy)
+}
+
+/// MPTG alone (zero residual) on the main points of `main_points` instead of the run's, on the
+/// run's task settings (with `--settings`) and the episodes of `args`: an open loop evaluated
+/// on the same episodes as a learner (`reproduce`'s best sustained open loop). The run must
+/// train one jump task. Writes nothing.
+pub fn prior_alone(args: &EvalArgs, main_points: &Path) -> Result<JumpSummary> {
+    if args.episodes == 0 || args.jumps == 0 {
+        bail!("--episodes and --jumps must be > 0");
+    }
+    let policy = load(args)?;
+    let &[task] = jump_tasks(&policy.config.task)? else {
+        bail!(
+            "{}: the open loop is run on a one-task jump run, not task `{}`",
+            args.run.display(),
+            policy.config.task
+        );
+    };
+    let mut settings = lunar_tasks::jump_settings(&policy.config, task, Some(&args.run))?;
+    settings.main_points = lunar_mptg::MainPoints::from_toml_file(main_points)
+        .with_context(|| format!("main points {}", main_points.display()))?;
+    let period = JumpEnv::new(settings.clone())
+        .with_context(|| format!("main points {}", main_points.display()))?
+        .mptg()
+        .period();
+    settings.time_limit = settings.time_limit.max(time_for_jumps(args.jumps, period));
+    let mut env = JumpEnv::new(settings)?;
+    let mut metrics = Vec::new();
+    for i in 0..args.episodes {
+        let stop = |e: &JumpEnv| e.tracker().jumps().len() >= args.jumps;
+        episode(&mut env, &mut Actor::Zero, args.seed + i, stop, |_| {})?;
+        metrics.push(env.metrics());
+    }
+    Ok(JumpSummary::completing(&metrics, args.jumps))
+}
+
+/// Evaluate `args.run`, write metrics.json and the plots (into `--out`, default the run
+/// directory) and return the report. Everything is computed before anything is written.
+pub fn evaluate_run(args: &EvalArgs) -> Result<Report> {
+    if args.episodes == 0 {
+        bail!("--episodes must be > 0");
+    }
+    if args.jumps == 0 {
+        bail!("--jumps must be > 0");
+    }
+    let out = args.out.clone().unwrap_or_else(|| args.run.clone());
+    crate::commands::common::refuse_tracked_dir(&out, args.overwrite)?;
+    let mut policy = load(args)?;
     let task = policy.config.task.clone();
     let algo = format!("{:?}", policy.config.algo).to_lowercase();
     let mut traces = Vec::new();

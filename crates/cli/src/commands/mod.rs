@@ -3,6 +3,9 @@
 pub mod bench;
 pub mod common;
 pub mod eval;
+pub mod headline;
+pub mod headline_report;
+pub mod headline_train;
 pub mod model;
 pub mod mptg;
 pub mod optimize;

@@ -541,8 +541,8 @@ mod tests {
     #[test]
     fn long_run_paths_are_cut_to_their_last_components_in_the_title() {
         assert_eq!(
-            short_path(Path::new("results/3m-drl/seed1")),
-            "results/3m-drl/seed1"
+            short_path(Path::new("results/learned-height/b0.1S-seed1")),
+            "results/learned-height/b0.1S-seed1"
         );
         assert_eq!(
             short_path(Path::new(

@@ -1,15 +1,20 @@
-//! `lunar-leap reproduce`: the project's headline in one command. Evaluates the committed
-//! 3M-DRL runs (`results/3m-drl/seed0..2`: config, `policy.safetensors`, logs) on both tasks
-//! over `--episodes` episodes on seeds the runs never saw (`--seed`, default 1000), each next to
-//! MPTG alone on the same episodes, and prints / writes the paper's Table 2 (plane: jump height
-//! and distance over 20 consecutive jumps, falls) and Table 3 (platform: landed on it, jumped
-//! off, kept jumping) beside the paper's own numbers. Everything goes under `--out` (default
-//! `runs/reproduce`): `table.md` (or `--table`), `training_curves.png`, and one directory per
-//! run with its `metrics.json` and figures (trunk paths, torques with stage bands, training
-//! curve); the committed runs are only read (`--overwrite` to write into committed results,
-//! e.g. to refresh `results/3m-drl` itself). With `--train` the seeds are first trained from
-//! scratch (`assets/train/3m-drl.toml`, into `runs/3m-drl/seedK`, resumed when interrupted) and
-//! those runs are evaluated into their own directories (`--out` default `runs/3m-drl`).
+//! `lunar-leap reproduce`: the project's headline in one command. On its defaults it reads the
+//! headline spec `results/3m-drl/headline.toml` (see [`crate::commands::headline`]): per seed,
+//! the committed plane run (PPO on the 6.05 m push, its selected and last policy files) and
+//! platform run, evaluated over `--episodes` episodes on seeds the runs never saw (`--seed`,
+//! default 1000), each next to MPTG alone on the same episodes, with the best sustained open
+//! loop, and prints / writes the paper's Table 2 (plane: jump height and distance over 20
+//! consecutive jumps, falls) and Table 3 (platform: landed on the box, jumped off, kept
+//! jumping, on every box of the spec) beside the paper's own numbers. `--runs DIR…` (or a spec
+//! with `runs = [...]`) evaluates runs trained on both tasks instead, with their kept best
+//! policies: the SAC headline of `results/history/3m-drl-sac/`. Everything goes under `--out`
+//! (default `runs/reproduce`): `table.md` (or `--table`), the training curves, and one
+//! directory per evaluation with its `metrics.json` and figures; the committed runs are only
+//! read (`--overwrite` to write into committed results, e.g. to refresh the committed tables).
+//! With `--train` the headline's runs are first trained from scratch (the spec's `[train]`
+//! chain and the snapshot selection on validation seeds, into `--out`, default `runs/headline`;
+//! with `--runs`, `--config` into the K-th directory with seed K), resumed when interrupted,
+//! and those runs are evaluated.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -21,17 +26,25 @@ use lunar_env::JumpSummary;
 
 use crate::commands::common::{refuse_tracked_dir, refuse_tracked_file};
 use crate::commands::eval::{EvalArgs, Report, TaskReport, evaluate_run, read_log};
+use crate::commands::headline::{Headline, Split};
+use crate::commands::headline_report::{Episodes, PAPER_PLANE, evaluate};
+use crate::commands::headline_train::train_headline;
 use crate::commands::train::{TrainArgs, run as train_run};
 use crate::plot::{Series, line_plot};
 
-/// The paper's Table 2 row of 3M-DRL: mean ± std of jump height and distance (m), 20 jumps.
-const PAPER_PLANE: (f64, f64, f64, f64) = (2.0012, 0.0575, 2.7421, 0.0705);
+/// The headline spec `reproduce` reads on its defaults.
+pub const DEFAULT_HEADLINE: &str = "results/3m-drl/headline.toml";
 
 /// `reproduce` arguments.
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
-    /// Run directories to evaluate (one per seed).
-    #[arg(long, num_args = 1.., default_values = ["results/3m-drl/seed0", "results/3m-drl/seed1", "results/3m-drl/seed2"])]
+    /// The headline spec (TOML, or a directory holding `headline.toml`). Default
+    /// `results/3m-drl/headline.toml`.
+    #[arg(long, conflicts_with = "runs")]
+    pub headline: Option<PathBuf>,
+    /// Run directories trained on both tasks, one per seed, instead of a headline spec (e.g.
+    /// the SAC headline `results/history/3m-drl-sac/seed0 …`).
+    #[arg(long, num_args = 1..)]
     pub runs: Vec<PathBuf>,
     /// Evaluation episodes per task and run.
     #[arg(long, default_value_t = 10)]
@@ -42,7 +55,8 @@ pub struct ReproduceArgs {
     /// Jumps per episode.
     #[arg(long, default_value_t = 20)]
     pub jumps: usize,
-    /// Evaluate each run's last policy instead of its kept best (`policy_best.safetensors`).
+    /// With `--runs`: evaluate each run's last policy instead of its kept best
+    /// (`policy_best.safetensors`). The headline's Table 2 shows both already.
     #[arg(long)]
     pub last: bool,
     /// Where the tables go (default: `table.md` in `--out`).
@@ -50,16 +64,19 @@ pub struct ReproduceArgs {
     pub table: Option<PathBuf>,
     /// Everything written goes under this directory: the table, the training curves, and one
     /// subdirectory per run with its metrics and figures. Default `runs/reproduce`
-    /// (`runs/3m-drl`, the trained runs' own directories, with `--train`).
+    /// (with `--train`: `runs/headline`, the trained runs and their evaluations; with
+    /// `--train --runs`: `runs/3m-drl`, the evaluations).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Allow writing into directories holding committed (git-tracked) files.
     #[arg(long)]
     pub overwrite: bool,
-    /// Train the seeds from scratch first (into runs/3m-drl/seedK; resumes an interrupted one).
+    /// Train the headline's runs from scratch first (the spec's `[train]` chain and snapshot
+    /// selection, into `--out`; with `--runs`: `--config` into the K-th run directory with
+    /// seed K), resuming an interrupted one.
     #[arg(long)]
     pub train: bool,
-    /// The training config of `--train`.
+    /// The training config of `--train --runs`.
     #[arg(long, default_value = "assets/train/3m-drl.toml")]
     pub config: PathBuf,
     /// Skip the PNG plots.
@@ -69,9 +86,74 @@ pub struct ReproduceArgs {
 
 /// Run `reproduce`.
 pub fn run(args: ReproduceArgs) -> Result<()> {
-    if args.runs.is_empty() {
-        bail!("--runs needs at least one run directory");
+    if !args.runs.is_empty() {
+        let runs = args.runs.clone();
+        return run_both(args, runs);
     }
+    let spec = args
+        .headline
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(DEFAULT_HEADLINE));
+    match Headline::read(&spec)? {
+        Headline::Runs(runs) => run_both(args, runs),
+        Headline::Split(h) => run_split(&args, &h),
+    }
+}
+
+/// `reproduce` on a per-seed headline spec.
+fn run_split(args: &ReproduceArgs, h: &Split) -> Result<()> {
+    if args.last {
+        bail!(
+            "--last applies to --runs: the headline's Table 2 shows each seed's last plane \
+             policy beside its selected one"
+        );
+    }
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(if args.train {
+            "runs/headline"
+        } else {
+            "runs/reproduce"
+        })
+    });
+    let table = args.table.clone().unwrap_or_else(|| out.join("table.md"));
+    refuse_tracked_dir(&out, args.overwrite)?;
+    refuse_tracked_file(&table, args.overwrite)?;
+    let ep = Episodes {
+        episodes: args.episodes,
+        seed: args.seed,
+        jumps: args.jumps,
+    };
+    if ep.episodes == 0 || ep.jumps == 0 {
+        bail!("--episodes and --jumps must be > 0");
+    }
+    let trained;
+    let h = if args.train {
+        trained = train_headline(h, &out, ep)?;
+        &trained
+    } else {
+        h
+    };
+    let text = evaluate(h, ep, &out, args.no_plots, args.overwrite)?;
+    write_table(&table, &text)
+}
+
+fn write_table(table: &Path, text: &str) -> Result<()> {
+    if let Some(parent) = table.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("cannot create {}", parent.display()))?;
+    }
+    std::fs::write(table, text).with_context(|| format!("cannot write {}", table.display()))?;
+    print!("{text}");
+    println!("(written to {})", table.display());
+    Ok(())
+}
+
+/// `reproduce` on runs trained on both tasks (`--runs`, or a spec's `runs`).
+fn run_both(args: ReproduceArgs, given: Vec<PathBuf>) -> Result<()> {
+    let args = ReproduceArgs {
+        runs: given,
+        ..args
+    };
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from(if args.train {
             "runs/3m-drl"
@@ -82,13 +164,8 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     let table = args.table.clone().unwrap_or_else(|| out.join("table.md"));
     refuse_tracked_dir(&out, args.overwrite)?;
     refuse_tracked_file(&table, args.overwrite)?;
-    let runs: Vec<PathBuf> = if args.train {
-        (0..args.runs.len())
-            .map(|k| PathBuf::from(format!("runs/3m-drl/seed{k}")))
-            .collect()
-    } else {
-        args.runs.clone()
-    };
+    // with --train, the K-th run directory is trained with seed K
+    let runs = args.runs.clone();
     if args.train {
         for (k, dir) in runs.iter().enumerate() {
             let resume = dir.join(lunar_rl::train::CHECKPOINT_FILE).exists();
@@ -135,15 +212,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     if !args.no_plots {
         curves(&runs, &table)?;
     }
-    let text = tables(&reports, &args);
-    if let Some(parent) = table.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("cannot create {}", parent.display()))?;
-    }
-    std::fs::write(&table, &text).with_context(|| format!("cannot write {}", table.display()))?;
-    print!("{text}");
-    println!("(written to {})", table.display());
-    Ok(())
+    write_table(&table, &tables(&reports, &args))
 }
 
 /// The training curves of every run (deterministic evaluation return per task against the
