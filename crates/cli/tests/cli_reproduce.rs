@@ -155,3 +155,109 @@ fn reproduce_names_a_bad_headline_spec_and_writes_nothing() {
     assert!(!out.exists() && !table.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `reproduce --train` on a headline spec: a tiny chain (scratch → a copy resumed → a run
+/// started from its learner with snapshots) and a platform run, the selection on the
+/// validation seeds among the snapshots and the last policy, then the table of those runs. A
+/// second call resumes every stage (a finished one by zero steps) and gives the same table.
+#[test]
+fn reproduce_train_runs_the_chain_selects_on_validation_and_resumes() {
+    let dir = tmp("train");
+    std::fs::create_dir_all(&dir).unwrap();
+    let ppo = "algo = \"ppo\"\nnum_envs = 2\neval_every = 0\ncheckpoint_every = 0\n\
+               [ppo]\nrollout_steps = 32\nminibatches = 2\n";
+    let write = |name: &str, head: &str| {
+        std::fs::write(dir.join(name), format!("{head}\n{ppo}")).unwrap();
+    };
+    write("a.toml", "task = \"plane\"\ntotal_steps = 64");
+    write("b.toml", "task = \"plane\"\ntotal_steps = 128");
+    write(
+        "c.toml",
+        "task = \"plane\"\ntotal_steps = 128\nsnapshot_every = 64",
+    );
+    write("p.toml", "task = \"platform\"\ntotal_steps = 64");
+    let root = repo(".");
+    let root = root.display();
+    let committed = std::fs::read_to_string(repo("results/3m-drl/headline.toml")).unwrap();
+    let head = &committed[..committed.find("[[seeds]]\nname = \"seed1\"").unwrap()];
+    let spec = format!(
+        "{}\n[train]\nplatform = \"p.toml\"\nvalidation_seed = 3000\nvalidation_episodes = 1\n\
+         [[train.plane]]\nconfig = \"a.toml\"\nfrom = \"scratch\"\n\
+         [[train.plane]]\nconfig = \"b.toml\"\nfrom = \"resume\"\n\
+         [[train.plane]]\nconfig = \"c.toml\"\nfrom = \"init_from\"\n",
+        head.replace("\"../", &format!("\"{root}/results/"))
+    );
+    std::fs::write(dir.join("headline.toml"), spec).unwrap();
+    let out = dir.join("out");
+    let table = dir.join("table.md");
+    let go = || {
+        let o = run(&[
+            "reproduce",
+            "--train",
+            "--headline",
+            dir.to_str().unwrap(),
+            "--episodes",
+            "1",
+            "--jumps",
+            "1",
+            "--no-plots",
+            "--out",
+            out.to_str().unwrap(),
+            "--table",
+            table.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read_to_string(&table).unwrap()
+    };
+    let first = go();
+    let seed = out.join("seed0");
+    let steps = |run: &str| -> u64 {
+        let m = std::fs::read_to_string(seed.join(run).join("timing.csv")).unwrap();
+        let last = m.lines().last().unwrap().to_string();
+        last.split(',').next().unwrap().parse().unwrap()
+    };
+    assert_eq!(steps("train-plane-0"), 64);
+    assert_eq!(steps("train-plane-1"), 128, "the copy was continued to 128");
+    assert_eq!(steps("train-plane-2"), 128);
+    let cfg = std::fs::read_to_string(seed.join("train-plane-2/config.toml")).unwrap();
+    assert!(
+        cfg.contains("train-plane-1\""),
+        "init_from the resumed stage:\n{cfg}"
+    );
+    assert!(seed.join("train-platform/policy.safetensors").exists());
+    let sel: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(seed.join("selection/selection.json")).unwrap(),
+    )
+    .unwrap();
+    let steps: Vec<u64> = sel["candidates"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["step"].as_u64().unwrap())
+        .collect();
+    assert_eq!(
+        steps,
+        [64, 128],
+        "two snapshots, the last policy is the 128 one"
+    );
+    assert_eq!(sel["validation_seed"], 3000);
+    let chosen = sel["selected"]["file"].as_str().unwrap();
+    assert!(
+        first.contains("| ours, selected | seed0, `policy-0000000"),
+        "{first}"
+    );
+    assert!(
+        chosen.contains("train-plane-2/policies/policy-0000000"),
+        "a snapshot of the last stage: {chosen}"
+    );
+    assert!(
+        first.contains("| MPTG alone, best sustained open loop |"),
+        "{first}"
+    );
+    assert_eq!(
+        go(),
+        first,
+        "a second call resumes every stage and changes nothing"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
