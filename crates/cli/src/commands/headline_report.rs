@@ -12,7 +12,7 @@ use lunar_env::{JumpSummary, Stats};
 use rayon::prelude::*;
 
 use crate::commands::eval::{EvalArgs, Report, TaskReport, evaluate_run, prior_alone, read_log};
-use crate::commands::headline::Split;
+use crate::commands::headline::{SeedSpec, Split};
 use crate::plot::{Series, line_plot};
 
 /// The paper's Table 2 row of 3M-DRL: mean ± std of jump height and distance (m), 20 jumps.
@@ -126,8 +126,32 @@ pub fn evaluate(
     overwrite: bool,
 ) -> Result<String> {
     let jobs = jobs(h, out);
-    let done: Vec<(usize, What, TaskReport)> = jobs
-        .par_iter()
+    // the policies' evaluations and the open loop, all in parallel
+    let (done, open_loop) = rayon::join(
+        || run_jobs(&jobs, ep, no_plots, overwrite),
+        || {
+            prior_alone(
+                &eval_args(&jobs[0], ep, true, overwrite),
+                &h.plane.open_loop,
+            )
+            .with_context(|| format!("the open loop {}", h.plane.open_loop.display()))
+        },
+    );
+    let seeds = by_seed(h, &done?)?;
+    if !no_plots {
+        curves(h, out)?;
+    }
+    Ok(tables(h, &seeds, &open_loop?, ep))
+}
+
+/// Every job's evaluation (each writes its own directory), with its seed and kind.
+fn run_jobs(
+    jobs: &[Job],
+    ep: Episodes,
+    no_plots: bool,
+    overwrite: bool,
+) -> Result<Vec<(usize, What, TaskReport)>> {
+    jobs.par_iter()
         .map(|job| {
             let r = evaluate_run(&eval_args(job, ep, no_plots, overwrite))
                 .with_context(|| format!("evaluating {}", job.policy.display()))?;
@@ -138,13 +162,12 @@ pub fn evaluate(
             );
             Ok((job.seed, job.what, only_task(r, job)?))
         })
-        .collect::<Result<_>>()?;
-    let open_loop = prior_alone(
-        &eval_args(&jobs[0], ep, true, overwrite),
-        &h.plane.open_loop,
-    )
-    .with_context(|| format!("the open loop {}", h.plane.open_loop.display()))?;
-    let mut seeds: Vec<SeedReports> = Vec::new();
+        .collect()
+}
+
+/// The reports of `done`, gathered per seed of `h`.
+fn by_seed(h: &Split, done: &[(usize, What, TaskReport)]) -> Result<Vec<SeedReports>> {
+    let mut seeds = Vec::new();
     for k in 0..h.seeds.len() {
         let pick = |w: What| {
             done.iter()
@@ -161,10 +184,7 @@ pub fn evaluate(
             platform,
         });
     }
-    if !no_plots {
-        curves(h, out)?;
-    }
-    Ok(tables(h, &seeds, &open_loop, ep))
+    Ok(seeds)
 }
 
 /// The training curves of the runs (deterministic evaluation return against the environment
@@ -324,6 +344,26 @@ fn tables(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Episode
     s
 }
 
+/// One seed's Table 2 rows: its selected and its last policy (the same row twice when the
+/// last is the selected file).
+fn seed_rows(s: &mut String, spec: &SeedSpec, r: &SeedReports) {
+    let name = &spec.name;
+    let (last, same) = match &r.last {
+        Some(t) => (t, ""),
+        None => (&r.selected, " = the selected"),
+    };
+    let rows = [
+        ("ours, selected", &spec.plane_selected, &r.selected, ""),
+        ("ours, last", &spec.plane_last, last, same),
+    ];
+    for (what, file, t, same) in rows {
+        if let Some(j) = &t.jump {
+            let cell = format!("{name}, {}{same}", policy_cell(file, t));
+            plane_row(s, what, &cell, j, &format!("{:.0}", t.mean_return));
+        }
+    }
+}
+
 fn plane_table(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Episodes) -> String {
     let mut s = format!(
         "## Table 2 — plane ({} jumps per episode)\n\n| policy | seed, policy file | {} jumps \
@@ -337,26 +377,7 @@ fn plane_table(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Ep
         "| 3M-DRL (paper) | one run | – | 20 | {ph:.4} ± {phs:.4} | {pd:.4} ± {pds:.4} | – |"
     );
     for (spec, r) in h.seeds.iter().zip(seeds) {
-        let name = &spec.name;
-        if let Some(j) = &r.selected.jump {
-            let cell = format!("{name}, {}", policy_cell(&spec.plane_selected, &r.selected));
-            let ret = format!("{:.0}", r.selected.mean_return);
-            plane_row(&mut s, "ours, selected", &cell, j, &ret);
-        }
-        let (t, same) = match &r.last {
-            Some(t) => (t, ""),
-            None => (&r.selected, " = the selected"),
-        };
-        if let Some(j) = &t.jump {
-            let cell = format!("{name}, {}{same}", policy_cell(&spec.plane_last, t));
-            plane_row(
-                &mut s,
-                "ours, last",
-                &cell,
-                j,
-                &format!("{:.0}", t.mean_return),
-            );
-        }
+        seed_rows(&mut s, spec, r);
     }
     let selected: Vec<&TaskReport> = seeds.iter().map(|r| &r.selected).collect();
     let last: Vec<&TaskReport> = seeds

@@ -15,7 +15,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::commands::eval::{EvalArgs, evaluate_run};
-use crate::commands::headline::{SeedSpec, Split, StageStart};
+use crate::commands::headline::{SeedSpec, Split, StageStart, TrainSpec};
 use crate::commands::headline_report::Episodes;
 use crate::commands::train::{TrainArgs, run as train_run};
 
@@ -67,54 +67,71 @@ pub fn train_headline(h: &Split, out: &Path, ep: Episodes) -> Result<Split> {
             ep.seed + ep.episodes - 1
         );
     }
-    let mut seeds = Vec::new();
-    for (k, s) in h.seeds.iter().enumerate() {
-        let dir = out.join(&s.name);
-        let mut prev: Option<PathBuf> = None;
-        for (i, stage) in t.plane.iter().enumerate() {
-            let run = dir.join(format!("train-plane-{i}"));
-            let init_from = match (stage.from, &prev) {
-                (StageStart::Resume, Some(p)) => {
-                    copy_run(p, &run)?;
-                    None
-                }
-                (StageStart::InitFrom, Some(p)) => Some(p.clone()),
-                _ => None,
-            };
-            train_stage(&stage.config, &run, k as u64, init_from)
-                .with_context(|| format!("{}: plane stage {i}", s.name))?;
-            prev = Some(run);
-        }
-        let plane = prev.context("the plane chain is empty")?;
-        let platform = dir.join("train-platform");
-        train_stage(&t.platform, &platform, k as u64, None)
-            .with_context(|| format!("{}: platform", s.name))?;
-        let selected = select(
-            &plane,
-            &h.plane.settings,
-            Episodes {
-                episodes: t.validation_episodes,
-                seed: t.validation_seed,
-                jumps: ep.jumps,
-            },
-            &dir.join("selection"),
-        )
-        .with_context(|| format!("{}: selecting among the snapshots", s.name))?;
-        seeds.push(SeedSpec {
-            name: s.name.clone(),
-            plane_run: plane.clone(),
-            plane_selected: selected,
-            plane_last: plane.join(lunar_rl::POLICY_FILE),
-            platform_run: platform.clone(),
-            platform_policy: platform.join(lunar_rl::POLICY_FILE),
-        });
-    }
+    let seeds = h
+        .seeds
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            train_seed(h, t, &s.name, k as u64, out, ep.jumps)
+                .with_context(|| format!("seed `{}` (training seed {k})", s.name))
+        })
+        .collect::<Result<_>>()?;
     Ok(Split {
         file: h.file.clone(),
         plane: h.plane.clone(),
         platform: h.platform.clone(),
         seeds,
         train: None,
+    })
+}
+
+/// One seed's chain, platform run and selection, into `out/<name>/`.
+fn train_seed(
+    h: &Split,
+    t: &TrainSpec,
+    name: &str,
+    seed: u64,
+    out: &Path,
+    jumps: usize,
+) -> Result<SeedSpec> {
+    let dir = out.join(name);
+    let mut prev: Option<PathBuf> = None;
+    for (i, stage) in t.plane.iter().enumerate() {
+        let run = dir.join(format!("train-plane-{i}"));
+        let init_from = match (stage.from, &prev) {
+            (StageStart::Resume, Some(p)) => {
+                copy_run(p, &run)?;
+                None
+            }
+            (StageStart::InitFrom, Some(p)) => Some(p.clone()),
+            _ => None,
+        };
+        train_stage(&stage.config, &run, seed, init_from)
+            .with_context(|| format!("plane stage {i}"))?;
+        prev = Some(run);
+    }
+    let plane = prev.context("the plane chain is empty")?;
+    let platform = dir.join("train-platform");
+    train_stage(&t.platform, &platform, seed, None).context("platform")?;
+    let validation = Episodes {
+        episodes: t.validation_episodes,
+        seed: t.validation_seed,
+        jumps,
+    };
+    let selected = select(
+        &plane,
+        &h.plane.settings,
+        validation,
+        &dir.join("selection"),
+    )
+    .context("selecting among the snapshots")?;
+    Ok(SeedSpec {
+        name: name.to_string(),
+        plane_run: plane.clone(),
+        plane_selected: selected,
+        plane_last: plane.join(lunar_rl::POLICY_FILE),
+        platform_run: platform.clone(),
+        platform_policy: platform.join(lunar_rl::POLICY_FILE),
     })
 }
 
