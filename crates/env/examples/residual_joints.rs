@@ -10,7 +10,7 @@
 //! outward (right legs −, left legs +), so the feet stand wider than the prior's; it goes
 //! through the task's action path like the noise (their sum must stay within the bound).
 
-use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, time_for_jumps};
+use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, Stage, time_for_jumps};
 use lunar_mptg::hip_target;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -26,7 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .time_limit
         .max(time_for_jumps(jumps, s.main_points.period));
     let bound = s.action_bound;
-    let hip_bound = bound * s.action_bound_scale[0] * s.stance_bound_scale;
+    let hip_bound = bound * s.action_bound_scale[0] * s.stance_bound_scale.in_stage(Stage::Takeoff);
     if splay.abs() + noise > hip_bound.min(bound) {
         return Err(format!(
             "splay {splay} + noise {noise} rad exceeds the task's hip bound {hip_bound} rad"

@@ -46,7 +46,7 @@ fn survived(
     let top = flight.max(stance);
     // a zero bound is valid: the residual is then exactly zero in that phase
     s.action_bound = top;
-    s.stance_bound_scale = if top > 0.0 { stance / top } else { 1.0 };
+    s.stance_bound_scale = (if top > 0.0 { stance / top } else { 1.0 }).into();
     let flight_scale = if top > 0.0 { flight / top } else { 1.0 };
     let mut env = JumpEnv::new(s)?;
     let mut ok = 0;

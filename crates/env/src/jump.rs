@@ -125,6 +125,8 @@ pub struct JumpEnv {
     tracker: JumpTracker,
     state: RobotState,
     substeps: usize,
+    /// Physics steps of a control step that starts in each stage ([`Stage::index`] order).
+    stage_substeps: [usize; 4],
     foot_index: [usize; N_FEET],
     mid: [f64; N_JOINTS],
     half: [f64; N_JOINTS],
@@ -213,6 +215,9 @@ impl JumpEnv {
             info.push((k, 0.0));
         }
         let sub = substeps(settings.control_dt, settings.sim.dt).unwrap_or(1);
+        let stage_substeps = settings.stage_control_dt.map_or([sub; 4], |p| {
+            p.map(|dt| substeps(dt, settings.sim.dt).unwrap_or(sub))
+        });
         let stages = StageMachine::new(settings.stages);
         let clock = PriorClock::new(settings.clock, &settings.main_points);
         let tracker = JumpTracker::new(settings.stages.contact_force, settings.stages.liftoff_time);
@@ -226,6 +231,7 @@ impl JumpEnv {
             tracker,
             state: RobotState::default(),
             substeps: sub,
+            stage_substeps,
             foot_index,
             mid,
             half,
@@ -298,9 +304,14 @@ impl JumpEnv {
     pub fn time(&self) -> f64 {
         self.world.time() - self.t0
     }
-    /// Physics steps per control step.
+    /// Physics steps per control step of `control_dt`.
     pub fn substeps(&self) -> usize {
         self.substeps
+    }
+    /// Physics steps of a control step that starts in `stage` (`stage_control_dt`, else
+    /// those of `control_dt`).
+    pub fn substeps_in(&self, stage: Stage) -> usize {
+        self.stage_substeps[stage.index()]
     }
     /// Trunk-origin height above the ground standing in the initial posture (m).
     pub fn stand_height(&self) -> f64 {
@@ -352,12 +363,13 @@ impl JumpEnv {
     /// The bound's phase multiplier: `stance_bound_scale` with a foot on the ground (else 1)
     /// × the current stage's `stage_bound_scale`.
     fn phase_bound_scale(&self) -> f64 {
+        let stage = self.stages.stage();
         let stance = if self.state.foot_contact.iter().any(|&c| c) {
-            self.settings.stance_bound_scale
+            self.settings.stance_bound_scale.in_stage(stage)
         } else {
             1.0
         };
-        stance * self.settings.stage_bound_scale[self.stages.stage().index()]
+        stance * self.settings.stage_bound_scale[stage.index()]
     }
 
     /// The PD targets at prior time `t`: the prior plus this step's residual, or (no-MPTG) the
@@ -676,7 +688,9 @@ impl Env for JumpEnv {
             self.residual =
                 std::array::from_fn(|j| self.joint_bound(j) * action[j].clamp(-1.0, 1.0) as f64);
         }
-        for _ in 0..self.substeps {
+        // the period of this step, from the stage at its start
+        let n_sub = self.substeps_in(self.stages.stage());
+        for _ in 0..n_sub {
             let targets = self.targets_at(self.clock.tau(), action);
             let info = match self.world.step(&targets) {
                 Ok(info) => info,
@@ -747,6 +761,7 @@ impl Env for JumpEnv {
             stand_height: self.stand_height,
             weight: self.weight,
             gravity: self.settings.sim.gravity_magnitude(),
+            period_scale: n_sub as f64 / self.substeps as f64,
         };
         let reward = self.reward.compute(&ctx, &mut self.breakdown);
         self.reward_total = reward;

@@ -13,6 +13,7 @@ pub mod randomiser;
 pub mod reward;
 pub mod settings;
 pub mod stage;
+pub mod stance_scale;
 pub mod state;
 pub mod trials;
 pub mod vec_env;
@@ -33,6 +34,7 @@ pub use reward::{
 };
 pub use settings::{ActionMode, JumpSettings, PlatformSettings, ResetSettings, Task, merge_tables};
 pub use stage::{Stage, StageChange, StageMachine, StageSample, StageSettings};
+pub use stance_scale::StanceScale;
 pub use state::{N_FEET, N_JOINTS, RobotState};
 pub use trials::{
     CheckpointCounts, Perturbation, TrialOutcome, TrialsReport, acted_episode, noisy_episode,

@@ -75,6 +75,12 @@ pub struct RewardContext<'a> {
     pub weight: f64,
     /// Gravity magnitude (m/s²).
     pub gravity: f64,
+    /// The period's length over `control_dt`: 1, or less when
+    /// [`JumpSettings::stage_control_dt`](crate::JumpSettings::stage_control_dt) shortens
+    /// this stage's periods. A reward per period is a rate: the built-in rewards scale their
+    /// stage terms (and the rebound penalty) by it, so that a stage with 4× shorter periods
+    /// earns what it earned before; the fall penalty is an event, unscaled.
+    pub period_scale: f64,
 }
 
 /// A reward a user can implement and hand to [`JumpEnv::with_reward`](crate::JumpEnv::with_reward).
@@ -433,13 +439,13 @@ impl Reward for MultistageReward {
         let f = self.factors(c);
         let base = 3 * c.stage.index();
         for (k, wk) in [w.core, w.important, w.marginal].into_iter().enumerate() {
-            out[base + k] = wk * f[k];
+            out[base + k] = c.period_scale * wk * f[k];
         }
         if c.fell {
             out[CONTACT_TERM] = st.contact_penalty;
         }
         if c.stage == Stage::Recovery && !c.state.foot_contact.iter().any(|&f| f) {
-            out[REBOUND_TERM] = st.rebound_penalty;
+            out[REBOUND_TERM] = c.period_scale * st.rebound_penalty;
         }
         out.iter().sum()
     }
@@ -465,8 +471,8 @@ impl Reward for GenericReward {
     }
 
     fn compute(&self, c: &RewardContext<'_>, out: &mut [f64]) -> f64 {
-        out[0] = self.weights.speed * c.state.lin_vel[0];
-        out[1] = -self.weights.energy * c.power.max(0.0);
+        out[0] = c.period_scale * self.weights.speed * c.state.lin_vel[0];
+        out[1] = -c.period_scale * self.weights.energy * c.power.max(0.0);
         out[0] + out[1]
     }
 }

@@ -27,6 +27,7 @@ use crate::error::EnvError;
 use crate::randomiser::RandomisationSettings;
 use crate::reward::RewardSettings;
 use crate::stage::StageSettings;
+use crate::stance_scale::StanceScale;
 
 /// The two jumping tasks of 3M-DRL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -169,13 +170,23 @@ pub struct JumpSettings {
     /// foot in the air keep the full bound. In [0, 1]; default 1 (one bound throughout, the
     /// paper's). The prior tolerates a per-step residual of ±0.05 rad in flight but only a
     /// few mrad in stance (example `residual_phases`), so a small value lets a policy explore
-    /// and act in the air without breaking the push and the landing.
-    pub stance_bound_scale: f64,
+    /// and act in the air without breaking the push and the landing. One number for every
+    /// stage, or four (`[takeoff, flight, landing, recovery]`, [`StanceScale`]): `[1, 0, 0, 0]`
+    /// keeps the feet-down residual in the push and nowhere else.
+    pub stance_bound_scale: StanceScale,
     /// Multiplies every joint's residual bound during a control step that starts in each
     /// stage: `[takeoff, flight, landing, recovery]` ([`crate::Stage::index`]), on top of
     /// `stance_bound_scale`. Each in [0, 1]; default `[1, 1, 1, 1]`. `[1, 0, 0, 0]` lets a
     /// policy shape the push alone; `[0, 1, 1, 0]` the airborne phase alone.
     pub stage_bound_scale: [f64; 4],
+    /// Control period (s) of a step that starts in each stage, `[takeoff, flight, landing,
+    /// recovery]`, each a whole multiple of `sim.dt`; unset (the default), every step lasts
+    /// `control_dt`. `[0.005, 0.02, 0.02, 0.02]` lets a policy act at 200 Hz in the push
+    /// (about 80 ms: four 20-ms steps) and at 50 Hz elsewhere. The stage reward of a period
+    /// is scaled by its length over `control_dt` ([`crate::RewardContext::period_scale`]),
+    /// so a shorter period does not weigh its stage more.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stage_control_dt: Option<[f64; 4]>,
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -250,8 +261,9 @@ impl Default for JumpSettings {
             control_dt: 0.02,
             action_bound: 0.3,
             action_bound_scale: [1.0; 3],
-            stance_bound_scale: 1.0,
+            stance_bound_scale: StanceScale::All(1.0),
             stage_bound_scale: [1.0; 4],
+            stage_control_dt: None,
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -461,13 +473,22 @@ impl JumpSettings {
                 "must be in [0, 1] (hip, thigh, knee multiples of action_bound)",
             ));
         }
-        if !(self.stance_bound_scale.is_finite() && (0.0..=1.0).contains(&self.stance_bound_scale))
-        {
+        if let Some((key, v)) = self.stance_bound_scale.first_invalid() {
             return Err(bad(
-                "stance_bound_scale",
-                self.stance_bound_scale,
+                &key,
+                v,
                 "must be in [0, 1] (a multiple of the residual bound in stance)",
             ));
+        }
+        for (k, &v) in self.stage_control_dt.iter().flatten().enumerate() {
+            if !fin_pos(v) || substeps(v, self.sim.dt).is_none() {
+                return Err(bad(
+                    &format!("stage_control_dt[{k}]"),
+                    v,
+                    "must be > 0 s and a whole multiple (≥ 1) of sim.dt (takeoff, flight, \
+                     landing, recovery control periods)",
+                ));
+            }
         }
         for (k, &v) in self.stage_bound_scale.iter().enumerate() {
             if !(v.is_finite() && (0.0..=1.0).contains(&v)) {

@@ -60,10 +60,12 @@ impl Perturbation {
                 "must be finite and >= 0 rad",
             ));
         }
-        let stance = match settings.stance_bound_scale {
-            k if k > 0.0 => k,
-            _ => 1.0,
-        };
+        let stance = settings
+            .stance_bound_scale
+            .per_stage()
+            .into_iter()
+            .filter(|&k| k > 0.0)
+            .fold(1.0f64, f64::min);
         let stage = settings
             .stage_bound_scale
             .iter()

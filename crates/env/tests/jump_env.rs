@@ -365,7 +365,7 @@ fn stance_bound_scale_shrinks_the_residual_only_with_a_foot_down() {
         velocity_feedforward: false,
         action_bound: 0.05,
         action_bound_scale: [0.5, 1.0, 1.0],
-        stance_bound_scale: 0.1,
+        stance_bound_scale: 0.1.into(),
         ..JumpSettings::default()
     });
     // after the reset the feet stand on the ground: stance
@@ -453,7 +453,7 @@ fn stage_bound_scale_out_of_range_is_named() {
 fn stance_bound_scale_out_of_range_is_named() {
     for bad in [-0.1, 1.5, f64::NAN, f64::INFINITY] {
         let s = JumpSettings {
-            stance_bound_scale: bad,
+            stance_bound_scale: bad.into(),
             ..JumpSettings::default()
         };
         match JumpEnv::new(s) {
@@ -467,7 +467,7 @@ fn stance_bound_scale_out_of_range_is_named() {
 fn residual_noise_above_the_stance_bound_is_refused() {
     let s = JumpSettings {
         action_bound: 0.05,
-        stance_bound_scale: 0.1,
+        stance_bound_scale: 0.1.into(),
         ..JumpSettings::default()
     };
     let p = lunar_env::Perturbation {

@@ -53,6 +53,7 @@ impl Case {
             stand_height: STAND,
             weight: WEIGHT,
             gravity: G,
+            period_scale: 1.0,
         }
     }
 

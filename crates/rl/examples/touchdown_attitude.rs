@@ -47,18 +47,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     run_settings.validate()?;
     let multipliers = run_settings
         .stage_bound_scale
-        .iter()
-        .chain([&run_settings.stance_bound_scale]);
-    if multipliers.into_iter().any(|&m| m != 0.0 && m != 1.0) {
+        .into_iter()
+        .chain(run_settings.stance_bound_scale.per_stage());
+    if multipliers.into_iter().any(|m| m != 0.0 && m != 1.0) {
         return Err(
             "a stage or stance bound scale other than 0 or 1 is not replayed exactly".into(),
         );
+    }
+    if run_settings.stage_control_dt.is_some() {
+        return Err("a run with stage_control_dt is not replayed (one control period here)".into());
     }
     let every = (run_settings.control_dt / run_settings.sim.dt).round() as usize;
     let mut settings = run_settings.clone();
     settings.control_dt = settings.sim.dt;
     settings.stage_bound_scale = [1.0; 4];
-    settings.stance_bound_scale = 1.0;
+    settings.stance_bound_scale = 1.0.into();
     let mut env = JumpEnv::new(settings)?;
     let mut obs = vec![0.0f32; OBS_DIM];
     let mut action = vec![0.0f32; env.act_dim()];
@@ -75,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
                 let touching = env.state().foot_contact.iter().any(|&c| c);
                 let stance = if touching {
-                    run_settings.stance_bound_scale
+                    run_settings.stance_bound_scale.in_stage(env.stage())
                 } else {
                     1.0
                 };
