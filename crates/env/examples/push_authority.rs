@@ -1,15 +1,17 @@
 //! How much can a residual in the push turn the jump? MPTG alone on the plane plus a constant
 //! residual δ on one joint group (front or rear thighs or knees) during the takeoff stage only
 //! (`stage_bound_scale = [1, 0, 0, 0]`), one jump per episode: the trunk's pitch rate at the
-//! confirmed lift-off (trunk frame, rad/s; + is nose-down), its pitch at the apex, and the apex
-//! (trunk origin above the ground, m), mean over the `episodes` reset draws of
-//! `assets/env/reset_noise.toml` (seeds 1000…):
+//! confirmed lift-off (trunk frame, rad/s), its pitch at the apex and at touchdown (rad), the
+//! apex (trunk origin above the ground, m), and how many episodes land it (no fall for 1.5 s
+//! after the touchdown, the open-loop frontier's single-push rule); means over the
+//! `episodes` reset draws of `assets/env/reset_noise.toml` (seeds 1000…):
 //!
 //! ```sh
 //! cargo run --release -p lunar-env --example push_authority -- MAIN_POINTS.toml [episodes] [δ ...]
 //! ```
 //!
-//! Default δ: −0.1 −0.05 0 0.05 0.1 rad. It measures the lever a policy acting in the push has
+//! Default δ: −0.1 −0.05 0 0.05 0.1 rad. With `PUSH_JUMPS=N` the same residual is also held in
+//! every takeoff of an N-jump episode, and the table counts the episodes without a fall. It measures the lever a policy acting in the push has
 //! on the spin the flight inherits (issue 22: "where the residual can act").
 
 use lunar_env::{ACT_DIM, Env, JumpEnv, JumpSettings, OBS_DIM, Stage};
@@ -23,8 +25,12 @@ const GROUPS: [(&str, [usize; 2]); 4] = [
     ("rear knees", [8, 11]),
 ];
 
-/// Pitch rate at lift-off (rad/s), pitch at the apex (rad), first apex (m).
-type Jump = (f64, f64, f64);
+/// Pitch rate at lift-off (rad/s), pitch at the apex and at touchdown (rad), first apex (m),
+/// landed (1 or 0).
+type Jump = [f64; 5];
+
+/// Seconds after the first touchdown without a fall that count as landed.
+const LANDED_AFTER: f64 = 1.5;
 
 /// One jump's [`Jump`]; `None` if it fell before its first touchdown.
 fn one_jump(
@@ -34,7 +40,7 @@ fn one_jump(
 ) -> Result<Option<Jump>, Box<dyn std::error::Error>> {
     let mut obs = [0.0f32; OBS_DIM];
     env.reset(seed, &mut obs)?;
-    let (mut rate, mut pitch) = (None, None);
+    let (mut rate, mut pitch, mut touchdown) = (None, None, None::<(f64, f64, f64)>);
     loop {
         let before = env.stage();
         let tr = env.step(action, &mut obs)?;
@@ -45,11 +51,40 @@ fn one_jump(
         if before == Stage::Flight && now != Stage::Flight {
             pitch = Some(env.state().rpy[1]);
         }
-        if let Some(j) = env.tracker().jumps().first() {
-            return Ok(rate.zip(pitch).map(|(r, p)| (r, p, j.apex_height)));
+        if touchdown.is_none()
+            && let Some(j) = env.tracker().jumps().first()
+        {
+            touchdown = Some((env.state().t, env.state().rpy[1], j.apex_height));
         }
-        if tr.terminated || tr.truncated {
+        let done = tr.terminated || tr.truncated;
+        if let Some((t, td_pitch, apex)) = touchdown
+            && (done || env.state().t - t >= LANDED_AFTER)
+        {
+            let landed = if tr.terminated { 0.0 } else { 1.0 };
+            return Ok(rate.zip(pitch).map(|(r, p)| [r, p, td_pitch, apex, landed]));
+        }
+        if done {
             return Ok(None);
+        }
+    }
+}
+
+/// Does the episode make `jumps` jumps without a fall, the same residual in every takeoff?
+fn sustains(
+    env: &mut JumpEnv,
+    seed: u64,
+    action: &[f32; ACT_DIM],
+    jumps: usize,
+) -> Result<bool, Box<dyn std::error::Error>> {
+    let mut obs = [0.0f32; OBS_DIM];
+    env.reset(seed, &mut obs)?;
+    loop {
+        let tr = env.step(action, &mut obs)?;
+        if tr.terminated {
+            return Ok(false);
+        }
+        if env.tracker().jumps().len() >= jumps || tr.truncated {
+            return Ok(env.tracker().jumps().len() >= jumps);
         }
     }
 }
@@ -73,29 +108,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     s.main_points = MainPoints::from_toml_file(points)?;
     s.action_bound = if top > 0.0 { top } else { 1.0 };
     s.stage_bound_scale = [1.0, 0.0, 0.0, 0.0];
-    s.time_limit = 2.0 * s.main_points.period + 10.0;
+    // PUSH_JUMPS=20: also count the episodes that make that many jumps without a fall
+    let jumps: usize = std::env::var("PUSH_JUMPS").map_or(Ok(0), |v| v.parse())?;
+    s.time_limit = (jumps.max(1) as f64 + 1.0) * (s.main_points.period + 6.0);
     let mut env = JumpEnv::new(s.clone())?;
     println!("prior {points}, {episodes} episodes (seeds 1000…), residual in takeoff only\n");
     println!(
-        "| group | δ (rad) | pitch rate at lift-off (rad/s) | pitch at apex (rad) | first apex (m) | no first jump |"
+        "| group | δ (rad) | pitch rate at lift-off (rad/s) | pitch at apex (rad) | pitch at touchdown (rad) | first apex (m) | landed | fell before touchdown | {jumps} jumps |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for (name, joints) in GROUPS {
         for &d in &deltas {
             let mut action = [0.0f32; ACT_DIM];
             for j in joints {
                 action[j] = (d / s.action_bound) as f32;
             }
-            let (mut sum, mut n, mut fell) = ([0.0; 3], 0, 0);
+            let (mut sum, mut n, mut fell, mut sustained) = ([0.0; 5], 0, 0, 0);
             for e in 0..episodes {
                 match one_jump(&mut env, 1000 + e, &action)? {
-                    Some((r, p, h)) => {
-                        for (acc, v) in sum.iter_mut().zip([r, p, h]) {
+                    Some(jump) => {
+                        for (acc, v) in sum.iter_mut().zip(jump) {
                             *acc += v;
                         }
                         n += 1;
                     }
                     None => fell += 1,
+                }
+                if jumps > 0 && sustains(&mut env, 1000 + e, &action, jumps)? {
+                    sustained += 1;
                 }
             }
             let m = |k: usize| {
@@ -106,10 +146,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
             };
             println!(
-                "| {name} | {d:+.3} | {} | {} | {} | {fell}/{episodes} |",
+                "| {name} | {d:+.3} | {} | {} | {} | {} | {}/{episodes} | {fell}/{episodes} | {sustained}/{episodes} |",
                 m(0),
                 m(1),
-                m(2)
+                m(2),
+                m(3),
+                sum[4] as u64
             );
         }
     }

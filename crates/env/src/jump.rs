@@ -143,6 +143,8 @@ pub struct JumpEnv {
     power: f64,
     /// The residual the last control step added to the prior (rad, (12)).
     residual: [f64; N_JOINTS],
+    /// The stage whose first step's residual is being held (`hold_residual_in_stage`).
+    held_in: Option<Stage>,
     /// Per-episode randomisation (off by default) and its observation delay line.
     randomiser: Randomiser,
     /// Scratch configuration and velocity for resets (nq), (nv): a reset allocates nothing.
@@ -247,6 +249,7 @@ impl JumpEnv {
             reward_total: 0.0,
             power: 0.0,
             residual: [0.0; N_JOINTS],
+            held_in: None,
             randomiser: Randomiser::new(settings.randomisation),
             q_buf: vec![0.0; world.model().nq],
             v_buf: vec![0.0; world.model().nv],
@@ -666,6 +669,7 @@ impl Env for JumpEnv {
         self.power = 0.0;
         self.reward_total = 0.0;
         self.residual = [0.0; N_JOINTS];
+        self.held_in = None;
         self.breakdown.fill(0.0);
         self.update_info();
         self.write_obs(obs);
@@ -684,9 +688,16 @@ impl Env for JumpEnv {
         let (mut power, mut peak, mut nontactile) = (0.0, 0.0_f64, 0);
         let mut done_sub = 0;
         if self.settings.action_mode == ActionMode::Residual {
-            // the bounds of this step, from the contacts at its start, held over its substeps
-            self.residual =
-                std::array::from_fn(|j| self.joint_bound(j) * action[j].clamp(-1.0, 1.0) as f64);
+            let stage = self.stages.stage();
+            let hold = self.settings.hold_residual_in_stage[stage.index()];
+            // a held stage keeps the residual of its first step
+            if !(hold && self.held_in == Some(stage)) {
+                // the bounds of this step, from the contacts at its start, held over its substeps
+                self.residual = std::array::from_fn(|j| {
+                    self.joint_bound(j) * action[j].clamp(-1.0, 1.0) as f64
+                });
+                self.held_in = hold.then_some(stage);
+            }
         }
         // the period of this step, from the stage at its start
         let n_sub = self.substeps_in(self.stages.stage());

@@ -187,6 +187,13 @@ pub struct JumpSettings {
     /// so a shorter period does not weigh its stage more.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stage_control_dt: Option<[f64; 4]>,
+    /// Per stage `[takeoff, flight, landing, recovery]`: hold the residual of the first control
+    /// step of each such stage until the stage ends (one decision per stage, PMTG-style: the
+    /// policy's later actions in that stage have no effect). `[true, false, false, false]`
+    /// lets a policy set one offset of the push per jump, from the state where the takeoff
+    /// stage starts. Default all false (not written when all false).
+    #[serde(skip_serializing_if = "none_held")]
+    pub hold_residual_in_stage: [bool; 4],
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -264,6 +271,7 @@ impl Default for JumpSettings {
             stance_bound_scale: StanceScale::All(1.0),
             stage_bound_scale: [1.0; 4],
             stage_control_dt: None,
+            hold_residual_in_stage: [false; 4],
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -283,6 +291,11 @@ impl Default for JumpSettings {
             },
         }
     }
+}
+
+/// `hold_residual_in_stage` is left out of a written file when no stage holds.
+fn none_held(hold: &[bool; 4]) -> bool {
+    !hold.iter().any(|&h| h)
 }
 
 fn bad(key: &str, value: impl std::fmt::Display, reason: &str) -> EnvError {

@@ -180,3 +180,65 @@ fn stance_scale_reads_a_number_or_four_and_writes_them_back() {
         .unwrap_err();
     assert!(e.to_string().contains("stance_bound_scale[2]"), "{e}");
 }
+
+#[test]
+fn a_held_stage_keeps_the_residual_of_its_first_step() {
+    // hold in takeoff: the first takeoff step's residual stays, whatever the later actions;
+    // the next takeoff stage (after a flight) takes a new one.
+    let s = JumpSettings {
+        velocity_feedforward: false,
+        action_bound: 0.05,
+        hold_residual_in_stage: [true, false, false, false],
+        ..JumpSettings::default()
+    };
+    let (mut e, mut obs) = env(s);
+    let first = [0.5f32; ACT_DIM];
+    e.step(&first, &mut obs).unwrap();
+    let held = *e.residual();
+    assert!((held[0] - 0.025).abs() < 1e-15, "{}", held[0]);
+    let mut k = 1.0f32;
+    let mut left_takeoff = false;
+    for _ in 0..3000 {
+        let stage = e.stage();
+        k = -k;
+        let tr = e.step(&[k; ACT_DIM], &mut obs).unwrap();
+        if stage == Stage::Takeoff && !left_takeoff {
+            assert_eq!(e.residual(), &held, "held through the takeoff stage");
+        } else if stage != Stage::Takeoff {
+            left_takeoff = true;
+            assert!(
+                (e.residual()[0] - 0.05 * k as f64).abs() < 1e-15,
+                "{stage:?}"
+            );
+        } else {
+            // the next takeoff: its first step takes the new action, then holds it
+            assert!((e.residual()[0] - 0.05 * k as f64).abs() < 1e-15);
+            let again = *e.residual();
+            e.step(&[-k; ACT_DIM], &mut obs).unwrap();
+            if e.stage() == Stage::Takeoff {
+                assert_eq!(e.residual(), &again);
+            }
+            return;
+        }
+        if tr.terminated || tr.truncated {
+            break;
+        }
+    }
+    panic!("no second takeoff stage within 60 s");
+}
+
+#[test]
+fn no_held_stage_is_not_written_and_a_held_one_round_trips() {
+    let d = JumpSettings::default();
+    assert!(!d.to_toml_string().contains("hold_residual_in_stage"));
+    let h = JumpSettings::from_toml_str(
+        "hold_residual_in_stage = [true, false, false, false]\n",
+        "<t>",
+    )
+    .unwrap();
+    assert_eq!(h.hold_residual_in_stage, [true, false, false, false]);
+    assert_eq!(
+        JumpSettings::from_toml_str(&h.to_toml_string(), "<t>").unwrap(),
+        h
+    );
+}
