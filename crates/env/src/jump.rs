@@ -274,13 +274,23 @@ impl JumpEnv {
     pub fn clock(&self) -> &PriorClock {
         &self.clock
     }
-    /// The prior `a_MPTG(τ)` now, at the clock's time (rad, joint order of
-    /// [`RobotState::q`]); the joint range's centre in the no-MPTG ablation.
+    /// The prior `a_MPTG(τ)` now, at the clock's time, plus `takeoff_offset` in the takeoff
+    /// stage (rad, joint order of [`RobotState::q`]); the joint range's centre in the no-MPTG
+    /// ablation.
     pub fn prior(&self) -> [f64; N_JOINTS] {
         match self.settings.action_mode {
-            ActionMode::Residual => self.mptg.joint_targets(self.clock.tau()),
+            ActionMode::Residual => self.with_offset(self.mptg.joint_targets(self.clock.tau())),
             ActionMode::NoMptg => self.mid,
         }
+    }
+    /// `q` plus `takeoff_offset` while the stage is takeoff.
+    fn with_offset(&self, mut q: [f64; N_JOINTS]) -> [f64; N_JOINTS] {
+        if self.stages.stage() == Stage::Takeoff {
+            for (qj, o) in q.iter_mut().zip(self.settings.takeoff_offset) {
+                *qj += o;
+            }
+        }
+        q
     }
     /// Smallest gap between a non-foot collision probe and the terrain below it over the
     /// episode so far (m; [`World::nonfoot_clearance`] at every physics step).
@@ -381,7 +391,7 @@ impl JumpEnv {
         let mut q = [0.0; N_JOINTS];
         match self.settings.action_mode {
             ActionMode::Residual => {
-                let prior = self.mptg.joint_targets(t);
+                let prior = self.with_offset(self.mptg.joint_targets(t));
                 for j in 0..N_JOINTS {
                     q[j] = prior[j] + self.residual[j];
                 }

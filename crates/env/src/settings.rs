@@ -194,6 +194,13 @@ pub struct JumpSettings {
     /// stage starts. Default all false (not written when all false).
     #[serde(skip_serializing_if = "none_held")]
     pub hold_residual_in_stage: [bool; 4],
+    /// Joint target offsets (rad, joint order FR, FL, RR, RL × (hip, thigh, knee)) added to the
+    /// prior while the stage is takeoff: an open-loop part of the prior that may differ per leg
+    /// (MPTG's main points move all legs alike). `JumpEnv::prior` includes it. Residual mode
+    /// only. Default zeros (not written when all zero). Example `push_authority` measures what
+    /// such an offset does to the flight.
+    #[serde(skip_serializing_if = "all_zero")]
+    pub takeoff_offset: [f64; 12],
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -272,6 +279,7 @@ impl Default for JumpSettings {
             stage_bound_scale: [1.0; 4],
             stage_control_dt: None,
             hold_residual_in_stage: [false; 4],
+            takeoff_offset: [0.0; 12],
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -291,6 +299,11 @@ impl Default for JumpSettings {
             },
         }
     }
+}
+
+/// `takeoff_offset` is left out of a written file when it is all zero.
+fn all_zero(x: &[f64; 12]) -> bool {
+    x.iter().all(|&v| v == 0.0)
 }
 
 /// `hold_residual_in_stage` is left out of a written file when no stage holds.
@@ -491,6 +504,20 @@ impl JumpSettings {
                 &key,
                 v,
                 "must be in [0, 1] (a multiple of the residual bound in stance)",
+            ));
+        }
+        if let Some(k) = self.takeoff_offset.iter().position(|v| !v.is_finite()) {
+            return Err(bad(
+                &format!("takeoff_offset[{k}]"),
+                self.takeoff_offset[k],
+                "must be finite (rad)",
+            ));
+        }
+        if self.action_mode != ActionMode::Residual && !all_zero(&self.takeoff_offset) {
+            return Err(bad(
+                "takeoff_offset",
+                format!("{:?}", self.takeoff_offset),
+                "is a part of the prior: residual action_mode only",
             ));
         }
         for (k, &v) in self.stage_control_dt.iter().flatten().enumerate() {

@@ -242,3 +242,44 @@ fn no_held_stage_is_not_written_and_a_held_one_round_trips() {
         h
     );
 }
+
+#[test]
+fn takeoff_offset_moves_the_prior_in_takeoff_only() {
+    let mut off = [0.0; 12];
+    off[1] = -0.075;
+    off[4] = -0.075;
+    let (mut plain, mut o1) = env(JumpSettings::default());
+    let (mut e, mut o2) = env(JumpSettings {
+        takeoff_offset: off,
+        ..JumpSettings::default()
+    });
+    let mut seen = [false; 4];
+    for _ in 0..600 {
+        let stage = e.stage();
+        let (p, q) = (plain.prior(), e.prior());
+        if stage == Stage::Takeoff && plain.stage() == Stage::Takeoff && !seen[1] {
+            // same clock until lift-off: the prior differs by the offset exactly
+            for j in 0..12 {
+                assert!((q[j] - p[j] - off[j]).abs() < 1e-12, "joint {j}");
+            }
+        } else if stage != Stage::Takeoff {
+            let mptg = e.mptg().joint_targets(e.clock().tau());
+            assert_eq!(q, mptg, "{stage:?}: the plain prior");
+        }
+        seen[stage.index()] = true;
+        let t1 = plain.step(&[0.0; ACT_DIM], &mut o1).unwrap();
+        let t2 = e.step(&[0.0; ACT_DIM], &mut o2).unwrap();
+        if t1.terminated || t2.terminated || seen[2] {
+            break;
+        }
+    }
+    assert!(seen[1], "a flight was seen");
+    let bad = JumpSettings {
+        takeoff_offset: [f64::NAN; 12],
+        ..JumpSettings::default()
+    };
+    match JumpEnv::new(bad) {
+        Err(EnvError::Setting { key, .. }) => assert_eq!(key, "takeoff_offset[0]"),
+        other => panic!("{:?}", other.err()),
+    }
+}
