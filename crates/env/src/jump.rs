@@ -125,6 +125,8 @@ pub struct JumpEnv {
     tracker: JumpTracker,
     state: RobotState,
     substeps: usize,
+    /// Physics steps of a control step that starts in each stage ([`Stage::index`] order).
+    stage_substeps: [usize; 4],
     foot_index: [usize; N_FEET],
     mid: [f64; N_JOINTS],
     half: [f64; N_JOINTS],
@@ -141,6 +143,8 @@ pub struct JumpEnv {
     power: f64,
     /// The residual the last control step added to the prior (rad, (12)).
     residual: [f64; N_JOINTS],
+    /// The stage whose first step's residual is being held (`hold_residual_in_stage`).
+    held_in: Option<Stage>,
     /// Per-episode randomisation (off by default) and its observation delay line.
     randomiser: Randomiser,
     /// Scratch configuration and velocity for resets (nq), (nv): a reset allocates nothing.
@@ -213,6 +217,9 @@ impl JumpEnv {
             info.push((k, 0.0));
         }
         let sub = substeps(settings.control_dt, settings.sim.dt).unwrap_or(1);
+        let stage_substeps = settings.stage_control_dt.map_or([sub; 4], |p| {
+            p.map(|dt| substeps(dt, settings.sim.dt).unwrap_or(sub))
+        });
         let stages = StageMachine::new(settings.stages);
         let clock = PriorClock::new(settings.clock, &settings.main_points);
         let tracker = JumpTracker::new(settings.stages.contact_force, settings.stages.liftoff_time);
@@ -226,6 +233,7 @@ impl JumpEnv {
             tracker,
             state: RobotState::default(),
             substeps: sub,
+            stage_substeps,
             foot_index,
             mid,
             half,
@@ -241,6 +249,7 @@ impl JumpEnv {
             reward_total: 0.0,
             power: 0.0,
             residual: [0.0; N_JOINTS],
+            held_in: None,
             randomiser: Randomiser::new(settings.randomisation),
             q_buf: vec![0.0; world.model().nq],
             v_buf: vec![0.0; world.model().nv],
@@ -265,13 +274,23 @@ impl JumpEnv {
     pub fn clock(&self) -> &PriorClock {
         &self.clock
     }
-    /// The prior `a_MPTG(τ)` now, at the clock's time (rad, joint order of
-    /// [`RobotState::q`]); the joint range's centre in the no-MPTG ablation.
+    /// The prior `a_MPTG(τ)` now, at the clock's time, plus `takeoff_offset` in the takeoff
+    /// stage (rad, joint order of [`RobotState::q`]); the joint range's centre in the no-MPTG
+    /// ablation.
     pub fn prior(&self) -> [f64; N_JOINTS] {
         match self.settings.action_mode {
-            ActionMode::Residual => self.mptg.joint_targets(self.clock.tau()),
+            ActionMode::Residual => self.with_offset(self.mptg.joint_targets(self.clock.tau())),
             ActionMode::NoMptg => self.mid,
         }
+    }
+    /// `q` plus `takeoff_offset` while the stage is takeoff.
+    fn with_offset(&self, mut q: [f64; N_JOINTS]) -> [f64; N_JOINTS] {
+        if self.stages.stage() == Stage::Takeoff {
+            for (qj, o) in q.iter_mut().zip(self.settings.takeoff_offset) {
+                *qj += o;
+            }
+        }
+        q
     }
     /// Smallest gap between a non-foot collision probe and the terrain below it over the
     /// episode so far (m; [`World::nonfoot_clearance`] at every physics step).
@@ -298,9 +317,14 @@ impl JumpEnv {
     pub fn time(&self) -> f64 {
         self.world.time() - self.t0
     }
-    /// Physics steps per control step.
+    /// Physics steps per control step of `control_dt`.
     pub fn substeps(&self) -> usize {
         self.substeps
+    }
+    /// Physics steps of a control step that starts in `stage` (`stage_control_dt`, else
+    /// those of `control_dt`).
+    pub fn substeps_in(&self, stage: Stage) -> usize {
+        self.stage_substeps[stage.index()]
     }
     /// Trunk-origin height above the ground standing in the initial posture (m).
     pub fn stand_height(&self) -> f64 {
@@ -352,12 +376,13 @@ impl JumpEnv {
     /// The bound's phase multiplier: `stance_bound_scale` with a foot on the ground (else 1)
     /// × the current stage's `stage_bound_scale`.
     fn phase_bound_scale(&self) -> f64 {
+        let stage = self.stages.stage();
         let stance = if self.state.foot_contact.iter().any(|&c| c) {
-            self.settings.stance_bound_scale
+            self.settings.stance_bound_scale.in_stage(stage)
         } else {
             1.0
         };
-        stance * self.settings.stage_bound_scale[self.stages.stage().index()]
+        stance * self.settings.stage_bound_scale[stage.index()]
     }
 
     /// The PD targets at prior time `t`: the prior plus this step's residual, or (no-MPTG) the
@@ -366,7 +391,7 @@ impl JumpEnv {
         let mut q = [0.0; N_JOINTS];
         match self.settings.action_mode {
             ActionMode::Residual => {
-                let prior = self.mptg.joint_targets(t);
+                let prior = self.with_offset(self.mptg.joint_targets(t));
                 for j in 0..N_JOINTS {
                     q[j] = prior[j] + self.residual[j];
                 }
@@ -654,6 +679,7 @@ impl Env for JumpEnv {
         self.power = 0.0;
         self.reward_total = 0.0;
         self.residual = [0.0; N_JOINTS];
+        self.held_in = None;
         self.breakdown.fill(0.0);
         self.update_info();
         self.write_obs(obs);
@@ -672,11 +698,20 @@ impl Env for JumpEnv {
         let (mut power, mut peak, mut nontactile) = (0.0, 0.0_f64, 0);
         let mut done_sub = 0;
         if self.settings.action_mode == ActionMode::Residual {
-            // the bounds of this step, from the contacts at its start, held over its substeps
-            self.residual =
-                std::array::from_fn(|j| self.joint_bound(j) * action[j].clamp(-1.0, 1.0) as f64);
+            let stage = self.stages.stage();
+            let hold = self.settings.hold_residual_in_stage[stage.index()];
+            // a held stage keeps the residual of its first step
+            if !(hold && self.held_in == Some(stage)) {
+                // the bounds of this step, from the contacts at its start, held over its substeps
+                self.residual = std::array::from_fn(|j| {
+                    self.joint_bound(j) * action[j].clamp(-1.0, 1.0) as f64
+                });
+                self.held_in = hold.then_some(stage);
+            }
         }
-        for _ in 0..self.substeps {
+        // the period of this step, from the stage at its start
+        let n_sub = self.substeps_in(self.stages.stage());
+        for _ in 0..n_sub {
             let targets = self.targets_at(self.clock.tau(), action);
             let info = match self.world.step(&targets) {
                 Ok(info) => info,
@@ -747,6 +782,7 @@ impl Env for JumpEnv {
             stand_height: self.stand_height,
             weight: self.weight,
             gravity: self.settings.sim.gravity_magnitude(),
+            period_scale: n_sub as f64 / self.substeps as f64,
         };
         let reward = self.reward.compute(&ctx, &mut self.breakdown);
         self.reward_total = reward;

@@ -27,6 +27,7 @@ use crate::error::EnvError;
 use crate::randomiser::RandomisationSettings;
 use crate::reward::RewardSettings;
 use crate::stage::StageSettings;
+use crate::stance_scale::StanceScale;
 
 /// The two jumping tasks of 3M-DRL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -169,13 +170,37 @@ pub struct JumpSettings {
     /// foot in the air keep the full bound. In [0, 1]; default 1 (one bound throughout, the
     /// paper's). The prior tolerates a per-step residual of ±0.05 rad in flight but only a
     /// few mrad in stance (example `residual_phases`), so a small value lets a policy explore
-    /// and act in the air without breaking the push and the landing.
-    pub stance_bound_scale: f64,
+    /// and act in the air without breaking the push and the landing. One number for every
+    /// stage, or four (`[takeoff, flight, landing, recovery]`, [`StanceScale`]): `[1, 0, 0, 0]`
+    /// keeps the feet-down residual in the push and nowhere else.
+    pub stance_bound_scale: StanceScale,
     /// Multiplies every joint's residual bound during a control step that starts in each
     /// stage: `[takeoff, flight, landing, recovery]` ([`crate::Stage::index`]), on top of
     /// `stance_bound_scale`. Each in [0, 1]; default `[1, 1, 1, 1]`. `[1, 0, 0, 0]` lets a
     /// policy shape the push alone; `[0, 1, 1, 0]` the airborne phase alone.
     pub stage_bound_scale: [f64; 4],
+    /// Control period (s) of a step that starts in each stage, `[takeoff, flight, landing,
+    /// recovery]`, each a whole multiple of `sim.dt`; unset (the default), every step lasts
+    /// `control_dt`. `[0.005, 0.02, 0.02, 0.02]` lets a policy act at 200 Hz in the push
+    /// (about 80 ms: four 20-ms steps) and at 50 Hz elsewhere. The stage reward of a period
+    /// is scaled by its length over `control_dt` ([`crate::RewardContext::period_scale`]),
+    /// so a shorter period does not weigh its stage more.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stage_control_dt: Option<[f64; 4]>,
+    /// Per stage `[takeoff, flight, landing, recovery]`: hold the residual of the first control
+    /// step of each such stage until the stage ends (one decision per stage, PMTG-style: the
+    /// policy's later actions in that stage have no effect). `[true, false, false, false]`
+    /// lets a policy set one offset of the push per jump, from the state where the takeoff
+    /// stage starts. Default all false (not written when all false).
+    #[serde(skip_serializing_if = "none_held")]
+    pub hold_residual_in_stage: [bool; 4],
+    /// Joint target offsets (rad, joint order FR, FL, RR, RL × (hip, thigh, knee)) added to the
+    /// prior while the stage is takeoff: an open-loop part of the prior that may differ per leg
+    /// (MPTG's main points move all legs alike). `JumpEnv::prior` includes it. Residual mode
+    /// only. Default zeros (not written when all zero). Example `push_authority` measures what
+    /// such an offset does to the flight.
+    #[serde(skip_serializing_if = "all_zero")]
+    pub takeoff_offset: [f64; 12],
     /// Eq. 8 residual or the no-MPTG ablation. Default `residual`.
     pub action_mode: ActionMode,
     /// PD tracking with velocity feedforward: the simulator's PD is `τ = Kp·(q* − q) − Kd·q̇`
@@ -250,8 +275,11 @@ impl Default for JumpSettings {
             control_dt: 0.02,
             action_bound: 0.3,
             action_bound_scale: [1.0; 3],
-            stance_bound_scale: 1.0,
+            stance_bound_scale: StanceScale::All(1.0),
             stage_bound_scale: [1.0; 4],
+            stage_control_dt: None,
+            hold_residual_in_stage: [false; 4],
+            takeoff_offset: [0.0; 12],
             action_mode: ActionMode::Residual,
             velocity_feedforward: true,
             clock: ClockMode::Touchdown,
@@ -271,6 +299,16 @@ impl Default for JumpSettings {
             },
         }
     }
+}
+
+/// `takeoff_offset` is left out of a written file when it is all zero.
+fn all_zero(x: &[f64; 12]) -> bool {
+    x.iter().all(|&v| v == 0.0)
+}
+
+/// `hold_residual_in_stage` is left out of a written file when no stage holds.
+fn none_held(hold: &[bool; 4]) -> bool {
+    !hold.iter().any(|&h| h)
 }
 
 fn bad(key: &str, value: impl std::fmt::Display, reason: &str) -> EnvError {
@@ -461,13 +499,36 @@ impl JumpSettings {
                 "must be in [0, 1] (hip, thigh, knee multiples of action_bound)",
             ));
         }
-        if !(self.stance_bound_scale.is_finite() && (0.0..=1.0).contains(&self.stance_bound_scale))
-        {
+        if let Some((key, v)) = self.stance_bound_scale.first_invalid() {
             return Err(bad(
-                "stance_bound_scale",
-                self.stance_bound_scale,
+                &key,
+                v,
                 "must be in [0, 1] (a multiple of the residual bound in stance)",
             ));
+        }
+        if let Some(k) = self.takeoff_offset.iter().position(|v| !v.is_finite()) {
+            return Err(bad(
+                &format!("takeoff_offset[{k}]"),
+                self.takeoff_offset[k],
+                "must be finite (rad)",
+            ));
+        }
+        if self.action_mode != ActionMode::Residual && !all_zero(&self.takeoff_offset) {
+            return Err(bad(
+                "takeoff_offset",
+                format!("{:?}", self.takeoff_offset),
+                "is a part of the prior: residual action_mode only",
+            ));
+        }
+        for (k, &v) in self.stage_control_dt.iter().flatten().enumerate() {
+            if !fin_pos(v) || substeps(v, self.sim.dt).is_none() {
+                return Err(bad(
+                    &format!("stage_control_dt[{k}]"),
+                    v,
+                    "must be > 0 s and a whole multiple (≥ 1) of sim.dt (takeoff, flight, \
+                     landing, recovery control periods)",
+                ));
+            }
         }
         for (k, &v) in self.stage_bound_scale.iter().enumerate() {
             if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
