@@ -12,7 +12,10 @@ of our engine, named in each docstring:
   recovery), fed once per physics step as `JumpEnv::step` does, for `stage_bound_scale`;
 - `observation`: crates/env/src/jump.rs `write_obs` (53 slots, f32);
 - `residual`: `JumpEnv::joint_bound` × clip(action) (bounds from the contacts and the stage at
-  the control step's start, held over its substeps);
+  the control step's start, `stance_bound_scale` one number or one per stage, held over its
+  substeps);
+- `stage_substeps`: `JumpEnv::substeps_in` (a control step lasts the `stage_control_dt` period
+  of the stage it starts in, else `control_dt`);
 - `pd_torque`: the simulator's explicit PD, τ = Kp(q* − q) − Kd q̇ clipped to the effort;
 - `load_policy`: SAC (tanh(μ)) and PPO (normalised observation, clip(μ)) from safetensors;
 - `reset_draws`: `JumpEnv::reset`'s noise (same order and bounds; numpy's generator, so the
@@ -332,12 +335,52 @@ def observation(state, tau, period, effort, contact_force, ground_left=0.0):
     return obs.astype(np.float32)
 
 
-def joint_bounds(bound, scale, stance_scale, touching, stage_scale=1.0):
+def stance_in(stance_scale, stage):
+    """crates/env/src/stance_scale.rs `StanceScale::in_stage`: `stance_bound_scale` is one
+    number (every stage) or four (`[takeoff, flight, landing, recovery]`)."""
+    if isinstance(stance_scale, (int, float)):
+        return float(stance_scale)
+    return float(stance_scale[stage])
+
+
+def phase_scale(stance_scale, stage_scale, stage, touching):
+    """`JumpEnv::phase_bound_scale`: the stance scale of `stage` when a foot touches the
+    ground (else 1) × `stage`'s `stage_bound_scale` entry (`stage_scale` a list of four)."""
+    return (stance_in(stance_scale, stage) if touching else 1.0) * stage_scale[stage]
+
+
+def joint_bounds(bound, scale, stance_scale, touching, stage_scale=1.0, stage=0):
     """`JumpEnv::joint_bound` for every joint: bound × type scale (hip, thigh, knee) × (the
-    stance scale when a foot touches the ground at the control step's start, else 1) × the
-    current stage's `stage_bound_scale` entry (`stage_scale`), in our order of operations."""
-    phase = (stance_scale if touching else 1.0) * stage_scale
+    stance scale of `stage` when a foot touches the ground at the control step's start, else
+    1) × the current stage's `stage_bound_scale` entry (`stage_scale`, a number), in our order
+    of operations."""
+    phase = (stance_in(stance_scale, stage) if touching else 1.0) * stage_scale
     return np.array([bound * scale[j % 3] * phase for j in range(N_JOINTS)])
+
+
+def substeps(period, dt):
+    """crates/env/src/settings.rs `substeps`: physics steps of a control period, None unless
+    `period` is a whole multiple (≥ 1) of `dt`."""
+    n = round(period / dt)
+    return n if n >= 1 and abs(n * dt - period) <= 1e-9 * max(period, dt) else None
+
+
+def stage_substeps(control_dt, dt, stage_control_dt=None):
+    """`JumpEnv::substeps_in` for the four stages: a control step that starts in stage k lasts
+    `stage_control_dt[k]` (else `control_dt`), in physics steps. A period that is not a whole
+    multiple of `dt` raises ValueError naming it."""
+    keys = [("control_dt", control_dt)] * 4 if stage_control_dt is None else \
+        [(f"stage_control_dt[{k}]", p) for k, p in enumerate(stage_control_dt)]
+    if len(keys) != 4:
+        raise ValueError(f"stage_control_dt = {stage_control_dt!r}: must hold 4 periods "
+                         "(takeoff, flight, landing, recovery)")
+    out = []
+    for key, p in keys:
+        n = substeps(float(p), dt) if isinstance(p, (int, float)) and math.isfinite(p) and p > 0 else None
+        if n is None:
+            raise ValueError(f"{key} = {p!r}: must be > 0 s and a whole multiple (≥ 1) of dt = {dt}")
+        out.append(n)
+    return out
 
 
 def residual(action, bounds):
@@ -417,19 +460,22 @@ class Engine:
 
 
 def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound=None,
-                noise=None, seed=0, time_limit=None, stages=None, log=None):
-    """One episode of `JumpEnv` (reset, then control steps of `control_dt` over physics steps of
-    `dt`) on `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
-    |pitch| > 90°) or the time limit. `policy` None is MPTG alone (zero residual); `bound` =
-    (action_bound, action_bound_scale, stance_bound_scale[, stage_bound_scale]); `stages` the
-    run's `[env.stages]` thresholds. Our fall rule (more than `fall_contacts` penetrating
+                noise=None, seed=0, time_limit=None, stages=None, log=None, stage_control_dt=None):
+    """One episode of `JumpEnv` (reset, then control steps over physics steps of `dt`) on
+    `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
+    |pitch| > 90°) or the time limit. A control step lasts the period of the stage it starts in
+    (`stage_control_dt`, four periods; None: `control_dt` everywhere): the policy acts, then
+    its residual is held over that many physics steps. `policy` None is MPTG alone (zero
+    residual); `bound` = (action_bound, action_bound_scale, stance_bound_scale (one number or
+    four, per stage)[, stage_bound_scale]); `stages` the run's `[env.stages]` thresholds. Our fall rule (more than `fall_contacts` penetrating
     non-foot contact points in a step) is recorded, not stopped at, so that one run reports
     survival under both rules. Time is our env's, `steps·dt − t0` (the world's step count
     from the spawn, minus the settle's), so that the stage and jump timers compare the same
     floats as ours. `log`, a list, gets one dict per control step (t at its start, stage,
-    touching, the bounds' phase multiplier, max |residual|). Returns a dict."""
+    touching, the bounds' phase multiplier, max |residual|, its physics steps). Returns a
+    dict."""
     dt = s["dt"]
-    sub = int(round(s["control_dt"] / dt))
+    periods = stage_substeps(s["control_dt"], dt, stage_control_dt)
     stage_scale = list(bound[3]) if bound is not None and len(bound) > 3 else [1.0] * 4
     rng = np.random.default_rng(seed)
     start, joint_noise, roll, pitch, kick = reset_draws(rng, noise or {})
@@ -453,17 +499,20 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
     res = np.zeros(N_JOINTS)
     res_sq, n_ctrl = 0.0, 0
     while len(tracker.jumps) < jumps and k * dt < limit - 0.5 * dt:
+        # the period and bounds of this step, from the stage and contacts at its start
+        stage = machine.stage
+        sub = periods[stage]
         if policy is not None:
             obs = observation(st, clock.tau, prior.period, engine.effort, s["contact_force"])
             touching = any(f > s["contact_force"] for f in forces)
-            phase = stage_scale[machine.stage]
-            res = residual(policy.act(obs), joint_bounds(*bound[:3], touching, phase))
+            bounds = joint_bounds(*bound[:3], touching, stage_scale[stage], stage)
+            res = residual(policy.act(obs), bounds)
             res_sq += float(np.mean(res ** 2))
             n_ctrl += 1
             if log is not None:
-                log.append(dict(t=(settle + k) * dt - t0, stage=machine.stage, touching=touching,
-                                phase=(bound[2] if touching else 1.0) * phase,
-                                residual=float(np.max(np.abs(res)))))
+                log.append(dict(t=(settle + k) * dt - t0, stage=stage, touching=touching,
+                                phase=phase_scale(bound[2], stage_scale, stage, touching),
+                                residual=float(np.max(np.abs(res))), substeps=sub))
         for _ in range(sub):
             tau = clock.tau
             a = prior.array(tau)

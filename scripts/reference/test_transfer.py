@@ -160,6 +160,105 @@ class StageMachineMatchesOurs(unittest.TestCase):
         self.assertEqual(transfer.run_bound(old)[3], [1.0, 1.0, 1.0, 1.0])
 
 
+class StageControlMatchesOurs(unittest.TestCase):
+    """`stage_control_dt` and a per-stage `stance_bound_scale` (the `[env]` of
+    assets/train/push-blend-0.8-fast.toml: ±0.15 rad in takeoff feet down or not, ±0.5 rad
+    airborne, 0 feet down elsewhere; 200 Hz in takeoff, 50 Hz elsewhere): the harness's stage,
+    bound and control-step boundaries against our JumpEnv at every physics step of a jump
+    (tests/fixtures/transfer/stages_push_fast.json.gz, crates/rl/examples/trace_stages.rs on
+    the run tests/fixtures/transfer/push-fast with the pen-seed1 policy)."""
+
+    TRACE = os.path.join(FIXTURES, "transfer", "stages_push_fast.json.gz")
+    RUN = os.path.join(FIXTURES, "transfer", "push-fast")
+
+    def run_without(self, key):
+        """A copy of the fixture's run with `key` dropped from its [env] table."""
+        import shutil
+        import tempfile
+        d = tempfile.mkdtemp(prefix="push_fast_")
+        shutil.copy(os.path.join(self.RUN, "main_points.toml"), d)
+        with open(os.path.join(self.RUN, "config.toml")) as f:
+            lines = [ln for ln in f if not ln.startswith(key + " ")]
+        with open(os.path.join(d, "config.toml"), "w") as f:
+            f.writelines(lines)
+        self.addCleanup(shutil.rmtree, d, True)
+        return d
+
+    def test_stage_bound_and_control_steps_agree_at_every_step(self):
+        bad, n, counts = transfer.check_stages(self.TRACE, self.RUN)
+        print(f"stages_push_fast: {n} physics steps, per stage {counts}, {len(bad)} mismatches")
+        self.assertEqual(bad, [])
+        self.assertGreater(n, 5000)
+
+    def test_trace_covers_both_periods_and_every_bound(self):
+        tr = transfer.load_trace(self.TRACE)
+        runs = [tr["stage"][0]] + [b for a, b in zip(tr["stage"], tr["stage"][1:]) if a != b]
+        self.assertEqual("".join(runs), "01230", "takeoff, flight, landing, recovery, takeoff")
+        self.assertEqual(tr["substeps"], [5, 20, 20, 20])
+        starts = [i for i, c in enumerate(tr["control"]) if c == "1"]
+        lengths = {(tr["stage"][i - 1] if i else "0", b - i) for i, b in zip(starts, starts[1:])}
+        self.assertEqual({n for st, n in lengths if st == "0"}, {5})
+        self.assertEqual({n for st, n in lengths if st != "0"}, {20})
+        self.assertEqual({max(tr["bounds"][i]) for i in tr["bound"]}, {0.0, 0.15, 0.5})
+
+    def test_a_run_without_stage_control_dt_is_caught(self):
+        """The check is not vacuous: one 20 ms period everywhere misplaces the control steps."""
+        bad, _, _ = transfer.check_stages(self.TRACE, self.run_without("stage_control_dt"))
+        self.assertTrue(bad)
+        self.assertEqual({b[1] for b in bad}, {"control"})
+
+    def test_a_single_stance_scale_is_caught(self):
+        """... and the stance scale of each stage matters: without it (1 everywhere), the
+        feet-down bound of landing and recovery shows up."""
+        bad, _, _ = transfer.check_stages(self.TRACE, self.run_without("stance_bound_scale"))
+        self.assertTrue(bad)
+        self.assertEqual({b[1] for b in bad}, {"bound"})
+
+    def test_the_run_reads_both_keys(self):
+        env, _ = transfer.run_settings(self.RUN)
+        self.assertEqual(transfer.run_bound(env), (0.5, [1.0, 1.0, 1.0], [1.0, 0.0, 0.0, 0.0],
+                                                   [0.3, 1.0, 1.0, 0.0]))
+        self.assertEqual(transfer.run_periods(env), [0.005, 0.02, 0.02, 0.02])
+        self.assertEqual(J.stage_substeps(0.02, 1e-3, transfer.run_periods(env)), [5, 20, 20, 20])
+
+
+class OlderConfigs(unittest.TestCase):
+    """A run written before the two keys (one stance number, no stage_control_dt) reads and
+    bounds as before; bad values are refused naming the key."""
+
+    def test_an_old_config_reads_as_before(self):
+        env, _ = transfer.run_settings(os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1"))
+        bound = transfer.run_bound(env)
+        self.assertEqual(bound, (0.5, [1.0, 1.0, 1.0], 0.0, [0.0, 1.0, 1.0, 0.0]))
+        self.assertIsInstance(bound[2], float)
+        self.assertIsNone(transfer.run_periods(env))
+        self.assertEqual(J.stage_substeps(0.02, 1e-3, None), [20, 20, 20, 20])
+        for stage in range(4):
+            for touching in (False, True):
+                want = 0.5 * ((0.0 if touching else 1.0) * [0.0, 1.0, 1.0, 0.0][stage])
+                b = J.joint_bounds(*bound[:3], touching, bound[3][stage], stage)
+                self.assertEqual(b.tolist(), [want] * 12)
+
+    def test_one_number_equals_four_equal_ones(self):
+        for stage in range(4):
+            for touching in (False, True):
+                one = J.joint_bounds(0.3, [1.0, 0.5, 0.25], 0.1, touching, 0.7, stage)
+                four = J.joint_bounds(0.3, [1.0, 0.5, 0.25], [0.1] * 4, touching, 0.7, stage)
+                self.assertEqual(one.tolist(), four.tolist())
+
+    def test_bad_values_name_the_key(self):
+        for env, key in ((dict(stance_bound_scale=[1.0, 0.0, 2.0, 0.0]), "stance_bound_scale[2]"),
+                         (dict(stance_bound_scale=[1.0, 0.0]), "stance_bound_scale"),
+                         (dict(stance_bound_scale=-0.1), "stance_bound_scale")):
+            with self.assertRaisesRegex(ValueError, key.replace("[", r"\[")):
+                transfer.run_bound(dict(transfer.DEFAULT_ENV, **env))
+        for periods, key in (([0.005, 0.0205, 0.02, 0.02], r"stage_control_dt\[1\]"),
+                             ([0.005, 0.02, 0.02, 0.0], r"stage_control_dt\[3\]"),
+                             ([0.005, 0.02, 0.02], "4 periods")):
+            with self.assertRaisesRegex(ValueError, key):
+                transfer.run_periods(dict(transfer.DEFAULT_ENV, stage_control_dt=periods))
+
+
 class Tracker(unittest.TestCase):
     def test_touchdown_attitude_is_recorded(self):
         t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])
@@ -207,6 +306,21 @@ class Table(unittest.TestCase):
         self.assertIn("-0.100 / -0.050", rows[0])
         self.assertTrue(rows[1].startswith("| MPTG alone | pybullet | 0/1 | 0/1 |"), rows[1])
         self.assertIn("+0.400 / +0.900", rows[1])
+
+
+class PitchRateColumn(unittest.TestCase):
+    def test_the_spin_is_shown_when_the_grid_holds_it(self):
+        """A grid whose summaries hold the first flight's pitch rate gets its column (mean ±
+        std over episodes); grids written before it (the committed tables) do not."""
+        eps = [dict(jumps=[], flights=[dict(pitch_1s=0.4, pitch_2s=0.9, pitch_rate_1s=r)], survived_ours=False,
+                    survived_plain=False, jumps_ours=0, jumps_plain=0, residual_rms=0.0) for r in (0.4, 0.6)]
+        cell = dict(controller="MPTG alone", engine="pybullet", summary=transfer.summarise(eps, 2))
+        lines = transfer.table(dict(cells=[cell])).splitlines()
+        self.assertTrue(lines[0].endswith("| flight 1: pitch rate 1 s after lift-off (rad/s) |"), lines[0])
+        self.assertEqual(lines[1].count("|---"), 14)
+        self.assertTrue(lines[2].endswith("| +0.500 ± 0.100 |"), lines[2])
+        del cell["summary"]["pitch_rate_1s_1"]
+        self.assertNotIn("pitch rate", transfer.table(dict(cells=[cell])))
 
 
 class CommittedTables(unittest.TestCase):
@@ -300,6 +414,38 @@ class LandingPolicyInAnEngine(unittest.TestCase):
             if r["stage"] in (0, 3) or r["touching"]:
                 self.assertEqual(r["residual"], 0.0, r)
         self.assertGreater(max(r["residual"] for r in log if r["stage"] == 1), 0.0)
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class PushPolicyInAnEngine(unittest.TestCase):
+    """`run_episode` applies both keys in an engine (MuJoCo, elliptic cone): control steps of 5
+    physics steps in takeoff and 20 elsewhere, a residual within ±0.15 rad in takeoff, ±0.5
+    rad airborne, zero feet down outside takeoff and in recovery."""
+
+    def test_periods_and_bounds_per_stage(self):
+        run = os.path.join(FIXTURES, "transfer", "push-fast")
+        env, mp = transfer.run_settings(run)
+        prior = J.Prior.from_file(mp, LUNAR_LEAP)
+        _, points = J.read_main_points(mp)
+        policy = J.Policy(os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1", "policy.safetensors"))
+        e = E.make_engine("mujoco-elliptic", J.SETTINGS)
+        log = []
+        try:
+            out = J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS,
+                                policy, transfer.run_bound(env), env.get("reset", {}), 1000,
+                                stages=env.get("stages"), log=log, stage_control_dt=transfer.run_periods(env))
+        finally:
+            e.close()
+        self.assertEqual(len(out["jumps"]), 1)
+        self.assertTrue({0, 1, 2} <= {r["stage"] for r in log})
+        for a, b in zip(log, log[1:]):
+            self.assertAlmostEqual(b["t"] - a["t"], 0.005 if a["stage"] == 0 else 0.02, places=9)
+            self.assertEqual(a["substeps"], 5 if a["stage"] == 0 else 20)
+        for r in log:
+            limit = 0.15 if r["stage"] == 0 else 0.0 if r["stage"] == 3 or r["touching"] else 0.5
+            self.assertLessEqual(r["residual"], limit + 1e-12, r)
+        self.assertGreater(max(r["residual"] for r in log if r["stage"] == 0), 0.0)
+        self.assertGreater(max(r["residual"] for r in log if r["stage"] == 1), 0.15)
 
 
 if __name__ == "__main__":

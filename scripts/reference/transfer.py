@@ -5,8 +5,8 @@ jumping.py; engines in engines.py).
 
 A controller is `mptg:RUN` (the run's prior alone) or a policy file. Its run directory's
 config.toml gives the `[env]` settings (action_bound, action_bound_scale, stance_bound_scale,
-stage_bound_scale, `[env.stages]` thresholds, time_limit, `[env.reset]` noise; JumpSettings'
-defaults where absent) and main_points.toml the prior. `[env.randomisation]` is not applied
+stage_bound_scale, `[env.stages]` thresholds, stage_control_dt, time_limit, `[env.reset]` noise;
+JumpSettings' defaults where absent) and main_points.toml the prior. `[env.randomisation]` is not applied
 (episodes are unperturbed: pitch_kick 0, as our K = 0 evaluations). Engines: `pybullet`,
 `mujoco-default` (pyramidal cone, solref 0.02), `mujoco-elliptic`, `mujoco-stiff` (solref 0.005).
 
@@ -40,9 +40,10 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import jumping as J  # noqa: E402
 
-# JumpSettings::default()'s values of the keys the harness reads (crates/env/src/settings.rs)
+# JumpSettings::default()'s values of the keys the harness reads (crates/env/src/settings.rs;
+# stage_control_dt None: every control step lasts control_dt)
 DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0,
-                   stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0)
+                   stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0, stage_control_dt=None)
 
 
 def run_settings(run):
@@ -53,11 +54,40 @@ def run_settings(run):
     return env, os.path.join(run, "main_points.toml")
 
 
+def stance_scale(value):
+    """`stance_bound_scale` of a run's `[env]` table: one number (a float, as every older
+    config) or four, one per stage (a list); each in [0, 1], else ValueError naming it."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        items, out = [("stance_bound_scale", value)], float(value)
+    elif isinstance(value, list) and len(value) == 4:
+        items, out = [(f"stance_bound_scale[{k}]", v) for k, v in enumerate(value)], [float(v) for v in value]
+    else:
+        raise ValueError(f"stance_bound_scale = {value!r}: one number or four (takeoff, flight, "
+                         "landing, recovery)")
+    for key, v in items:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0.0 <= v <= 1.0:
+            raise ValueError(f"{key} = {v!r}: must be in [0, 1] (a multiple of the residual bound in stance)")
+    return out
+
+
 def run_bound(env):
     """`run_episode`'s bound tuple of a run's `[env]` table: (action_bound, action_bound_scale,
-    stance_bound_scale, stage_bound_scale)."""
+    stance_bound_scale (a float, or a list of four per stage), stage_bound_scale)."""
     return (float(env["action_bound"]), [float(x) for x in env["action_bound_scale"]],
-            float(env["stance_bound_scale"]), [float(x) for x in env["stage_bound_scale"]])
+            stance_scale(env["stance_bound_scale"]), [float(x) for x in env["stage_bound_scale"]])
+
+
+def run_periods(env, s=J.SETTINGS):
+    """A run's `stage_control_dt` (four periods, s) or None, checked against `s`'s physics step
+    (`J.stage_substeps` raises ValueError naming a bad period)."""
+    if float(env.get("control_dt", s["control_dt"])) != s["control_dt"]:
+        raise ValueError(f"control_dt = {env['control_dt']!r}: the harness runs control_dt = {s['control_dt']}")
+    periods = env.get("stage_control_dt")
+    if periods is None:
+        return None
+    periods = list(periods)
+    J.stage_substeps(s["control_dt"], s["dt"], periods)
+    return [float(p) for p in periods]
 
 
 def controller(spec):
@@ -77,6 +107,7 @@ def summarise(episodes, jumps):
         return (float(np.mean(xs)), float(np.std(xs))) if xs else (float("nan"), float("nan"))
     first = [e["jumps"][0] for e in episodes if e["jumps"]]
     flight_1 = [e["flights"][0] for e in episodes if e.get("flights")]
+    rates_1 = [f["pitch_rate_1s"] for f in flight_1 if f.get("pitch_rate_1s") is not None]
     return dict(
         episodes=len(episodes),
         survived_ours=sum(e["survived_ours"] for e in episodes),
@@ -96,6 +127,8 @@ def summarise(episodes, jumps):
         pitch_1s_1=float(np.mean([f["pitch_1s"] for f in flight_1])) if flight_1 else float("nan"),
         pitch_2s_1=float(np.mean([f["pitch_2s"] for f in flight_1 if f["pitch_2s"] is not None]))
         if any(f["pitch_2s"] is not None for f in flight_1) else float("nan"),
+        pitch_rate_1s_1=((float(np.mean(rates_1)), float(np.std(rates_1))) if rates_1
+                         else (float("nan"), float("nan"))),
         jumps=jumps,
     )
 
@@ -114,6 +147,7 @@ def grid(a):
         _, points = J.read_main_points(mp_file)
         hold_at = points[J.PRE_LANDING_POINT]["t"] if len(points) > J.PRE_LANDING_POINT else prior.period
         bound = run_bound(env)
+        periods = run_periods(env)
         noise = env.get("reset", {})
         # as `lunar-leap eval --jumps N`: the run's time limit, raised to room for N jumps
         limit = max(float(env["time_limit"]), J.time_for_jumps(a.jumps, prior.period))
@@ -125,7 +159,7 @@ def grid(a):
                 try:
                     eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
                                              policy, bound, noise, a.seed + i, limit,
-                                             env.get("stages")))
+                                             env.get("stages"), stage_control_dt=periods))
                 finally:
                     e.close()
             cell = dict(controller=label, run=run, engine=eng, summary=summarise(eps, a.jumps),
@@ -185,17 +219,21 @@ def ours_cell(path):
 
 def table(data, ours=()):
     """Markdown table of a grid JSON (or a list of them) in its cells' order; with `ours` (cells
-    of `ours_cell`), grouped by controller, our engine's row first. The first flight's apex and pitch rate 1 s after
-    lift-off are shown when the grid recorded them."""
+    of `ours_cell`), grouped by controller, our engine's row first. The first jump's apex and
+    touchdown pitch and the first flight's pitch 1 s and 2 s after lift-off are shown when the
+    grid recorded them, and the trunk-frame pitch rate 1 s after lift-off (the spin the push
+    left, mean ± std over episodes) when the grid's summaries hold it."""
     grids = data if isinstance(data, list) else [data]
     cells = [c for g in grids for c in g["cells"]]
     extra = any("pitch_1s_1" in c["summary"] for c in cells)
+    rate = extra and any("pitch_rate_1s_1" in c["summary"] for c in cells)
     head = ("| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps: ours / plain "
             "| apex (m) | distance (m) | touchdown pitch (rad): mean / max abs | touchdown roll (rad) "
             "| lift-off 1 (s) |")
     lines = [head + (" apex, jump 1 (m) | touchdown pitch, jump 1 (rad) "
-                     "| flight 1: pitch 1 s / 2 s after lift-off (rad) |" if extra else ""),
-             "|---" * (13 if extra else 10) + "|"]
+                     "| flight 1: pitch 1 s / 2 s after lift-off (rad) |" if extra else "")
+             + (" flight 1: pitch rate 1 s after lift-off (rad/s) |" if rate else ""),
+             "|---" * (10 + 3 * extra + rate) + "|"]
     groups = {}
     for c in cells:
         groups.setdefault(label(c["controller"]), []).append(c)
@@ -214,6 +252,9 @@ def table(data, ours=()):
             tp = s.get("touchdown_pitch_1", (float("nan"), float("nan")))
             row += (f" {s.get('apex_1', float('nan')):.3f} | {tp[0]:+.3f} ± {tp[1]:.3f} | "
                     f"{s.get('pitch_1s_1', float('nan')):+.3f} / {s.get('pitch_2s_1', float('nan')):+.3f} |")
+        if rate:
+            pr = s.get("pitch_rate_1s_1", (float("nan"), float("nan")))
+            row += f" {pr[0]:+.3f} ± {pr[1]:.3f} |"
         lines.append(row.replace("+nan ± nan", "—").replace("nan ± nan", "—").replace("+nan", "—")
                      .replace("nan", "—"))
     return "\n".join(lines) + "\n"
@@ -238,7 +279,7 @@ def check_trace(trace_path, run, policy_path):
                                                                  np.asarray(row["obs"], dtype=np.float64)))))
             touching = any(prev_state["foot_contact"])
             bounds = J.joint_bounds(tr["action_bound"], tr["action_bound_scale"], tr["stance_bound_scale"],
-                                    touching, stage_scale[prev_stage])
+                                    touching, stage_scale[prev_stage], prev_stage)
             res = J.residual(row["action"], bounds)
             worst["residual"] = max(worst["residual"], float(np.max(np.abs(res - np.asarray(row["residual"])))))
         act = policy.act(np.asarray(row["obs"], dtype=np.float32))
@@ -284,20 +325,30 @@ def load_trace(path):
 
 
 def check_stages(trace_path, run, machine=None):
-    """The harness's stage machine and bounds against a trace of our JumpEnv at every physics
-    step (`cargo run --release -p lunar-rl --example trace_stages`): the run's config gives
-    the bounds and thresholds, the trace the machine's input. Returns (mismatches, steps,
-    stage counts): `mismatches` lists (step, what, ours, harness), empty when all agree
-    exactly (time, stage, every joint's bound)."""
+    """The harness's stage machine, bounds and control steps against a trace of our JumpEnv at
+    every physics step (`cargo run --release -p lunar-rl --example trace_stages`): the run's
+    config gives the bounds, thresholds and control periods, the trace the machine's input.
+    Returns (mismatches, steps, stage counts): `mismatches` lists (step, what, ours, harness),
+    empty when all agree exactly (time, stage, every joint's bound, and, when the trace marks
+    them, which physics steps start a control step: the harness's `stage_substeps` of the
+    stage at each start)."""
     tr = load_trace(trace_path)
     env, _ = run_settings(run)
     bound = run_bound(env)
     machine = machine or J.StageMachine(env.get("stages"))
     dt, cf = tr["dt"], machine.s["contact_force"]
+    periods = J.stage_substeps(J.SETTINGS["control_dt"], dt, run_periods(env))
+    control = tr.get("control")
     settle = int(round(tr["settle_time"] / dt))
     bounds = [np.asarray(b) for b in tr["bounds"]]
-    bad, counts = [], [0] * 4
+    bad, counts, left = [], [0] * 4, 0
     for i, (t, vz, forces) in enumerate(zip(tr["t"], tr["vz"], tr["forces"])):
+        starts = left == 0
+        if starts:
+            left = periods[machine.stage]
+        left -= 1
+        if control is not None and (control[i] == "1") != starts:
+            bad.append((i, "control", control[i] == "1", starts))
         mine_t = (settle + i + 1) * dt - settle * dt
         if mine_t != t:
             bad.append((i, "t", t, mine_t))
@@ -307,7 +358,7 @@ def check_stages(trace_path, run, machine=None):
         if machine.stage != ours:
             bad.append((i, "stage", ours, machine.stage))
         touching = any(f > cf for f in forces)
-        b = J.joint_bounds(*bound[:3], touching, bound[3][machine.stage])
+        b = J.joint_bounds(*bound[:3], touching, bound[3][machine.stage], machine.stage)
         if not np.array_equal(b, bounds[tr["bound"][i + 1]]):
             bad.append((i, "bound", bounds[tr["bound"][i + 1]].tolist(), b.tolist()))
     return bad, len(tr["t"]), counts
