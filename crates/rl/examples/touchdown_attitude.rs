@@ -5,18 +5,21 @@
 //!
 //! The episodes are `lunar-leap eval --episodes EPISODES --seed SEED --jumps JUMPS` with the
 //! run's `[env]` and `pitch_kick = 0` (the harness applies no randomisation), read at every
-//! physics step: the env runs with `control_dt = dt`, the policy acts every `control_dt` of the
-//! run, and the residual of each control step is fixed at its start as ours does
-//! (`stage_bound_scale` and `stance_bound_scale` set to 1 in the stepping env, the run's
-//! multiplier, here 0 or 1, applied to the held action). With multipliers in {0, 1} the
-//! trajectory is the run's own bit for bit: the JSON's `apex` per jump equals
-//! `eval`'s `jump_heights`. Each flight also gives the trunk pitch 1 s and 2 s after the feet
+//! physics step: the env runs with `control_dt = dt` (no `stage_control_dt`), the policy acts
+//! where the run's would (a control step lasts `JumpEnv::substeps_in` of the stage it starts
+//! in, from an env with the run's own settings: `stage_control_dt`, else `control_dt`), and the
+//! residual of each control step is fixed at its start as ours does (`stage_bound_scale` and
+//! `stance_bound_scale` set to 1 in the stepping env, the run's multiplier applied to the held
+//! action). With multipliers in {0, 1} the trajectory is the run's own bit for bit: the JSON's
+//! `apex` per jump equals `eval`'s `jump_heights`; with another multiplier (0.3) the held
+//! action m·a is rounded to f32, a residual within 1e-7 of the run's relative to its bound, so
+//! the episode is the run's up to that rounding (`exact` in the JSON says which). Each flight also gives the trunk pitch 1 s and 2 s after the feet
 //! left the ground, and the trunk-frame pitch rate at 1 s (`flights`). Default 10 episodes,
 //! seed 1000, 20 jumps.
 
 mod common;
 
-use lunar_env::{Env, JumpEnv, OBS_DIM, time_for_jumps};
+use lunar_env::{Env, JumpEnv, OBS_DIM, Stage, time_for_jumps};
 use std::path::PathBuf;
 
 /// A flight's pitch is read this long after its feet left the ground (s), as the harness's
@@ -45,21 +48,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .time_limit
         .max(time_for_jumps(jumps, run_settings.main_points.period));
     run_settings.validate()?;
-    let multipliers = run_settings
+    let exact = run_settings
         .stage_bound_scale
         .into_iter()
-        .chain(run_settings.stance_bound_scale.per_stage());
-    if multipliers.into_iter().any(|m| m != 0.0 && m != 1.0) {
-        return Err(
-            "a stage or stance bound scale other than 0 or 1 is not replayed exactly".into(),
-        );
-    }
-    if run_settings.stage_control_dt.is_some() {
-        return Err("a run with stage_control_dt is not replayed (one control period here)".into());
-    }
-    let every = (run_settings.control_dt / run_settings.sim.dt).round() as usize;
+        .chain(run_settings.stance_bound_scale.per_stage())
+        .all(|m| m == 0.0 || m == 1.0);
+    // physics steps of a control step, per starting stage, as the run's own env counts them
+    let periods = {
+        let probe = JumpEnv::new(run_settings.clone())?;
+        Stage::ALL.map(|s| probe.substeps_in(s))
+    };
     let mut settings = run_settings.clone();
     settings.control_dt = settings.sim.dt;
+    settings.stage_control_dt = None;
     settings.stage_bound_scale = [1.0; 4];
     settings.stance_bound_scale = 1.0.into();
     let mut env = JumpEnv::new(settings)?;
@@ -70,9 +71,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for e in 0..episodes {
         env.reset(seed + e, &mut obs)?;
         let (mut rows, mut flights) = (Vec::new(), Vec::new());
-        let (mut air_since, mut probed) = (None::<f64>, 0);
-        for k in 0.. {
-            if k % every == 0 {
+        let (mut air_since, mut probed, mut left) = (None::<f64>, 0, 0usize);
+        loop {
+            if left == 0 {
+                left = periods[env.stage().index()];
                 if let Some(p) = policy.as_mut() {
                     p.act(0, &obs, &mut action);
                 }
@@ -87,10 +89,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     *h = if phase == 0.0 {
                         0.0
                     } else {
-                        a.clamp(-1.0, 1.0)
+                        (phase * a.clamp(-1.0, 1.0) as f64) as f32
                     };
                 }
             }
+            left -= 1;
             let tr = env.step(&held, &mut obs)?;
             let st = env.state();
             if st.foot_contact.iter().any(|&c| c) {
@@ -147,6 +150,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "run": run.display().to_string(),
         "policy": args[1],
         "jumps": jumps,
+        "exact": exact,
+        "substeps": periods,
         "episodes": out,
     });
     std::fs::write(&args[2], serde_json::to_string(&doc)?)?;
