@@ -460,22 +460,28 @@ class Engine:
 
 
 def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound=None,
-                noise=None, seed=0, time_limit=None, stages=None, log=None, stage_control_dt=None):
+                noise=None, seed=0, time_limit=None, stages=None, log=None, stage_control_dt=None,
+                hold_residual_in_stage=None):
     """One episode of `JumpEnv` (reset, then control steps over physics steps of `dt`) on
     `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
     |pitch| > 90°) or the time limit. A control step lasts the period of the stage it starts in
     (`stage_control_dt`, four periods; None: `control_dt` everywhere): the policy acts, then
     its residual is held over that many physics steps. `policy` None is MPTG alone (zero
     residual); `bound` = (action_bound, action_bound_scale, stance_bound_scale (one number or
-    four, per stage)[, stage_bound_scale]); `stages` the run's `[env.stages]` thresholds. Our fall rule (more than `fall_contacts` penetrating
+    four, per stage)[, stage_bound_scale]); `stages` the run's `[env.stages]` thresholds;
+    `hold_residual_in_stage` (four booleans) keeps, in each such stage, the residual of the
+    stage's first control step until the stage ends (the policy's later actions there have no
+    effect, as `JumpEnv::step`). Our fall rule (more than `fall_contacts` penetrating
     non-foot contact points in a step) is recorded, not stopped at, so that one run reports
     survival under both rules. Time is our env's, `steps·dt − t0` (the world's step count
     from the spawn, minus the settle's), so that the stage and jump timers compare the same
     floats as ours. `log`, a list, gets one dict per control step (t at its start, stage,
-    touching, the bounds' phase multiplier, max |residual|, its physics steps). Returns a
-    dict."""
+    touching, the bounds' phase multiplier, max |residual|, its physics steps, whether the
+    residual was held from an earlier step). Returns a dict."""
     dt = s["dt"]
     periods = stage_substeps(s["control_dt"], dt, stage_control_dt)
+    hold = list(hold_residual_in_stage) if hold_residual_in_stage is not None else [False] * 4
+    held_in = None  # the stage whose first step's residual is being held
     stage_scale = list(bound[3]) if bound is not None and len(bound) > 3 else [1.0] * 4
     rng = np.random.default_rng(seed)
     start, joint_noise, roll, pitch, kick = reset_draws(rng, noise or {})
@@ -503,16 +509,19 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
         stage = machine.stage
         sub = periods[stage]
         if policy is not None:
-            obs = observation(st, clock.tau, prior.period, engine.effort, s["contact_force"])
             touching = any(f > s["contact_force"] for f in forces)
-            bounds = joint_bounds(*bound[:3], touching, stage_scale[stage], stage)
-            res = residual(policy.act(obs), bounds)
+            held = hold[stage] and held_in == stage
+            if not held:
+                obs = observation(st, clock.tau, prior.period, engine.effort, s["contact_force"])
+                bounds = joint_bounds(*bound[:3], touching, stage_scale[stage], stage)
+                res = residual(policy.act(obs), bounds)
+                held_in = stage if hold[stage] else None
             res_sq += float(np.mean(res ** 2))
             n_ctrl += 1
             if log is not None:
                 log.append(dict(t=(settle + k) * dt - t0, stage=stage, touching=touching,
                                 phase=phase_scale(bound[2], stage_scale, stage, touching),
-                                residual=float(np.max(np.abs(res))), substeps=sub))
+                                residual=float(np.max(np.abs(res))), substeps=sub, held=held))
         for _ in range(sub):
             tau = clock.tau
             a = prior.array(tau)

@@ -246,6 +246,24 @@ class OlderConfigs(unittest.TestCase):
                 four = J.joint_bounds(0.3, [1.0, 0.5, 0.25], [0.1] * 4, touching, 0.7, stage)
                 self.assertEqual(one.tolist(), four.tolist())
 
+    def test_every_committed_run_passes_the_key_check(self):
+        """`check_env` refuses only what the harness cannot run: the no-MPTG ablation and the
+        platform task; every other committed run (and recipe) reads."""
+        import glob
+        import tomllib
+        refused = set()
+        for f in glob.glob(os.path.join(J.ROOT, "results", "**", "config.toml"), recursive=True) + \
+                glob.glob(os.path.join(J.ROOT, "assets", "train", "*.toml")):
+            with open(f, "rb") as fh:
+                env = tomllib.load(fh).get("env", {})
+            try:
+                transfer.check_env(env)
+            except ValueError as e:
+                refused.add(str(e).split(":")[0].split(" =")[0])
+        self.assertEqual(refused, {"[env] action_mode", "[env] platform"})
+        with self.assertRaisesRegex(ValueError, r"\[env\] control_dt = 0.01"):
+            transfer.check_env(dict(control_dt=0.01))
+
     def test_bad_values_name_the_key(self):
         for env, key in ((dict(stance_bound_scale=[1.0, 0.0, 2.0, 0.0]), "stance_bound_scale[2]"),
                          (dict(stance_bound_scale=[1.0, 0.0]), "stance_bound_scale"),
@@ -446,6 +464,37 @@ class PushPolicyInAnEngine(unittest.TestCase):
             self.assertLessEqual(r["residual"], limit + 1e-12, r)
         self.assertGreater(max(r["residual"] for r in log if r["stage"] == 0), 0.0)
         self.assertGreater(max(r["residual"] for r in log if r["stage"] == 1), 0.15)
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class HeldPushInAnEngine(unittest.TestCase):
+    """`hold_residual_in_stage = [true, false, false, false]` (assets/train/push-hold-0.8.toml):
+    one residual per takeoff stage, that of its first control step, in MuJoCo (elliptic)."""
+
+    def test_one_residual_per_takeoff(self):
+        run = os.path.join(FIXTURES, "transfer", "push-fast")
+        env, mp = transfer.run_settings(run)
+        env["hold_residual_in_stage"] = [True, False, False, False]
+        prior = J.Prior.from_file(mp, LUNAR_LEAP)
+        _, points = J.read_main_points(mp)
+        policy = J.Policy(os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1", "policy.safetensors"))
+        e = E.make_engine("mujoco-elliptic", J.SETTINGS)
+        log = []
+        try:
+            J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS, policy,
+                          transfer.run_bound(env), env.get("reset", {}), 1000, stages=env.get("stages"), log=log,
+                          stage_control_dt=transfer.run_periods(env), hold_residual_in_stage=transfer.run_hold(env))
+        finally:
+            e.close()
+        takeoff = [r for r in log if r["stage"] == 0]
+        self.assertGreater(len(takeoff), 100)
+        self.assertFalse(takeoff[0]["held"])
+        self.assertTrue(all(r["held"] for r in takeoff[1:]))
+        self.assertEqual({r["residual"] for r in takeoff}, {takeoff[0]["residual"]})
+        self.assertGreater(takeoff[0]["residual"], 0.0)
+        self.assertFalse(any(r["held"] for r in log if r["stage"] != 0))
+        with self.assertRaisesRegex(ValueError, "hold_residual_in_stage"):
+            transfer.run_hold(dict(hold_residual_in_stage=[1, 0, 0, 0]))
 
 
 if __name__ == "__main__":

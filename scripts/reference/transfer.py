@@ -5,8 +5,9 @@ jumping.py; engines in engines.py).
 
 A controller is `mptg:RUN` (the run's prior alone) or a policy file. Its run directory's
 config.toml gives the `[env]` settings (action_bound, action_bound_scale, stance_bound_scale,
-stage_bound_scale, `[env.stages]` thresholds, stage_control_dt, time_limit, `[env.reset]` noise;
-JumpSettings' defaults where absent) and main_points.toml the prior. `[env.randomisation]` is not applied
+stage_bound_scale, `[env.stages]` thresholds, stage_control_dt, hold_residual_in_stage,
+time_limit, `[env.reset]` noise; JumpSettings' defaults where absent; any other key is refused
+unless at its default, `check_env`) and main_points.toml the prior. `[env.randomisation]` is not applied
 (episodes are unperturbed: pitch_kick 0, as our K = 0 evaluations). Engines: `pybullet`,
 `mujoco-default` (pyramidal cone, solref 0.02), `mujoco-elliptic`, `mujoco-stiff` (solref 0.005).
 
@@ -43,13 +44,32 @@ import jumping as J  # noqa: E402
 # JumpSettings::default()'s values of the keys the harness reads (crates/env/src/settings.rs;
 # stage_control_dt None: every control step lasts control_dt)
 DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0,
-                   stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0, stage_control_dt=None)
+                   stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0, stage_control_dt=None,
+                   hold_residual_in_stage=[False, False, False, False])
+# `[env]` keys the harness does not apply: allowed only at these values (JumpSettings'
+# defaults); `randomisation` and `reward` are left out on purpose (unperturbed episodes; the
+# reward does not act), any other key is refused
+UNAPPLIED = dict(action_mode="residual", clock="touchdown", velocity_feedforward=True,
+                 control_dt=J.SETTINGS["control_dt"])
+IGNORED = ("randomisation", "reward")
+
+
+def check_env(env):
+    """ValueError naming the first `[env]` key of a run that the harness would not apply as
+    our JumpEnv does (another value of an `UNAPPLIED` key, or a key it does not know)."""
+    known = set(DEFAULT_ENV) | set(UNAPPLIED) | set(IGNORED) | {"reset", "stages"}
+    for key, value in env.items():
+        if key not in known:
+            raise ValueError(f"[env] {key}: not applied by the transfer harness")
+        if key in UNAPPLIED and value != UNAPPLIED[key]:
+            raise ValueError(f"[env] {key} = {value!r}: the harness runs only {UNAPPLIED[key]!r}")
 
 
 def run_settings(run):
     """(env table, main-points file) of a run directory."""
     with open(os.path.join(run, "config.toml"), "rb") as f:
         cfg = tomllib.load(f)
+    check_env(cfg.get("env", {}))
     env = dict(DEFAULT_ENV, **cfg.get("env", {}))
     return env, os.path.join(run, "main_points.toml")
 
@@ -77,11 +97,17 @@ def run_bound(env):
             stance_scale(env["stance_bound_scale"]), [float(x) for x in env["stage_bound_scale"]])
 
 
+def run_hold(env):
+    """A run's `hold_residual_in_stage`: four booleans, else ValueError naming it."""
+    hold = env["hold_residual_in_stage"]
+    if not (isinstance(hold, list) and len(hold) == 4 and all(isinstance(h, bool) for h in hold)):
+        raise ValueError(f"hold_residual_in_stage = {hold!r}: four booleans (takeoff, flight, landing, recovery)")
+    return list(hold)
+
+
 def run_periods(env, s=J.SETTINGS):
     """A run's `stage_control_dt` (four periods, s) or None, checked against `s`'s physics step
     (`J.stage_substeps` raises ValueError naming a bad period)."""
-    if float(env.get("control_dt", s["control_dt"])) != s["control_dt"]:
-        raise ValueError(f"control_dt = {env['control_dt']!r}: the harness runs control_dt = {s['control_dt']}")
     periods = env.get("stage_control_dt")
     if periods is None:
         return None
@@ -159,7 +185,8 @@ def grid(a):
                 try:
                     eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
                                              policy, bound, noise, a.seed + i, limit,
-                                             env.get("stages"), stage_control_dt=periods))
+                                             env.get("stages"), stage_control_dt=periods,
+                                             hold_residual_in_stage=run_hold(env)))
                 finally:
                     e.close()
             cell = dict(controller=label, run=run, engine=eng, summary=summarise(eps, a.jumps),
