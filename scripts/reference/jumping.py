@@ -245,8 +245,9 @@ class StageMachine:
 class Tracker:
     """crates/env/src/metrics.rs `JumpTracker` on flat ground (support height 0); each jump also
     records the trunk roll and pitch at touchdown, and each flight the trunk pitch 1 s and 2 s
-    after its feet left the ground (`flights`, with the trunk-frame pitch rate at 1 s; the spin
-    the push left, measured also in flights that tip over before touching down)."""
+    after its feet left the ground (`flights`, with the trunk-frame pitch rate, the trunk height
+    and world v_z at 1 s: the spin and the climb the push left, measured also in flights that
+    tip over before touching down)."""
 
     PROBES = (1.0, 2.0)
 
@@ -256,7 +257,7 @@ class Tracker:
         self.air, self.in_flight, self.apex = None, False, (-math.inf, 0.0)
         self.probed = 0
 
-    def update(self, t, pos, forces, rpy=(0.0, 0.0, 0.0), pitch_rate=0.0):
+    def update(self, t, pos, forces, rpy=(0.0, 0.0, 0.0), pitch_rate=0.0, vz=0.0):
         if not any(f > self.f for f in forces):
             if self.air is None:
                 self.air = (t, pos[0], pos[1], pos[2])
@@ -265,7 +266,7 @@ class Tracker:
             if self.in_flight and self.probed < len(self.PROBES) and t - self.air[0] >= self.PROBES[self.probed]:
                 if self.probed == 0:
                     self.flights.append(dict(liftoff_t=self.air[0], pitch_1s=rpy[1], pitch_rate_1s=pitch_rate,
-                                             pitch_2s=None))
+                                             z_1s=pos[2], vz_1s=vz, pitch_2s=None))
                 else:
                     self.flights[-1]["pitch_2s"] = rpy[1]
                 self.probed += 1
@@ -283,6 +284,13 @@ class Tracker:
                                    touchdown_roll=rpy[0], touchdown_pitch=rpy[1]))
             self.last_xy = [pos[0], pos[1]]
         self.in_flight, self.air, self.apex = False, None, (pos[2], t)
+
+
+def ballistic_apex(z, vz, gravity):
+    """The height a point at `z` rising at `vz` (world, m/s) reaches in free fall under
+    `gravity` (m/s²): z + max(vz, 0)²/(2g). From a flight's 1-s probe it estimates the trunk's
+    apex for flights that tip over before their apex."""
+    return z + max(vz, 0.0) ** 2 / (2.0 * gravity)
 
 
 def quat_to_rpy(x, y, z, w):
@@ -533,7 +541,7 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
             forces, other, body_down = engine.contacts()
             st = engine.state()
             wrapped = clock.advance(dt, any(f > s["contact_force"] for f in forces))
-            tracker.update(t, st["pos"], forces, st["rpy"], float(st["ang_vel"][1]))
+            tracker.update(t, st["pos"], forces, st["rpy"], float(st["ang_vel"][1]), float(st["lin_vel"][2]))
             machine.update(t, st["lin_vel"][2], forces, wrapped)
             if our_fall is None and other > s["fall_contacts"]:
                 our_fall = t

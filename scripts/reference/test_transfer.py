@@ -330,15 +330,25 @@ class PitchRateColumn(unittest.TestCase):
     def test_the_spin_is_shown_when_the_grid_holds_it(self):
         """A grid whose summaries hold the first flight's pitch rate gets its column (mean ±
         std over episodes); grids written before it (the committed tables) do not."""
-        eps = [dict(jumps=[], flights=[dict(pitch_1s=0.4, pitch_2s=0.9, pitch_rate_1s=r)], survived_ours=False,
-                    survived_plain=False, jumps_ours=0, jumps_plain=0, residual_rms=0.0) for r in (0.4, 0.6)]
+        eps = [dict(jumps=[], flights=[dict(pitch_1s=0.4, pitch_2s=0.9, pitch_rate_1s=r, z_1s=4.0, vz_1s=vz)],
+                    survived_ours=False, survived_plain=False, jumps_ours=0, jumps_plain=0, residual_rms=0.0)
+               for r, vz in ((0.4, 1.633), (0.6, -1.0))]
         cell = dict(controller="MPTG alone", engine="pybullet", summary=transfer.summarise(eps, 2))
         lines = transfer.table(dict(cells=[cell])).splitlines()
-        self.assertTrue(lines[0].endswith("| flight 1: pitch rate 1 s after lift-off (rad/s) |"), lines[0])
-        self.assertEqual(lines[1].count("|---"), 14)
-        self.assertTrue(lines[2].endswith("| +0.500 ± 0.100 |"), lines[2])
-        del cell["summary"]["pitch_rate_1s_1"]
+        self.assertTrue(lines[0].endswith("| flight 1: pitch rate 1 s after lift-off (rad/s) "
+                                          "| flight 1: ballistic apex from 1 s (m) |"), lines[0])
+        self.assertEqual(lines[1].count("|---"), 15)
+        # apexes 4 + 1.633²/(2·1.633) = 4.8165 (rising) and 4 (falling already)
+        self.assertTrue(lines[2].endswith("| +0.500 ± 0.100 | 4.408 |"), lines[2])
+        del cell["summary"]["ballistic_apex_1"]
         self.assertNotIn("pitch rate", transfer.table(dict(cells=[cell])))
+
+
+class Labels(unittest.TestCase):
+    def test_a_snapshot_is_named_by_its_run_seed_and_step(self):
+        self.assertEqual(transfer.label("/work/runs-push/push-blend-0.8/seed0/policies/policy-0000250880.safetensors"),
+                         "push-blend-0.8 seed0, step 250880")
+        self.assertEqual(transfer.label("../runs-push/push-blend-0.8/seed0/policy.safetensors"), "push-blend-0.8 seed0")
 
 
 class CommittedTables(unittest.TestCase):

@@ -117,11 +117,14 @@ def run_periods(env, s=J.SETTINGS):
 
 
 def controller(spec):
-    """`mptg:RUN` or a policy file (its run directory is its folder): (label, run, policy)."""
+    """`mptg:RUN` or a policy file (its run directory is its folder, or the folder above a
+    snapshot's `policies/`): (label, run, policy)."""
     if spec.startswith("mptg:"):
         run = spec[len("mptg:"):]
         return "MPTG alone", run, None
     run = os.path.dirname(spec)
+    if os.path.basename(os.path.normpath(run)) == "policies" and not os.path.exists(os.path.join(run, "config.toml")):
+        run = os.path.dirname(os.path.normpath(run))
     return os.path.relpath(spec, J.ROOT) if os.path.isabs(spec) else spec, run, J.Policy(spec)
 
 
@@ -134,6 +137,8 @@ def summarise(episodes, jumps):
     first = [e["jumps"][0] for e in episodes if e["jumps"]]
     flight_1 = [e["flights"][0] for e in episodes if e.get("flights")]
     rates_1 = [f["pitch_rate_1s"] for f in flight_1 if f.get("pitch_rate_1s") is not None]
+    climbs_1 = [J.ballistic_apex(f["z_1s"], f["vz_1s"], J.SETTINGS["gravity"]) for f in flight_1
+                if f.get("vz_1s") is not None]
     return dict(
         episodes=len(episodes),
         survived_ours=sum(e["survived_ours"] for e in episodes),
@@ -155,6 +160,7 @@ def summarise(episodes, jumps):
         if any(f["pitch_2s"] is not None for f in flight_1) else float("nan"),
         pitch_rate_1s_1=((float(np.mean(rates_1)), float(np.std(rates_1))) if rates_1
                          else (float("nan"), float("nan"))),
+        ballistic_apex_1=float(np.mean(climbs_1)) if climbs_1 else float("nan"),
         jumps=jumps,
     )
 
@@ -219,8 +225,12 @@ def versions():
 
 
 def label(controller):
-    """A short name: `MPTG alone`, `SAC seed0 (kept)`, `PPO seed1`, or the path."""
+    """A short name: `MPTG alone`, `SAC seed0 (kept)`, `PPO seed1`, `RUN seed0, step 250880` (a
+    snapshot `RUN/seed0/policies/policy-<step>.safetensors`), or the path."""
     parts = controller.replace("\\", "/").split("/")
+    if len(parts) >= 4 and parts[-2] == "policies" and parts[-1].startswith("policy-"):
+        step = parts[-1][len("policy-"):].split(".")[0].lstrip("0") or "0"
+        return f"{parts[-4]} {parts[-3]}, step {step}"
     if len(parts) >= 3 and parts[-1].endswith(".safetensors"):
         run, seed = parts[-3], parts[-2]
         kind = {"3m-drl": "SAC", "ppo-plane": "PPO", "ppo-plane-randomised-200k": "PPO randomised, 200k steps",
@@ -249,18 +259,20 @@ def table(data, ours=()):
     of `ours_cell`), grouped by controller, our engine's row first. The first jump's apex and
     touchdown pitch and the first flight's pitch 1 s and 2 s after lift-off are shown when the
     grid recorded them, and the trunk-frame pitch rate 1 s after lift-off (the spin the push
-    left, mean ± std over episodes) when the grid's summaries hold it."""
+    left, mean ± std over episodes) and its ballistic apex from the trunk height and v_z at 1 s
+    (`J.ballistic_apex`) when the grid's summaries hold them."""
     grids = data if isinstance(data, list) else [data]
     cells = [c for g in grids for c in g["cells"]]
     extra = any("pitch_1s_1" in c["summary"] for c in cells)
-    rate = extra and any("pitch_rate_1s_1" in c["summary"] for c in cells)
+    rate = extra and any("ballistic_apex_1" in c["summary"] for c in cells)
     head = ("| controller | engine / contact | 20 jumps, our rule | 20 jumps, plain rule | jumps: ours / plain "
             "| apex (m) | distance (m) | touchdown pitch (rad): mean / max abs | touchdown roll (rad) "
             "| lift-off 1 (s) |")
     lines = [head + (" apex, jump 1 (m) | touchdown pitch, jump 1 (rad) "
                      "| flight 1: pitch 1 s / 2 s after lift-off (rad) |" if extra else "")
-             + (" flight 1: pitch rate 1 s after lift-off (rad/s) |" if rate else ""),
-             "|---" * (10 + 3 * extra + rate) + "|"]
+             + (" flight 1: pitch rate 1 s after lift-off (rad/s) | flight 1: ballistic apex from 1 s (m) |"
+                if rate else ""),
+             "|---" * (10 + 3 * extra + 2 * rate) + "|"]
     groups = {}
     for c in cells:
         groups.setdefault(label(c["controller"]), []).append(c)
@@ -281,7 +293,7 @@ def table(data, ours=()):
                     f"{s.get('pitch_1s_1', float('nan')):+.3f} / {s.get('pitch_2s_1', float('nan')):+.3f} |")
         if rate:
             pr = s.get("pitch_rate_1s_1", (float("nan"), float("nan")))
-            row += f" {pr[0]:+.3f} ± {pr[1]:.3f} |"
+            row += f" {pr[0]:+.3f} ± {pr[1]:.3f} | {s.get('ballistic_apex_1', float('nan')):.3f} |"
         lines.append(row.replace("+nan ± nan", "—").replace("nan ± nan", "—").replace("+nan", "—")
                      .replace("nan", "—"))
     return "\n".join(lines) + "\n"

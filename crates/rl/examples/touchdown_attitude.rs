@@ -14,7 +14,8 @@
 //! `apex` per jump equals `eval`'s `jump_heights`; with another multiplier (0.3) the held
 //! action m·a is rounded to f32, a residual within 1e-7 of the run's relative to its bound, so
 //! the episode is the run's up to that rounding (`exact` in the JSON says which). Each flight also gives the trunk pitch 1 s and 2 s after the feet
-//! left the ground, and the trunk-frame pitch rate at 1 s (`flights`). Default 10 episodes,
+//! left the ground, and the trunk-frame pitch rate, trunk height and world v_z at 1 s
+//! (`flights`). Default 10 episodes,
 //! seed 1000, 20 jumps.
 
 mod common;
@@ -107,6 +108,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                             "liftoff_t": since,
                             "pitch_1s": st.rpy[1],
                             "pitch_rate_1s": st.ang_vel[1],
+                            "z_1s": st.pos[2],
+                            "vz_1s": st.lin_vel[2],
                             "pitch_2s": null,
                         }));
                     } else if let Some(f) = flights.last_mut() {
