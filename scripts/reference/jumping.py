@@ -469,7 +469,7 @@ class Engine:
 
 def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound=None,
                 noise=None, seed=0, time_limit=None, stages=None, log=None, stage_control_dt=None,
-                hold_residual_in_stage=None):
+                hold_residual_in_stage=None, takeoff_offset=None):
     """One episode of `JumpEnv` (reset, then control steps over physics steps of `dt`) on
     `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
     |pitch| > 90°) or the time limit. A control step lasts the period of the stage it starts in
@@ -479,7 +479,8 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
     four, per stage)[, stage_bound_scale]); `stages` the run's `[env.stages]` thresholds;
     `hold_residual_in_stage` (four booleans) keeps, in each such stage, the residual of the
     stage's first control step until the stage ends (the policy's later actions there have no
-    effect, as `JumpEnv::step`). Our fall rule (more than `fall_contacts` penetrating
+    effect, as `JumpEnv::step`); `takeoff_offset` (12 joint offsets, rad) is added to the prior
+    at every physics step taken in the takeoff stage (`JumpEnv::prior`). Our fall rule (more than `fall_contacts` penetrating
     non-foot contact points in a step) is recorded, not stopped at, so that one run reports
     survival under both rules. Time is our env's, `steps·dt − t0` (the world's step count
     from the spawn, minus the settle's), so that the stage and jump timers compare the same
@@ -490,6 +491,7 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
     periods = stage_substeps(s["control_dt"], dt, stage_control_dt)
     hold = list(hold_residual_in_stage) if hold_residual_in_stage is not None else [False] * 4
     held_in = None  # the stage whose first step's residual is being held
+    offset = np.asarray(takeoff_offset, dtype=np.float64) if takeoff_offset is not None else None
     stage_scale = list(bound[3]) if bound is not None and len(bound) > 3 else [1.0] * 4
     rng = np.random.default_rng(seed)
     start, joint_noise, roll, pitch, kick = reset_draws(rng, noise or {})
@@ -533,6 +535,8 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
         for _ in range(sub):
             tau = clock.tau
             a = prior.array(tau)
+            if offset is not None and machine.stage == 0:
+                a = a + offset
             if ff:
                 a = a + ff * (prior.array(tau + dt) - prior.array(tau - dt)) / (2 * dt)
             engine.step(a + res, s["kp"], s["kd"])

@@ -277,6 +277,62 @@ class OlderConfigs(unittest.TestCase):
                 transfer.run_periods(dict(transfer.DEFAULT_ENV, stage_control_dt=periods))
 
 
+class FakeEngine:
+    """An `Engine` that records the PD targets: feet loaded (10 N) for `stance` physics steps,
+    then all in the air rising at 1 m/s."""
+
+    effort = [33.5] * 12
+
+    def __init__(self, stance):
+        self.stance, self.n, self.targets = stance, 0, []
+
+    def place(self, pose, roll, pitch, clearance):
+        self.q = np.asarray(pose, dtype=np.float64)
+
+    def kick(self, lin, ang):
+        pass
+
+    def step(self, targets, kp, kd):
+        self.targets.append(np.asarray(targets, dtype=np.float64))
+        self.n += 1
+
+    def airborne(self):
+        return self.n > self.stance
+
+    def state(self):
+        return dict(pos=[0.0, 0.0, 0.3], quat=[0.0, 0.0, 0.0, 1.0], lin_vel=[0.0, 0.0, 1.0 if self.airborne() else 0.0],
+                    ang_vel=[0.0] * 3, q=self.q, qd=np.zeros(12), tau=np.zeros(12), foot_forces=self.contacts()[0],
+                    rpy=(0.0, 0.0, 0.0))
+
+    def contacts(self):
+        return ([0.0] * 4 if self.airborne() else [10.0] * 4), 0, False
+
+
+class TakeoffOffset(unittest.TestCase):
+    """`takeoff_offset` (assets/train/offset-0.8.toml): added to the prior at every physics
+    step of the takeoff stage and at no other, read from the run and checked."""
+
+    def test_offset_only_in_takeoff(self):
+        prior = J.Prior([0.0, 1.0, 2.0], [0.5, 0.6, 0.5], [-1.0, -1.1, -1.0], 2.0)
+        off = [0.0, -0.075, 0.0] * 2 + [0.0] * 6
+        runs = []
+        for o in (None, off):
+            e = FakeEngine(stance=800)  # 300 settle + 500 takeoff steps on the ground
+            J.run_episode(e, prior, "touchdown", 1.5, 1, J.SETTINGS, time_limit=1.0, takeoff_offset=o)
+            runs.append(np.array(e.targets[300:]))
+        diff = runs[1] - runs[0]
+        # takeoff lasts until the feet have been unloaded for more than 0.1 s (rising)
+        self.assertTrue(np.allclose(diff[:600], off, atol=1e-12), diff[:600].max())
+        self.assertEqual(float(np.abs(diff[605:]).max()), 0.0)
+
+    def test_read_and_checked(self):
+        self.assertEqual(transfer.run_offset(transfer.DEFAULT_ENV), [0.0] * 12)
+        with self.assertRaisesRegex(ValueError, r"takeoff_offset\[3\]"):
+            transfer.run_offset(dict(takeoff_offset=[0.0] * 3 + [float("nan")] + [0.0] * 8))
+        with self.assertRaisesRegex(ValueError, "12 joint offsets"):
+            transfer.run_offset(dict(takeoff_offset=[0.0] * 4))
+
+
 class Tracker(unittest.TestCase):
     def test_touchdown_attitude_is_recorded(self):
         t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])

@@ -6,7 +6,7 @@ jumping.py; engines in engines.py).
 A controller is `mptg:RUN` (the run's prior alone) or a policy file. Its run directory's
 config.toml gives the `[env]` settings (action_bound, action_bound_scale, stance_bound_scale,
 stage_bound_scale, `[env.stages]` thresholds, stage_control_dt, hold_residual_in_stage,
-time_limit, `[env.reset]` noise; JumpSettings' defaults where absent; any other key is refused
+takeoff_offset, time_limit, `[env.reset]` noise; JumpSettings' defaults where absent; any other key is refused
 unless at its default, `check_env`) and main_points.toml the prior. `[env.randomisation]` is not applied
 (episodes are unperturbed: pitch_kick 0, as our K = 0 evaluations). Engines: `pybullet`,
 `mujoco-default` (pyramidal cone, solref 0.02), `mujoco-elliptic`, `mujoco-stiff` (solref 0.005).
@@ -45,7 +45,7 @@ import jumping as J  # noqa: E402
 # stage_control_dt None: every control step lasts control_dt)
 DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0,
                    stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0, stage_control_dt=None,
-                   hold_residual_in_stage=[False, False, False, False])
+                   hold_residual_in_stage=[False, False, False, False], takeoff_offset=[0.0] * 12)
 # `[env]` keys the harness does not apply: allowed only at these values (JumpSettings'
 # defaults); `randomisation` and `reward` are left out on purpose (unperturbed episodes; the
 # reward does not act), any other key is refused
@@ -103,6 +103,17 @@ def run_hold(env):
     if not (isinstance(hold, list) and len(hold) == 4 and all(isinstance(h, bool) for h in hold)):
         raise ValueError(f"hold_residual_in_stage = {hold!r}: four booleans (takeoff, flight, landing, recovery)")
     return list(hold)
+
+
+def run_offset(env):
+    """A run's `takeoff_offset`: 12 finite joint offsets (rad), else ValueError naming it."""
+    off = env["takeoff_offset"]
+    if not (isinstance(off, list) and len(off) == J.N_JOINTS):
+        raise ValueError(f"takeoff_offset = {off!r}: 12 joint offsets (rad)")
+    for k, v in enumerate(off):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ValueError(f"takeoff_offset[{k}] = {v!r}: must be finite (rad)")
+    return [float(v) for v in off]
 
 
 def run_periods(env, s=J.SETTINGS):
@@ -192,7 +203,8 @@ def grid(a):
                     eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
                                              policy, bound, noise, a.seed + i, limit,
                                              env.get("stages"), stage_control_dt=periods,
-                                             hold_residual_in_stage=run_hold(env)))
+                                             hold_residual_in_stage=run_hold(env),
+                                             takeoff_offset=run_offset(env)))
                 finally:
                     e.close()
             cell = dict(controller=label, run=run, engine=eng, summary=summarise(eps, a.jumps),
