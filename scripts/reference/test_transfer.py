@@ -420,6 +420,12 @@ class CommittedTables(unittest.TestCase):
         grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("pybullet", "mujoco")]
         with open(os.path.join(d, "table.md")) as f:
             self.assertEqual(transfer.table(grids, ours), f.read())
+        d = os.path.join(t, "push")
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg", "push-blend-0.8-last", "push-blend-0.8-fast-last", "push-blend-0.8-0000250880",
+                          "push-blend-0.8-fast-0000250880")]
+        with open(os.path.join(d, "table.md")) as f:
+            self.assertEqual(transfer.table(J.load_json(os.path.join(d, "grid.json")), ours), f.read())
 
 
 class Regressions(unittest.TestCase):
