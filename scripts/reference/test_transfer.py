@@ -426,6 +426,10 @@ class CommittedTables(unittest.TestCase):
                           "push-blend-0.8-fast-0000250880")]
         with open(os.path.join(d, "table.md")) as f:
             self.assertEqual(transfer.table(J.load_json(os.path.join(d, "grid.json")), ours), f.read())
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg-push-hold-0.1", "push-hold-0.8-last", "push-hold-0.1-last")]
+        with open(os.path.join(d, "hold-table.md")) as f:
+            self.assertEqual(transfer.table(J.load_json(os.path.join(d, "hold.json")), ours), f.read())
 
 
 class Regressions(unittest.TestCase):
