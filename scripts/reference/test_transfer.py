@@ -430,6 +430,11 @@ class CommittedTables(unittest.TestCase):
                 for n in ("mptg-push-hold-0.1", "push-hold-0.8-last", "push-hold-0.1-last")]
         with open(os.path.join(d, "hold-table.md")) as f:
             self.assertEqual(transfer.table(J.load_json(os.path.join(d, "hold.json")), ours), f.read())
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg-offset-0.8-init", "offset-0.8-init-last", "offset-0.8-last")]
+        grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("offset-init", "offset")]
+        with open(os.path.join(d, "offset-table.md")) as f:
+            self.assertEqual(transfer.table(grids, ours), f.read())
 
 
 class Regressions(unittest.TestCase):
