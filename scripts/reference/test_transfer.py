@@ -431,8 +431,8 @@ class CommittedTables(unittest.TestCase):
         with open(os.path.join(d, "hold-table.md")) as f:
             self.assertEqual(transfer.table(J.load_json(os.path.join(d, "hold.json")), ours), f.read())
         ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
-                for n in ("mptg-offset-0.8-init", "offset-0.8-init-last", "offset-0.8-last", "offset-0.8-seed1-last")]
-        grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("offset-init", "offset", "offset-seed1")]
+                for n in ("mptg-offset-0.8-init", "offset-0.8-init-last", "offset-0.8-last", "offset-0.8-seed1-last", "offset-0.8-seed2-last")]
+        grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("offset-init", "offset", "offset-seed1", "offset-seed2")]
         with open(os.path.join(d, "offset-table.md")) as f:
             self.assertEqual(transfer.table(grids, ours), f.read())
 
