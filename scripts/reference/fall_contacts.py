@@ -96,7 +96,7 @@ def record_episode(c, engine, seed):
     try:
         ep = J.run_episode(rec, c["prior"], "touchdown", c["hold_at"], c["jumps"], J.SETTINGS, c["policy"],
                            T.run_bound(c["env"]), c["env"].get("reset", {}), seed, c["limit"],
-                           c["env"].get("stages"))
+                           c["env"].get("stages"), **T.run_keys(c["env"]))
     finally:
         rec.e.close()
     first = rec.first

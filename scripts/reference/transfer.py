@@ -116,6 +116,13 @@ def run_offset(env):
     return [float(v) for v in off]
 
 
+def run_keys(env):
+    """`run_episode`'s keyword arguments for a run's control keys beyond the bounds:
+    `stage_control_dt`, `hold_residual_in_stage`, `takeoff_offset` (each checked)."""
+    return dict(stage_control_dt=run_periods(env), hold_residual_in_stage=run_hold(env),
+                takeoff_offset=run_offset(env))
+
+
 def run_periods(env, s=J.SETTINGS):
     """A run's `stage_control_dt` (four periods, s) or None, checked against `s`'s physics step
     (`J.stage_substeps` raises ValueError naming a bad period)."""
@@ -190,7 +197,7 @@ def grid(a):
         _, points = J.read_main_points(mp_file)
         hold_at = points[J.PRE_LANDING_POINT]["t"] if len(points) > J.PRE_LANDING_POINT else prior.period
         bound = run_bound(env)
-        periods = run_periods(env)
+        keys = run_keys(env)
         noise = env.get("reset", {})
         # as `lunar-leap eval --jumps N`: the run's time limit, raised to room for N jumps
         limit = max(float(env["time_limit"]), J.time_for_jumps(a.jumps, prior.period))
@@ -202,9 +209,7 @@ def grid(a):
                 try:
                     eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
                                              policy, bound, noise, a.seed + i, limit,
-                                             env.get("stages"), stage_control_dt=periods,
-                                             hold_residual_in_stage=run_hold(env),
-                                             takeoff_offset=run_offset(env)))
+                                             env.get("stages"), **keys))
                 finally:
                     e.close()
             cell = dict(controller=label, run=run, engine=eng, summary=summarise(eps, a.jumps),
