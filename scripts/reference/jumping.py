@@ -12,7 +12,10 @@ of our engine, named in each docstring:
   recovery), fed once per physics step as `JumpEnv::step` does, for `stage_bound_scale`;
 - `observation`: crates/env/src/jump.rs `write_obs` (53 slots, f32);
 - `residual`: `JumpEnv::joint_bound` × clip(action) (bounds from the contacts and the stage at
-  the control step's start, held over its substeps);
+  the control step's start, `stance_bound_scale` one number or one per stage, held over its
+  substeps);
+- `stage_substeps`: `JumpEnv::substeps_in` (a control step lasts the `stage_control_dt` period
+  of the stage it starts in, else `control_dt`);
 - `pd_torque`: the simulator's explicit PD, τ = Kp(q* − q) − Kd q̇ clipped to the effort;
 - `load_policy`: SAC (tanh(μ)) and PPO (normalised observation, clip(μ)) from safetensors;
 - `reset_draws`: `JumpEnv::reset`'s noise (same order and bounds; numpy's generator, so the
@@ -242,8 +245,9 @@ class StageMachine:
 class Tracker:
     """crates/env/src/metrics.rs `JumpTracker` on flat ground (support height 0); each jump also
     records the trunk roll and pitch at touchdown, and each flight the trunk pitch 1 s and 2 s
-    after its feet left the ground (`flights`, with the trunk-frame pitch rate at 1 s; the spin
-    the push left, measured also in flights that tip over before touching down)."""
+    after its feet left the ground (`flights`, with the trunk-frame pitch rate, the trunk height
+    and world v_z at 1 s: the spin and the climb the push left, measured also in flights that
+    tip over before touching down)."""
 
     PROBES = (1.0, 2.0)
 
@@ -253,7 +257,7 @@ class Tracker:
         self.air, self.in_flight, self.apex = None, False, (-math.inf, 0.0)
         self.probed = 0
 
-    def update(self, t, pos, forces, rpy=(0.0, 0.0, 0.0), pitch_rate=0.0):
+    def update(self, t, pos, forces, rpy=(0.0, 0.0, 0.0), pitch_rate=0.0, vz=0.0):
         if not any(f > self.f for f in forces):
             if self.air is None:
                 self.air = (t, pos[0], pos[1], pos[2])
@@ -262,7 +266,7 @@ class Tracker:
             if self.in_flight and self.probed < len(self.PROBES) and t - self.air[0] >= self.PROBES[self.probed]:
                 if self.probed == 0:
                     self.flights.append(dict(liftoff_t=self.air[0], pitch_1s=rpy[1], pitch_rate_1s=pitch_rate,
-                                             pitch_2s=None))
+                                             z_1s=pos[2], vz_1s=vz, pitch_2s=None))
                 else:
                     self.flights[-1]["pitch_2s"] = rpy[1]
                 self.probed += 1
@@ -280,6 +284,13 @@ class Tracker:
                                    touchdown_roll=rpy[0], touchdown_pitch=rpy[1]))
             self.last_xy = [pos[0], pos[1]]
         self.in_flight, self.air, self.apex = False, None, (pos[2], t)
+
+
+def ballistic_apex(z, vz, gravity):
+    """The height a point at `z` rising at `vz` (world, m/s) reaches in free fall under
+    `gravity` (m/s²): z + max(vz, 0)²/(2g). From a flight's 1-s probe it estimates the trunk's
+    apex for flights that tip over before their apex."""
+    return z + max(vz, 0.0) ** 2 / (2.0 * gravity)
 
 
 def quat_to_rpy(x, y, z, w):
@@ -332,12 +343,52 @@ def observation(state, tau, period, effort, contact_force, ground_left=0.0):
     return obs.astype(np.float32)
 
 
-def joint_bounds(bound, scale, stance_scale, touching, stage_scale=1.0):
+def stance_in(stance_scale, stage):
+    """crates/env/src/stance_scale.rs `StanceScale::in_stage`: `stance_bound_scale` is one
+    number (every stage) or four (`[takeoff, flight, landing, recovery]`)."""
+    if isinstance(stance_scale, (int, float)):
+        return float(stance_scale)
+    return float(stance_scale[stage])
+
+
+def phase_scale(stance_scale, stage_scale, stage, touching):
+    """`JumpEnv::phase_bound_scale`: the stance scale of `stage` when a foot touches the
+    ground (else 1) × `stage`'s `stage_bound_scale` entry (`stage_scale` a list of four)."""
+    return (stance_in(stance_scale, stage) if touching else 1.0) * stage_scale[stage]
+
+
+def joint_bounds(bound, scale, stance_scale, touching, stage_scale=1.0, stage=0):
     """`JumpEnv::joint_bound` for every joint: bound × type scale (hip, thigh, knee) × (the
-    stance scale when a foot touches the ground at the control step's start, else 1) × the
-    current stage's `stage_bound_scale` entry (`stage_scale`), in our order of operations."""
-    phase = (stance_scale if touching else 1.0) * stage_scale
+    stance scale of `stage` when a foot touches the ground at the control step's start, else
+    1) × the current stage's `stage_bound_scale` entry (`stage_scale`, a number), in our order
+    of operations."""
+    phase = (stance_in(stance_scale, stage) if touching else 1.0) * stage_scale
     return np.array([bound * scale[j % 3] * phase for j in range(N_JOINTS)])
+
+
+def substeps(period, dt):
+    """crates/env/src/settings.rs `substeps`: physics steps of a control period, None unless
+    `period` is a whole multiple (≥ 1) of `dt`."""
+    n = round(period / dt)
+    return n if n >= 1 and abs(n * dt - period) <= 1e-9 * max(period, dt) else None
+
+
+def stage_substeps(control_dt, dt, stage_control_dt=None):
+    """`JumpEnv::substeps_in` for the four stages: a control step that starts in stage k lasts
+    `stage_control_dt[k]` (else `control_dt`), in physics steps. A period that is not a whole
+    multiple of `dt` raises ValueError naming it."""
+    keys = [("control_dt", control_dt)] * 4 if stage_control_dt is None else \
+        [(f"stage_control_dt[{k}]", p) for k, p in enumerate(stage_control_dt)]
+    if len(keys) != 4:
+        raise ValueError(f"stage_control_dt = {stage_control_dt!r}: must hold 4 periods "
+                         "(takeoff, flight, landing, recovery)")
+    out = []
+    for key, p in keys:
+        n = substeps(float(p), dt) if isinstance(p, (int, float)) and math.isfinite(p) and p > 0 else None
+        if n is None:
+            raise ValueError(f"{key} = {p!r}: must be > 0 s and a whole multiple (≥ 1) of dt = {dt}")
+        out.append(n)
+    return out
 
 
 def residual(action, bounds):
@@ -417,19 +468,30 @@ class Engine:
 
 
 def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound=None,
-                noise=None, seed=0, time_limit=None, stages=None, log=None):
-    """One episode of `JumpEnv` (reset, then control steps of `control_dt` over physics steps of
-    `dt`) on `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
-    |pitch| > 90°) or the time limit. `policy` None is MPTG alone (zero residual); `bound` =
-    (action_bound, action_bound_scale, stance_bound_scale[, stage_bound_scale]); `stages` the
-    run's `[env.stages]` thresholds. Our fall rule (more than `fall_contacts` penetrating
+                noise=None, seed=0, time_limit=None, stages=None, log=None, stage_control_dt=None,
+                hold_residual_in_stage=None, takeoff_offset=None):
+    """One episode of `JumpEnv` (reset, then control steps over physics steps of `dt`) on
+    `engine`, until `jumps` jumps, a plain fall (trunk or hip on the ground, |roll| or
+    |pitch| > 90°) or the time limit. A control step lasts the period of the stage it starts in
+    (`stage_control_dt`, four periods; None: `control_dt` everywhere): the policy acts, then
+    its residual is held over that many physics steps. `policy` None is MPTG alone (zero
+    residual); `bound` = (action_bound, action_bound_scale, stance_bound_scale (one number or
+    four, per stage)[, stage_bound_scale]); `stages` the run's `[env.stages]` thresholds;
+    `hold_residual_in_stage` (four booleans) keeps, in each such stage, the residual of the
+    stage's first control step until the stage ends (the policy's later actions there have no
+    effect, as `JumpEnv::step`); `takeoff_offset` (12 joint offsets, rad) is added to the prior
+    at every physics step taken in the takeoff stage (`JumpEnv::prior`). Our fall rule (more than `fall_contacts` penetrating
     non-foot contact points in a step) is recorded, not stopped at, so that one run reports
     survival under both rules. Time is our env's, `steps·dt − t0` (the world's step count
     from the spawn, minus the settle's), so that the stage and jump timers compare the same
     floats as ours. `log`, a list, gets one dict per control step (t at its start, stage,
-    touching, the bounds' phase multiplier, max |residual|). Returns a dict."""
+    touching, the bounds' phase multiplier, max |residual|, its physics steps, whether the
+    residual was held from an earlier step). Returns a dict."""
     dt = s["dt"]
-    sub = int(round(s["control_dt"] / dt))
+    periods = stage_substeps(s["control_dt"], dt, stage_control_dt)
+    hold = list(hold_residual_in_stage) if hold_residual_in_stage is not None else [False] * 4
+    held_in = None  # the stage whose first step's residual is being held
+    offset = np.asarray(takeoff_offset, dtype=np.float64) if takeoff_offset is not None else None
     stage_scale = list(bound[3]) if bound is not None and len(bound) > 3 else [1.0] * 4
     rng = np.random.default_rng(seed)
     start, joint_noise, roll, pitch, kick = reset_draws(rng, noise or {})
@@ -453,20 +515,28 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
     res = np.zeros(N_JOINTS)
     res_sq, n_ctrl = 0.0, 0
     while len(tracker.jumps) < jumps and k * dt < limit - 0.5 * dt:
+        # the period and bounds of this step, from the stage and contacts at its start
+        stage = machine.stage
+        sub = periods[stage]
         if policy is not None:
-            obs = observation(st, clock.tau, prior.period, engine.effort, s["contact_force"])
             touching = any(f > s["contact_force"] for f in forces)
-            phase = stage_scale[machine.stage]
-            res = residual(policy.act(obs), joint_bounds(*bound[:3], touching, phase))
+            held = hold[stage] and held_in == stage
+            if not held:
+                obs = observation(st, clock.tau, prior.period, engine.effort, s["contact_force"])
+                bounds = joint_bounds(*bound[:3], touching, stage_scale[stage], stage)
+                res = residual(policy.act(obs), bounds)
+                held_in = stage if hold[stage] else None
             res_sq += float(np.mean(res ** 2))
             n_ctrl += 1
             if log is not None:
-                log.append(dict(t=(settle + k) * dt - t0, stage=machine.stage, touching=touching,
-                                phase=(bound[2] if touching else 1.0) * phase,
-                                residual=float(np.max(np.abs(res)))))
+                log.append(dict(t=(settle + k) * dt - t0, stage=stage, touching=touching,
+                                phase=phase_scale(bound[2], stage_scale, stage, touching),
+                                residual=float(np.max(np.abs(res))), substeps=sub, held=held))
         for _ in range(sub):
             tau = clock.tau
             a = prior.array(tau)
+            if offset is not None and machine.stage == 0:
+                a = a + offset
             if ff:
                 a = a + ff * (prior.array(tau + dt) - prior.array(tau - dt)) / (2 * dt)
             engine.step(a + res, s["kp"], s["kd"])
@@ -475,7 +545,7 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
             forces, other, body_down = engine.contacts()
             st = engine.state()
             wrapped = clock.advance(dt, any(f > s["contact_force"] for f in forces))
-            tracker.update(t, st["pos"], forces, st["rpy"], float(st["ang_vel"][1]))
+            tracker.update(t, st["pos"], forces, st["rpy"], float(st["ang_vel"][1]), float(st["lin_vel"][2]))
             machine.update(t, st["lin_vel"][2], forces, wrapped)
             if our_fall is None and other > s["fall_contacts"]:
                 our_fall = t

@@ -160,6 +160,179 @@ class StageMachineMatchesOurs(unittest.TestCase):
         self.assertEqual(transfer.run_bound(old)[3], [1.0, 1.0, 1.0, 1.0])
 
 
+class StageControlMatchesOurs(unittest.TestCase):
+    """`stage_control_dt` and a per-stage `stance_bound_scale` (the `[env]` of
+    assets/train/push-blend-0.8-fast.toml: ±0.15 rad in takeoff feet down or not, ±0.5 rad
+    airborne, 0 feet down elsewhere; 200 Hz in takeoff, 50 Hz elsewhere): the harness's stage,
+    bound and control-step boundaries against our JumpEnv at every physics step of a jump
+    (tests/fixtures/transfer/stages_push_fast.json.gz, crates/rl/examples/trace_stages.rs on
+    the run tests/fixtures/transfer/push-fast with the pen-seed1 policy)."""
+
+    TRACE = os.path.join(FIXTURES, "transfer", "stages_push_fast.json.gz")
+    RUN = os.path.join(FIXTURES, "transfer", "push-fast")
+
+    def run_without(self, key):
+        """A copy of the fixture's run with `key` dropped from its [env] table."""
+        import shutil
+        import tempfile
+        d = tempfile.mkdtemp(prefix="push_fast_")
+        shutil.copy(os.path.join(self.RUN, "main_points.toml"), d)
+        with open(os.path.join(self.RUN, "config.toml")) as f:
+            lines = [ln for ln in f if not ln.startswith(key + " ")]
+        with open(os.path.join(d, "config.toml"), "w") as f:
+            f.writelines(lines)
+        self.addCleanup(shutil.rmtree, d, True)
+        return d
+
+    def test_stage_bound_and_control_steps_agree_at_every_step(self):
+        bad, n, counts = transfer.check_stages(self.TRACE, self.RUN)
+        print(f"stages_push_fast: {n} physics steps, per stage {counts}, {len(bad)} mismatches")
+        self.assertEqual(bad, [])
+        self.assertGreater(n, 5000)
+
+    def test_trace_covers_both_periods_and_every_bound(self):
+        tr = transfer.load_trace(self.TRACE)
+        runs = [tr["stage"][0]] + [b for a, b in zip(tr["stage"], tr["stage"][1:]) if a != b]
+        self.assertEqual("".join(runs), "01230", "takeoff, flight, landing, recovery, takeoff")
+        self.assertEqual(tr["substeps"], [5, 20, 20, 20])
+        starts = [i for i, c in enumerate(tr["control"]) if c == "1"]
+        lengths = {(tr["stage"][i - 1] if i else "0", b - i) for i, b in zip(starts, starts[1:])}
+        self.assertEqual({n for st, n in lengths if st == "0"}, {5})
+        self.assertEqual({n for st, n in lengths if st != "0"}, {20})
+        self.assertEqual({max(tr["bounds"][i]) for i in tr["bound"]}, {0.0, 0.15, 0.5})
+
+    def test_a_run_without_stage_control_dt_is_caught(self):
+        """The check is not vacuous: one 20 ms period everywhere misplaces the control steps."""
+        bad, _, _ = transfer.check_stages(self.TRACE, self.run_without("stage_control_dt"))
+        self.assertTrue(bad)
+        self.assertEqual({b[1] for b in bad}, {"control"})
+
+    def test_a_single_stance_scale_is_caught(self):
+        """... and the stance scale of each stage matters: without it (1 everywhere), the
+        feet-down bound of landing and recovery shows up."""
+        bad, _, _ = transfer.check_stages(self.TRACE, self.run_without("stance_bound_scale"))
+        self.assertTrue(bad)
+        self.assertEqual({b[1] for b in bad}, {"bound"})
+
+    def test_the_run_reads_both_keys(self):
+        env, _ = transfer.run_settings(self.RUN)
+        self.assertEqual(transfer.run_bound(env), (0.5, [1.0, 1.0, 1.0], [1.0, 0.0, 0.0, 0.0],
+                                                   [0.3, 1.0, 1.0, 0.0]))
+        self.assertEqual(transfer.run_periods(env), [0.005, 0.02, 0.02, 0.02])
+        self.assertEqual(J.stage_substeps(0.02, 1e-3, transfer.run_periods(env)), [5, 20, 20, 20])
+
+
+class OlderConfigs(unittest.TestCase):
+    """A run written before the two keys (one stance number, no stage_control_dt) reads and
+    bounds as before; bad values are refused naming the key."""
+
+    def test_an_old_config_reads_as_before(self):
+        env, _ = transfer.run_settings(os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1"))
+        bound = transfer.run_bound(env)
+        self.assertEqual(bound, (0.5, [1.0, 1.0, 1.0], 0.0, [0.0, 1.0, 1.0, 0.0]))
+        self.assertIsInstance(bound[2], float)
+        self.assertIsNone(transfer.run_periods(env))
+        self.assertEqual(J.stage_substeps(0.02, 1e-3, None), [20, 20, 20, 20])
+        for stage in range(4):
+            for touching in (False, True):
+                want = 0.5 * ((0.0 if touching else 1.0) * [0.0, 1.0, 1.0, 0.0][stage])
+                b = J.joint_bounds(*bound[:3], touching, bound[3][stage], stage)
+                self.assertEqual(b.tolist(), [want] * 12)
+
+    def test_one_number_equals_four_equal_ones(self):
+        for stage in range(4):
+            for touching in (False, True):
+                one = J.joint_bounds(0.3, [1.0, 0.5, 0.25], 0.1, touching, 0.7, stage)
+                four = J.joint_bounds(0.3, [1.0, 0.5, 0.25], [0.1] * 4, touching, 0.7, stage)
+                self.assertEqual(one.tolist(), four.tolist())
+
+    def test_every_committed_run_passes_the_key_check(self):
+        """`check_env` refuses only what the harness cannot run: the no-MPTG ablation and the
+        platform task; every other committed run (and recipe) reads."""
+        import glob
+        import tomllib
+        refused = set()
+        for f in glob.glob(os.path.join(J.ROOT, "results", "**", "config.toml"), recursive=True) + \
+                glob.glob(os.path.join(J.ROOT, "assets", "train", "*.toml")):
+            with open(f, "rb") as fh:
+                env = tomllib.load(fh).get("env", {})
+            try:
+                transfer.check_env(env)
+            except ValueError as e:
+                refused.add(str(e).split(":")[0].split(" =")[0])
+        self.assertEqual(refused, {"[env] action_mode", "[env] platform"})
+        with self.assertRaisesRegex(ValueError, r"\[env\] control_dt = 0.01"):
+            transfer.check_env(dict(control_dt=0.01))
+
+    def test_bad_values_name_the_key(self):
+        for env, key in ((dict(stance_bound_scale=[1.0, 0.0, 2.0, 0.0]), "stance_bound_scale[2]"),
+                         (dict(stance_bound_scale=[1.0, 0.0]), "stance_bound_scale"),
+                         (dict(stance_bound_scale=-0.1), "stance_bound_scale")):
+            with self.assertRaisesRegex(ValueError, key.replace("[", r"\[")):
+                transfer.run_bound(dict(transfer.DEFAULT_ENV, **env))
+        for periods, key in (([0.005, 0.0205, 0.02, 0.02], r"stage_control_dt\[1\]"),
+                             ([0.005, 0.02, 0.02, 0.0], r"stage_control_dt\[3\]"),
+                             ([0.005, 0.02, 0.02], "4 periods")):
+            with self.assertRaisesRegex(ValueError, key):
+                transfer.run_periods(dict(transfer.DEFAULT_ENV, stage_control_dt=periods))
+
+
+class FakeEngine:
+    """An `Engine` that records the PD targets: feet loaded (10 N) for `stance` physics steps,
+    then all in the air rising at 1 m/s."""
+
+    effort = [33.5] * 12
+
+    def __init__(self, stance):
+        self.stance, self.n, self.targets = stance, 0, []
+
+    def place(self, pose, roll, pitch, clearance):
+        self.q = np.asarray(pose, dtype=np.float64)
+
+    def kick(self, lin, ang):
+        pass
+
+    def step(self, targets, kp, kd):
+        self.targets.append(np.asarray(targets, dtype=np.float64))
+        self.n += 1
+
+    def airborne(self):
+        return self.n > self.stance
+
+    def state(self):
+        return dict(pos=[0.0, 0.0, 0.3], quat=[0.0, 0.0, 0.0, 1.0], lin_vel=[0.0, 0.0, 1.0 if self.airborne() else 0.0],
+                    ang_vel=[0.0] * 3, q=self.q, qd=np.zeros(12), tau=np.zeros(12), foot_forces=self.contacts()[0],
+                    rpy=(0.0, 0.0, 0.0))
+
+    def contacts(self):
+        return ([0.0] * 4 if self.airborne() else [10.0] * 4), 0, False
+
+
+class TakeoffOffset(unittest.TestCase):
+    """`takeoff_offset` (assets/train/offset-0.8.toml): added to the prior at every physics
+    step of the takeoff stage and at no other, read from the run and checked."""
+
+    def test_offset_only_in_takeoff(self):
+        prior = J.Prior([0.0, 1.0, 2.0], [0.5, 0.6, 0.5], [-1.0, -1.1, -1.0], 2.0)
+        off = [0.0, -0.075, 0.0] * 2 + [0.0] * 6
+        runs = []
+        for o in (None, off):
+            e = FakeEngine(stance=800)  # 300 settle + 500 takeoff steps on the ground
+            J.run_episode(e, prior, "touchdown", 1.5, 1, J.SETTINGS, time_limit=1.0, takeoff_offset=o)
+            runs.append(np.array(e.targets[300:]))
+        diff = runs[1] - runs[0]
+        # takeoff lasts until the feet have been unloaded for more than 0.1 s (rising)
+        self.assertTrue(np.allclose(diff[:600], off, atol=1e-12), diff[:600].max())
+        self.assertEqual(float(np.abs(diff[605:]).max()), 0.0)
+
+    def test_read_and_checked(self):
+        self.assertEqual(transfer.run_offset(transfer.DEFAULT_ENV), [0.0] * 12)
+        with self.assertRaisesRegex(ValueError, r"takeoff_offset\[3\]"):
+            transfer.run_offset(dict(takeoff_offset=[0.0] * 3 + [float("nan")] + [0.0] * 8))
+        with self.assertRaisesRegex(ValueError, "12 joint offsets"):
+            transfer.run_offset(dict(takeoff_offset=[0.0] * 4))
+
+
 class Tracker(unittest.TestCase):
     def test_touchdown_attitude_is_recorded(self):
         t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])
@@ -209,6 +382,31 @@ class Table(unittest.TestCase):
         self.assertIn("+0.400 / +0.900", rows[1])
 
 
+class PitchRateColumn(unittest.TestCase):
+    def test_the_spin_is_shown_when_the_grid_holds_it(self):
+        """A grid whose summaries hold the first flight's pitch rate gets its column (mean ±
+        std over episodes); grids written before it (the committed tables) do not."""
+        eps = [dict(jumps=[], flights=[dict(pitch_1s=0.4, pitch_2s=0.9, pitch_rate_1s=r, z_1s=4.0, vz_1s=vz)],
+                    survived_ours=False, survived_plain=False, jumps_ours=0, jumps_plain=0, residual_rms=0.0)
+               for r, vz in ((0.4, 1.633), (0.6, -1.0))]
+        cell = dict(controller="MPTG alone", engine="pybullet", summary=transfer.summarise(eps, 2))
+        lines = transfer.table(dict(cells=[cell])).splitlines()
+        self.assertTrue(lines[0].endswith("| flight 1: pitch rate 1 s after lift-off (rad/s) "
+                                          "| flight 1: ballistic apex from 1 s (m) |"), lines[0])
+        self.assertEqual(lines[1].count("|---"), 15)
+        # apexes 4 + 1.633²/(2·1.633) = 4.8165 (rising) and 4 (falling already)
+        self.assertTrue(lines[2].endswith("| +0.500 ± 0.100 | 4.408 |"), lines[2])
+        del cell["summary"]["ballistic_apex_1"]
+        self.assertNotIn("pitch rate", transfer.table(dict(cells=[cell])))
+
+
+class Labels(unittest.TestCase):
+    def test_a_snapshot_is_named_by_its_run_seed_and_step(self):
+        self.assertEqual(transfer.label("/work/runs-push/push-blend-0.8/seed0/policies/policy-0000250880.safetensors"),
+                         "push-blend-0.8 seed0, step 250880")
+        self.assertEqual(transfer.label("../runs-push/push-blend-0.8/seed0/policy.safetensors"), "push-blend-0.8 seed0")
+
+
 class CommittedTables(unittest.TestCase):
     """`--table` rewrites the committed tables from their committed JSONs."""
 
@@ -221,6 +419,21 @@ class CommittedTables(unittest.TestCase):
                 for n in ("mptg", "pen-seed0", "pen-seed1", "pen-seed2")]
         grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("pybullet", "mujoco")]
         with open(os.path.join(d, "table.md")) as f:
+            self.assertEqual(transfer.table(grids, ours), f.read())
+        d = os.path.join(t, "push")
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg", "push-blend-0.8-last", "push-blend-0.8-fast-last", "push-blend-0.8-0000250880",
+                          "push-blend-0.8-fast-0000250880")]
+        with open(os.path.join(d, "table.md")) as f:
+            self.assertEqual(transfer.table(J.load_json(os.path.join(d, "grid.json")), ours), f.read())
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg-push-hold-0.1", "push-hold-0.8-last", "push-hold-0.1-last")]
+        with open(os.path.join(d, "hold-table.md")) as f:
+            self.assertEqual(transfer.table(J.load_json(os.path.join(d, "hold.json")), ours), f.read())
+        ours = [transfer.ours_cell(os.path.join(d, f"ours-{n}.json"))
+                for n in ("mptg-offset-0.8-init", "offset-0.8-init-last", "offset-0.8-last", "offset-0.8-seed1-last", "offset-0.8-seed2-last")]
+        grids = [J.load_json(os.path.join(d, f"{n}.json")) for n in ("offset-init", "offset", "offset-seed1", "offset-seed2")]
+        with open(os.path.join(d, "offset-table.md")) as f:
             self.assertEqual(transfer.table(grids, ours), f.read())
 
 
@@ -300,6 +513,69 @@ class LandingPolicyInAnEngine(unittest.TestCase):
             if r["stage"] in (0, 3) or r["touching"]:
                 self.assertEqual(r["residual"], 0.0, r)
         self.assertGreater(max(r["residual"] for r in log if r["stage"] == 1), 0.0)
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class PushPolicyInAnEngine(unittest.TestCase):
+    """`run_episode` applies both keys in an engine (MuJoCo, elliptic cone): control steps of 5
+    physics steps in takeoff and 20 elsewhere, a residual within ±0.15 rad in takeoff, ±0.5
+    rad airborne, zero feet down outside takeoff and in recovery."""
+
+    def test_periods_and_bounds_per_stage(self):
+        run = os.path.join(FIXTURES, "transfer", "push-fast")
+        env, mp = transfer.run_settings(run)
+        prior = J.Prior.from_file(mp, LUNAR_LEAP)
+        _, points = J.read_main_points(mp)
+        policy = J.Policy(os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1", "policy.safetensors"))
+        e = E.make_engine("mujoco-elliptic", J.SETTINGS)
+        log = []
+        try:
+            out = J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS,
+                                policy, transfer.run_bound(env), env.get("reset", {}), 1000,
+                                stages=env.get("stages"), log=log, stage_control_dt=transfer.run_periods(env))
+        finally:
+            e.close()
+        self.assertEqual(len(out["jumps"]), 1)
+        self.assertTrue({0, 1, 2} <= {r["stage"] for r in log})
+        for a, b in zip(log, log[1:]):
+            self.assertAlmostEqual(b["t"] - a["t"], 0.005 if a["stage"] == 0 else 0.02, places=9)
+            self.assertEqual(a["substeps"], 5 if a["stage"] == 0 else 20)
+        for r in log:
+            limit = 0.15 if r["stage"] == 0 else 0.0 if r["stage"] == 3 or r["touching"] else 0.5
+            self.assertLessEqual(r["residual"], limit + 1e-12, r)
+        self.assertGreater(max(r["residual"] for r in log if r["stage"] == 0), 0.0)
+        self.assertGreater(max(r["residual"] for r in log if r["stage"] == 1), 0.15)
+
+
+@unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class HeldPushInAnEngine(unittest.TestCase):
+    """`hold_residual_in_stage = [true, false, false, false]` (assets/train/push-hold-0.8.toml):
+    one residual per takeoff stage, that of its first control step, in MuJoCo (elliptic)."""
+
+    def test_one_residual_per_takeoff(self):
+        run = os.path.join(FIXTURES, "transfer", "push-fast")
+        env, mp = transfer.run_settings(run)
+        env["hold_residual_in_stage"] = [True, False, False, False]
+        prior = J.Prior.from_file(mp, LUNAR_LEAP)
+        _, points = J.read_main_points(mp)
+        policy = J.Policy(os.path.join(J.ROOT, "results", "learned-landing", "pen-seed1", "policy.safetensors"))
+        e = E.make_engine("mujoco-elliptic", J.SETTINGS)
+        log = []
+        try:
+            J.run_episode(e, prior, "touchdown", points[J.PRE_LANDING_POINT]["t"], 1, J.SETTINGS, policy,
+                          transfer.run_bound(env), env.get("reset", {}), 1000, stages=env.get("stages"), log=log,
+                          stage_control_dt=transfer.run_periods(env), hold_residual_in_stage=transfer.run_hold(env))
+        finally:
+            e.close()
+        takeoff = [r for r in log if r["stage"] == 0]
+        self.assertGreater(len(takeoff), 100)
+        self.assertFalse(takeoff[0]["held"])
+        self.assertTrue(all(r["held"] for r in takeoff[1:]))
+        self.assertEqual({r["residual"] for r in takeoff}, {takeoff[0]["residual"]})
+        self.assertGreater(takeoff[0]["residual"], 0.0)
+        self.assertFalse(any(r["held"] for r in log if r["stage"] != 0))
+        with self.assertRaisesRegex(ValueError, "hold_residual_in_stage"):
+            transfer.run_hold(dict(hold_residual_in_stage=[1, 0, 0, 0]))
 
 
 if __name__ == "__main__":
