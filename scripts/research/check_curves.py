@@ -4,10 +4,10 @@ the old one. Deterministic evaluation return (`charts/eval_return` of each run's
 against the environment step, up to --steps, one line per run, each panel with the prior's
 return (the first evaluation, before the actor moves) as a dashed line:
 
-    python3 scripts/research/check_curves.py --out results/plane_sac/check_50k/curves.png \
-        --panel "default prior, plane_short.toml" results/plane_sac/short_50k \
-        --panel "splayed prior, plane_short.toml" results/plane_sac/short_50k_splay/seed0 results/plane_sac/short_50k_splay/seed1 \
-        --panel "splayed prior, 3m-drl-splay.toml" results/3m-drl-splay/stance-s0 ...
+    python3 scripts/research/check_curves.py --out results/history/plane_sac/check_50k/curves.png \
+        --panel "default prior, plane_short.toml" results/history/plane_sac/short_50k \
+        --panel "splayed prior, plane_short.toml" results/history/plane_sac/short_50k_splay/seed0 results/history/plane_sac/short_50k_splay/seed1 \
+        --panel "splayed prior, 3m-drl-splay.toml" results/history/3m-drl-splay/stance-s0 ...
 
 Needs matplotlib and numpy (scripts/research/requirements.txt).
 """

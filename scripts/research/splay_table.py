@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Table of the SAC runs on the splayed prior (results/3m-drl-splay/): per run, the last and
+"""Table of the SAC runs on the splayed prior (results/history/3m-drl-splay/): per run, the last and
 the kept-best policy against MPTG alone on the same unseen episodes (eval --episodes 10 --jumps
 20 --seed 1000), return per episode and per second of episode (episodes end at 20 jumps, so a
 slower gait would collect more steps), apex, distance, falls, residual RMS.
 
-    python3 scripts/research/splay_table.py results/3m-drl-splay > results/3m-drl-splay/table.md
+    python3 scripts/research/splay_table.py results/history/3m-drl-splay > results/history/3m-drl-splay/table.md
 """
 import json
 import os
@@ -39,4 +39,4 @@ def main(root):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "results/3m-drl-splay")
+    main(sys.argv[1] if len(sys.argv) > 1 else "results/history/3m-drl-splay")

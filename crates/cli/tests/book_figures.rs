@@ -65,3 +65,32 @@ fn every_results_folder_has_a_readme_and_is_indexed() {
         }
     }
 }
+
+#[test]
+fn every_history_folder_has_a_readme_and_is_indexed_twice() {
+    let top = std::fs::read_to_string(repo("results/README.md")).unwrap();
+    let index = std::fs::read_to_string(repo("results/history/README.md")).unwrap();
+    let mut folders = 0;
+    for entry in std::fs::read_dir(repo("results/history")).unwrap() {
+        let p = entry.unwrap().path();
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        if !p.is_dir() {
+            assert_eq!(name, "README.md", "a loose file in results/history: {name}");
+            continue;
+        }
+        folders += 1;
+        assert!(
+            p.join("README.md").exists(),
+            "results/history/{name}/ has no README.md"
+        );
+        assert!(
+            index.contains(&format!("[`{name}/`]({name}/README.md)")),
+            "results/history/README.md misses {name}/"
+        );
+        assert!(
+            top.contains(&format!("(history/{name}/README.md)")),
+            "results/README.md misses history/{name}/"
+        );
+    }
+    assert!(folders >= 9, "results/history/ holds {folders} folders");
+}
