@@ -44,6 +44,8 @@ class PyBulletA1:
         self.joints = [names[f"{leg}_{part}_joint"] for leg in LEGS for part in PARTS]
         self.effort = np.array([info[j][10] for j in self.joints])
         self.toes = [links[f"{leg}_toe"] for leg in LEGS]
+        # each leg's calf link -> its toe (the foot sphere fixed to the calf)
+        self.toe_of_link = {links[f"{leg}_lower"]: links[f"{leg}_toe"] for leg in LEGS}
         # trunk, hips and their fixed shoulders: the plain fall rule's bodies
         self.body_links = {-1} | {links[f"{leg}_hip"] for leg in LEGS} | {
             links[f"{leg}_upper_shoulder"] for leg in LEGS if f"{leg}_upper_shoulder" in links}
@@ -109,17 +111,29 @@ class PyBulletA1:
                     foot_forces=self.forces)
 
     def contacts(self):
-        """Bullet also lists manifold points up to its contact threshold above the ground: only a
-        penetrating point (distance < 0) counts as a non-foot contact, as in our simulator."""
-        forces, other, body = [0.0] * 4, 0, False
+        """(foot normal forces (4), non-foot contact points, of which inside a foot sphere,
+        trunk or hip down). Bullet also lists manifold points up to its contact threshold above
+        the ground: only a penetrating point (distance < 0) counts as a non-foot contact, as in
+        our simulator; "inside a foot sphere": the point on the robot lies within the foot
+        sphere of its own leg (a calf box's tip, our `Primitive::inside_foot`)."""
+        forces, other, inside, body = [0.0] * 4, 0, 0, False
         for cp in self.p.getContactPoints(self.robot, self.plane, **self.c):
             if cp[3] in self.toes:
                 forces[self.toes.index(cp[3])] += cp[9]
             elif cp[8] < 0.0:
                 other += 1
+                inside += self._inside_foot(cp[3], cp[5])
                 body |= cp[3] in self.body_links
         self.forces = forces
-        return forces, other, body
+        return forces, other, inside, body
+
+    def _inside_foot(self, link, point):
+        """Whether world `point` on `link` lies inside the foot sphere of that link's leg."""
+        toe = self.toe_of_link.get(link)
+        if toe is None:
+            return False
+        c = self.p.getLinkState(self.robot, toe, computeForwardKinematics=True, **self.c)[4]
+        return float(np.linalg.norm(np.asarray(point) - np.asarray(c))) < TOE_RADIUS
 
 
 def mujoco_model(s, contact="default", urdf=URDF):
@@ -169,6 +183,7 @@ class MuJoCoA1:
                 self.foot_geom[g] = calves.index(m.geom_bodyid[g])
         if sorted(self.foot_geom.values()) != [0, 1, 2, 3]:
             raise RuntimeError(f"MuJoCo model: foot spheres {self.foot_geom}")
+        self.foot_of_body = {int(m.geom_bodyid[g]): g for g in self.foot_geom}
         body_ids = {self.trunk} | {m.body(f"{leg}_hip").id for leg in LEGS}
         self.body_geoms = {g for g in range(m.ngeom) if m.geom_bodyid[g] in body_ids}
         self.tau = np.zeros(12)
@@ -221,8 +236,11 @@ class MuJoCoA1:
                     foot_forces=self.forces)
 
     def contacts(self):
+        """(foot normal forces (4), penetrating non-foot contact points, of which inside a foot
+        sphere of the same body (the contact's point within the sphere: a calf box's tip, our
+        `Primitive::inside_foot`), trunk or hip down)."""
         m, d = self.m, self.d
-        forces, other, body = [0.0] * 4, 0, False
+        forces, other, inside, body = [0.0] * 4, 0, 0, False
         for i in range(d.ncon):
             c = d.contact[i]
             g = c.geom2 if c.geom1 == self.floor else c.geom1
@@ -231,9 +249,11 @@ class MuJoCoA1:
                 forces[self.foot_geom[g]] += self._f6[0]
             elif c.dist < 0.0:
                 other += 1
+                foot = self.foot_of_body.get(int(m.geom_bodyid[g]))
+                inside += foot is not None and float(np.linalg.norm(c.pos - d.geom_xpos[foot])) < TOE_RADIUS
                 body |= g in self.body_geoms
         self.forces = forces
-        return forces, other, body
+        return forces, other, inside, body
 
 
 def make_engine(name, s):

@@ -94,7 +94,7 @@ def record_episode(c, engine, seed):
     and survival under both rules, the deepest foot sinking, what tripped our rule first)."""
     rec = Recorder(E.make_engine(engine, J.SETTINGS))
     try:
-        ep = J.run_episode(rec, c["prior"], "touchdown", c["hold_at"], c["jumps"], J.SETTINGS, c["policy"],
+        ep = J.run_episode(rec, c["prior"], "touchdown", c["hold_at"], c["jumps"], T.episode_settings(c["env"]), c["policy"],
                            T.run_bound(c["env"]), c["env"].get("reset", {}), seed, c["limit"],
                            c["env"].get("stages"), **T.run_keys(c["env"]))
     finally:

@@ -63,6 +63,7 @@ SETTINGS = dict(
     liftoff_time=0.1,
     min_rise=0.02,
     fall_contacts=1,
+    fall_ignores_feet_interior=False,
     velocity_feedforward=True,
 )
 
@@ -481,7 +482,8 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
     stage's first control step until the stage ends (the policy's later actions there have no
     effect, as `JumpEnv::step`); `takeoff_offset` (12 joint offsets, rad) is added to the prior
     at every physics step taken in the takeoff stage (`JumpEnv::prior`). Our fall rule (more than `fall_contacts` penetrating
-    non-foot contact points in a step) is recorded, not stopped at, so that one run reports
+    non-foot contact points in a step, without those inside a foot sphere if `s` sets
+    `fall_ignores_feet_interior`) is recorded, not stopped at, so that one run reports
     survival under both rules. Time is our env's, `steps·dt − t0` (the world's step count
     from the spawn, minus the settle's), so that the stage and jump timers compare the same
     floats as ours. `log`, a list, gets one dict per control step (t at its start, stage,
@@ -506,7 +508,7 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
     machine = StageMachine(stages)
     if any(kick):
         engine.kick(kick[:3], kick[3:])
-    forces, _, _ = engine.contacts()
+    forces = engine.contacts()[0]
     st = engine.state()
     tracker = Tracker(s["contact_force"], s["liftoff_time"], s["min_rise"], st["pos"][:2])
     ff = s["kd"] / s["kp"] if s["velocity_feedforward"] else 0.0
@@ -542,7 +544,9 @@ def run_episode(engine, prior, clock_mode, hold_at, jumps, s, policy=None, bound
             engine.step(a + res, s["kp"], s["kd"])
             k += 1
             t = (settle + k) * dt - t0
-            forces, other, body_down = engine.contacts()
+            forces, other, inside, body_down = engine.contacts()
+            if s.get("fall_ignores_feet_interior", False):
+                other -= inside
             st = engine.state()
             wrapped = clock.advance(dt, any(f > s["contact_force"] for f in forces))
             tracker.update(t, st["pos"], forces, st["rpy"], float(st["ang_vel"][1]), float(st["lin_vel"][2]))

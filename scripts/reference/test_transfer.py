@@ -305,7 +305,41 @@ class FakeEngine:
                     rpy=(0.0, 0.0, 0.0))
 
     def contacts(self):
-        return ([0.0] * 4 if self.airborne() else [10.0] * 4), 0, False
+        return ([0.0] * 4 if self.airborne() else [10.0] * 4), 0, 0, False
+
+
+class CalfTips(FakeEngine):
+    """Feet always loaded and two non-foot contact points from step 400 on, both inside a foot
+    sphere (`inside`) or not."""
+
+    def __init__(self, inside):
+        super().__init__(stance=10 ** 9)
+        self.inside = inside
+
+    def contacts(self):
+        other = 2 if self.n >= 400 else 0
+        return [10.0] * 4, other, other if self.inside else 0, False
+
+
+class FeetInterior(unittest.TestCase):
+    """`fall_ignores_feet_interior` (crates/env/tests/fall_rule.rs): our rule leaves out the
+    non-foot points inside a foot sphere when the run sets it, and only then."""
+
+    def ours(self, inside, flag):
+        prior = J.Prior([0.0, 1.0, 2.0], [0.5, 0.6, 0.5], [-1.0, -1.1, -1.0], 2.0)
+        s = transfer.episode_settings(dict(transfer.DEFAULT_ENV, fall_ignores_feet_interior=flag))
+        return J.run_episode(CalfTips(inside), prior, "touchdown", 1.5, 1, s, time_limit=0.5)["our_fall_t"]
+
+    def test_points_inside_the_feet_count_only_without_the_flag(self):
+        self.assertIsNotNone(self.ours(True, False))
+        self.assertIsNone(self.ours(True, True))
+        self.assertIsNotNone(self.ours(False, True))
+
+    def test_the_flag_is_read_and_checked(self):
+        self.assertFalse(transfer.episode_settings(transfer.DEFAULT_ENV)["fall_ignores_feet_interior"])
+        transfer.check_env(dict(fall_ignores_feet_interior=True))
+        with self.assertRaisesRegex(ValueError, "fall_ignores_feet_interior"):
+            transfer.episode_settings(dict(fall_ignores_feet_interior=1))
 
 
 class TakeoffOffset(unittest.TestCase):

@@ -6,14 +6,15 @@ jumping.py; engines in engines.py).
 A controller is `mptg:RUN` (the run's prior alone) or a policy file. Its run directory's
 config.toml gives the `[env]` settings (action_bound, action_bound_scale, stance_bound_scale,
 stage_bound_scale, `[env.stages]` thresholds, stage_control_dt, hold_residual_in_stage,
-takeoff_offset, time_limit, `[env.reset]` noise; JumpSettings' defaults where absent; any other key is refused
+takeoff_offset, time_limit, fall_ignores_feet_interior, `[env.reset]` noise; JumpSettings' defaults where absent; any other key is refused
 unless at its default, `check_env`) and main_points.toml the prior. `[env.randomisation]` is not applied
 (episodes are unperturbed: pitch_kick 0, as our K = 0 evaluations). Engines: `pybullet`,
 `mujoco-default` (pyramidal cone, solref 0.02), `mujoco-elliptic`, `mujoco-stiff` (solref 0.005).
 
 Per jump: apex, distance, lift-off and touchdown times, trunk roll and pitch at touchdown. Per
 episode: survival under our fall rule (more than one penetrating non-foot contact point in a
-physics step) and a plain one (trunk or hip on the ground, |roll| or |pitch| > 90°).
+physics step; without the points inside a foot sphere if the run sets
+`fall_ignores_feet_interior`) and a plain one (trunk or hip on the ground, |roll| or |pitch| > 90°).
 
 usage:
     python3 scripts/reference/transfer.py --out runs/transfer/grid.json \\
@@ -45,7 +46,8 @@ import jumping as J  # noqa: E402
 # stage_control_dt None: every control step lasts control_dt)
 DEFAULT_ENV = dict(action_bound=0.3, action_bound_scale=[1.0, 1.0, 1.0], stance_bound_scale=1.0,
                    stage_bound_scale=[1.0, 1.0, 1.0, 1.0], time_limit=20.0, stage_control_dt=None,
-                   hold_residual_in_stage=[False, False, False, False], takeoff_offset=[0.0] * 12)
+                   hold_residual_in_stage=[False, False, False, False], takeoff_offset=[0.0] * 12,
+                   fall_ignores_feet_interior=False)
 # `[env]` keys the harness does not apply: allowed only at these values (JumpSettings'
 # defaults); `randomisation` and `reward` are left out on purpose (unperturbed episodes; the
 # reward does not act), any other key is refused
@@ -114,6 +116,14 @@ def run_offset(env):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             raise ValueError(f"takeoff_offset[{k}] = {v!r}: must be finite (rad)")
     return [float(v) for v in off]
+
+
+def episode_settings(env):
+    """`J.SETTINGS` with a run's fall rule (`fall_ignores_feet_interior`, checked boolean)."""
+    flag = env.get("fall_ignores_feet_interior", False)
+    if not isinstance(flag, bool):
+        raise ValueError(f"[env] fall_ignores_feet_interior = {flag!r}: must be true or false")
+    return dict(J.SETTINGS, fall_ignores_feet_interior=flag)
 
 
 def run_keys(env):
@@ -207,7 +217,7 @@ def grid(a):
             for i in range(a.episodes):
                 e = E.make_engine(eng, J.SETTINGS)
                 try:
-                    eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, J.SETTINGS,
+                    eps.append(J.run_episode(e, prior, "touchdown", hold_at, a.jumps, episode_settings(env),
                                              policy, bound, noise, a.seed + i, limit,
                                              env.get("stages"), **keys))
                 finally:

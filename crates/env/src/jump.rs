@@ -425,6 +425,7 @@ impl JumpEnv {
     /// Refreshes `self.state` from the world (after a physics step; the torques are the ones
     /// that step applied).
     fn read_state(&mut self, info: &StepInfo) {
+        let nontactile = self.nontactile(info);
         let (q, v) = (self.world.q(), self.world.v());
         let s = &mut self.state;
         s.t = self.world.time() - self.t0;
@@ -458,7 +459,17 @@ impl JumpEnv {
             .terrain()
             .height_at(s.pos[0], s.pos[1])
             .unwrap_or(0.0);
-        s.nontactile_contacts = info.nontactile_contacts;
+        s.nontactile_contacts = nontactile;
+    }
+
+    /// The non-foot contact points of a physics step that count toward a fall and the
+    /// reward's contact penalty ([`JumpSettings::fall_ignores_feet_interior`]).
+    fn nontactile(&self, info: &StepInfo) -> usize {
+        if self.settings.fall_ignores_feet_interior {
+            info.nontactile_contacts - info.nontactile_inside_feet
+        } else {
+            info.nontactile_contacts
+        }
     }
 
     /// Terrain height under the centroid of the feet in contact (or under the trunk).
@@ -729,7 +740,7 @@ impl Env for JumpEnv {
                 .map(|j| (s.tau[j] * s.qd[j]).abs())
                 .sum::<f64>();
             peak = peak.max(s.total_foot_force());
-            nontactile = nontactile.max(info.nontactile_contacts);
+            nontactile = nontactile.max(self.state.nontactile_contacts);
             let touching = s.foot_contact.iter().any(|&c| c);
             let wrapped = self.clock.advance(dt, touching);
             let sample = StageSample {
@@ -762,7 +773,7 @@ impl Env for JumpEnv {
                 }
             }
             self.stages.update(&sample);
-            if info.nontactile_contacts > self.settings.fall_contacts {
+            if self.state.nontactile_contacts > self.settings.fall_contacts {
                 self.fell = true;
                 self.tracker.fall(self.state.t);
                 break;

@@ -219,6 +219,14 @@ pub struct JumpSettings {
     /// is `terminated` and that control period earns `reward.contact_penalty` (3M-DRL: "more
     /// than one non-foot contact point", for both). Default 1.
     pub fall_contacts: usize,
+    /// Leave out of that count (and of the reward's non-foot contacts) the points whose probe
+    /// lies inside a foot sphere of its link: the A1's calf box ends inside the foot sphere
+    /// (its corners 11 mm from the centre, r = 20 mm), so it meets the ground once that foot
+    /// sinks about 9 mm, as every landing does in MuJoCo's soft default contact or in ours
+    /// with a contact stiffness below about 0.3× (results/transfer/fall-rule/). Default false
+    /// (3M-DRL's count; not written when false).
+    #[serde(skip_serializing_if = "is_false")]
+    pub fall_ignores_feet_interior: bool,
     /// Before t = 0 the robot stands on the MPTG initial posture for this long (s) so that the
     /// episode starts at rest on the ground. Default 0.3 s.
     pub settle_time: f64,
@@ -285,6 +293,7 @@ impl Default for JumpSettings {
             clock: ClockMode::Touchdown,
             time_limit: 20.0,
             fall_contacts: 1,
+            fall_ignores_feet_interior: false,
             settle_time: 0.3,
             spawn_clearance: 2e-3,
             reset: ResetSettings::default(),
@@ -304,6 +313,11 @@ impl Default for JumpSettings {
 /// `takeoff_offset` is left out of a written file when it is all zero.
 fn all_zero(x: &[f64; 12]) -> bool {
     x.iter().all(|&v| v == 0.0)
+}
+
+/// A false flag is left out of a written file.
+fn is_false(x: &bool) -> bool {
+    !*x
 }
 
 /// `hold_residual_in_stage` is left out of a written file when no stage holds.

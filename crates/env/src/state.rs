@@ -41,7 +41,8 @@ pub struct RobotState {
     pub foot_pos: [[f64; 3]; N_FEET],
     /// Terrain height under the trunk origin (m).
     pub ground_height: f64,
-    /// Non-foot contact points in the last physics step.
+    /// Non-foot contact points in the last physics step (without those inside a foot sphere
+    /// under `JumpSettings::fall_ignores_feet_interior`).
     pub nontactile_contacts: usize,
 }
 

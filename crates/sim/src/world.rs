@@ -27,6 +27,10 @@ pub struct Primitive<T: Scalar> {
     pub foot: Option<usize>,
     /// Probe centres, body frame (m).
     pub points: Vec<Vector3<T>>,
+    /// Per probe of a non-foot primitive (points.len(); empty for a foot): the probe centre
+    /// lies inside a foot sphere of the same body (a calf box's tip inside the foot), so it
+    /// meets the ground only once that foot has sunk in.
+    pub inside_foot: Vec<bool>,
     /// Probe radius (m): sphere/capsule radius, 0 for box corners and cylinder rim points.
     pub radius: T,
     /// Bounding sphere centre, body frame (primal, m).
@@ -46,6 +50,9 @@ pub struct StepInfo {
     pub feet_in_contact: usize,
     /// Contact points on non-foot primitives ("nontactile contact"; > 1 means a fall).
     pub nontactile_contacts: usize,
+    /// Of `nontactile_contacts`, the points whose probe lies inside a foot sphere of its body
+    /// ([`Primitive::inside_foot`]).
+    pub nontactile_inside_feet: usize,
     /// Sum of normal forces (N).
     pub normal_force_total: f64,
     /// Deepest penetration among the contacts (m, 0 without contact).
@@ -178,6 +185,7 @@ impl<T: Scalar> World<T> {
                     body: bi,
                     link: col.link.clone(),
                     foot,
+                    inside_foot: Vec::new(),
                     points,
                     radius,
                     bound_center: Vector3::new(c.x.val(), c.y.val(), c.z.val()),
@@ -185,6 +193,7 @@ impl<T: Scalar> World<T> {
                 });
             }
         }
+        mark_probes_inside_feet(&mut primitives);
         let max_contacts: usize = primitives.iter().map(|p| p.points.len()).sum::<usize>()
             * terrain.max_hits_per_probe().max(1);
         let (nq, nv, nb) = (model.nq, model.nv, model.bodies.len());
@@ -396,10 +405,10 @@ impl<T: Scalar> World<T> {
                 continue;
             }
             for (k, p) in prim.points.iter().enumerate() {
-                let pb = p.map(|e| e.val());
-                if self.shadowed_by_foot(prim.body, &pb) {
+                if prim.inside_foot[k] {
                     continue;
                 }
+                let pb = p.map(|e| e.val());
                 let pw = rv * pb + tv;
                 let ground = self.terrain.height_at(pw.x, pw.y).unwrap_or(0.0);
                 let g = pw.z - prim.radius.val() - ground;
@@ -412,13 +421,6 @@ impl<T: Scalar> World<T> {
         lowest
     }
 
-    /// Whether the body-frame point `p` of body `body` lies inside one of its foot spheres.
-    fn shadowed_by_foot(&self, body: usize, p: &Vector3<f64>) -> bool {
-        self.feet.iter().any(|f| {
-            let s = &self.primitives[f.primitive];
-            s.body == body && (s.points[0].map(|e| e.val()) - p).norm() < s.radius.val()
-        })
-    }
     /// Configuration `q` (nq).
     pub fn q(&self) -> &DVector<T> {
         &self.q
@@ -679,7 +681,8 @@ fn detect<T: Scalar>(
             continue;
         }
         let ov = &data.ov[prim.body];
-        for p in &prim.points {
+        for (k, p) in prim.points.iter().enumerate() {
+            let inside_foot = prim.inside_foot.get(k).copied().unwrap_or(false);
             let pw = x.act_point(p);
             terrain.probe(&pw, prim.radius, margin, |hit| {
                 if hit.depth <= T::zero() {
@@ -715,13 +718,37 @@ fn detect<T: Scalar>(
                             f.penetration = hit.depth;
                         }
                     }
-                    None => info.nontactile_contacts += 1,
+                    None => {
+                        info.nontactile_contacts += 1;
+                        info.nontactile_inside_feet += usize::from(inside_foot);
+                    }
                 }
             });
         }
     }
     info.feet_in_contact = feet.iter().filter(|f| f.in_contact).count();
     info
+}
+
+/// Marks each probe of a non-foot primitive whose centre lies inside a foot sphere of the
+/// same body (`|p − c| < r_foot`, body frame).
+fn mark_probes_inside_feet<T: Scalar>(primitives: &mut [Primitive<T>]) {
+    let feet: Vec<(usize, Vector3<f64>, f64)> = primitives
+        .iter()
+        .filter(|p| p.foot.is_some())
+        .map(|p| (p.body, p.points[0].map(|e| e.val()), p.radius.val()))
+        .collect();
+    for prim in primitives.iter_mut().filter(|p| p.foot.is_none()) {
+        prim.inside_foot = prim
+            .points
+            .iter()
+            .map(|p| {
+                let p = p.map(|e| e.val());
+                feet.iter()
+                    .any(|(b, c, rf)| *b == prim.body && (p - c).norm() < *rf)
+            })
+            .collect();
+    }
 }
 
 /// 3×nv Jacobian of the world velocity of the world point `p` fixed to body `b`

@@ -103,3 +103,65 @@ fn nonfoot_gap_gradient_matches_central_differences() {
     let err = w.nonfoot_gap_gradient(&mut vec![0.0; nv - 1]).unwrap_err();
     assert!(err.to_string().contains("nonfoot_gap_gradient"), "{err}");
 }
+
+/// `Primitive::inside_foot` marks the A1's calf-box corners that lie in the foot sphere (the
+/// probes `nonfoot_clearance` skips) and nothing else; a step with the feet sunk 18 mm (MuJoCo's default at a lunar landing) counts
+/// their ground contacts as `nontactile_inside_feet`, every one of its non-foot contacts.
+#[test]
+fn a1_calf_tips_inside_the_feet_are_marked_and_counted_apart() {
+    let model = a1();
+    let nq = model.nq;
+    let mut w = World::new(model, SimSettings::default()).unwrap();
+    let mut marked = 0;
+    for prim in w.primitives() {
+        if prim.foot.is_some() {
+            assert!(prim.inside_foot.is_empty(), "{}", prim.link);
+            continue;
+        }
+        assert_eq!(prim.inside_foot.len(), prim.points.len(), "{}", prim.link);
+        let n = prim.inside_foot.iter().filter(|&&m| m).count();
+        if n > 0 {
+            assert!(prim.link.ends_with("_lower"), "marked on {}", prim.link);
+            let foot = w
+                .primitives()
+                .iter()
+                .find(|f| f.foot.is_some() && f.body == prim.body)
+                .unwrap();
+            for (p, _) in prim
+                .points
+                .iter()
+                .zip(&prim.inside_foot)
+                .filter(|(_, m)| **m)
+            {
+                assert!((p - foot.points[0]).norm() < foot.radius, "{}", prim.link);
+            }
+        }
+        marked += n;
+    }
+    assert_eq!(marked, 16, "four corners of each calf box");
+    let mut q = vec![0.0; nq];
+    q[6] = 1.0;
+    for leg in 0..4 {
+        q[7 + 3 * leg + 1] = 0.9;
+        q[7 + 3 * leg + 2] = -1.8;
+    }
+    // the standing pose's feet touch at z 0.2686; 18 mm lower the calf tips are in the ground
+    q[2] = 0.2686 - 0.018;
+    w.set_state(&q, &vec![0.0; nq - 1], 0.0).unwrap();
+    let targets: Vec<f64> = q[7..].to_vec();
+    let info = w.step(&targets).unwrap();
+    assert!(info.nontactile_contacts > 1, "{info:?}");
+    assert_eq!(
+        info.nontactile_inside_feet, info.nontactile_contacts,
+        "{info:?}"
+    );
+    // standing on the surface: none
+    q[2] = 0.2686;
+    w.set_state(&q, &vec![0.0; nq - 1], 0.0).unwrap();
+    let info = w.step(&targets).unwrap();
+    assert_eq!(
+        (info.nontactile_contacts, info.nontactile_inside_feet),
+        (0, 0),
+        "{info:?}"
+    );
+}
