@@ -22,7 +22,9 @@
 //! knee extended once over its whole range at its effort limit). Mutations are those of
 //! `tune_mptg` (times, x, z of points 2–6, the period, `hip_splay`), scaled by the environment
 //! variable `FRONTIER_STEP` (default 1); `FRONTIER_JUMPS` sets the jumps of a sustained search
-//! episode (default 20; fewer for a cheaper first round).
+//! episode (default 20; fewer for a cheaper first round); `FRONTIER_TEST_SEED` moves the first
+//! seed of `validate` (default [`TEST_SEED`]; e.g. 3000, validation seeds that select a set
+//! before its test on 1000…).
 
 use lunar_env::{Env, JumpEnv, JumpRecord, JumpSettings, ResetSettings, Stats};
 use lunar_model::{BaseKind, JointType, Model};
@@ -235,7 +237,8 @@ struct Validation {
 }
 
 fn validate(points: &MainPoints) -> Result<Validation, String> {
-    let seeds = TEST_SEED..TEST_SEED + TEST_EPISODES;
+    let seed0 = test_seed()?;
+    let seeds = seed0..seed0 + TEST_EPISODES;
     let mut single = JumpEnv::new(settings_for(points, 1)).map_err(|e| e.to_string())?;
     let mut long = JumpEnv::new(settings_for(points, JUMPS)).map_err(|e| e.to_string())?;
     let (mut landed, mut first) = (0, Vec::new());
@@ -293,6 +296,16 @@ fn search_jumps() -> usize {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(JUMPS)
+}
+
+/// The first seed of `validate`: [`TEST_SEED`] unless `FRONTIER_TEST_SEED` sets another.
+fn test_seed() -> Result<u64, String> {
+    match std::env::var("FRONTIER_TEST_SEED") {
+        Err(_) => Ok(TEST_SEED),
+        Ok(v) => v
+            .parse()
+            .map_err(|_| format!("FRONTIER_TEST_SEED `{v}` is not a seed (an unsigned integer)")),
+    }
 }
 
 fn load(path: &str) -> MainPoints {

@@ -1,0 +1,58 @@
+"""Tests of push_angle_sweep.py's pure parts: the turn of a main point and the declared rule."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from push_angle_sweep import pick, turn_point  # noqa: E402
+
+POINTS = {"period": 3.0, "interpolant": "pchip", "hip_splay": 0.1,
+          "point": [{"t": 0.0, "x": 0.0, "z": -0.25}, {"t": 0.5, "x": -0.1633, "z": -0.3194}]}
+
+
+class TurnPoint(unittest.TestCase):
+    def test_zero_turn_is_the_identity(self):
+        p = turn_point(POINTS, 1, 0.0)["point"][1]
+        self.assertAlmostEqual(p["x"], -0.1633, places=12)
+        self.assertAlmostEqual(p["z"], -0.3194, places=12)
+
+    def test_turn_keeps_the_distance_and_moves_the_foot_back(self):
+        p = turn_point(POINTS, 1, -0.08)["point"][1]
+        self.assertAlmostEqual(math.hypot(p["x"], p["z"]), math.hypot(-0.1633, -0.3194), places=12)
+        self.assertLess(p["x"], -0.1633)
+        self.assertAlmostEqual(math.atan2(p["x"], -p["z"]) - math.atan2(-0.1633, 0.3194), -0.08, places=12)
+
+    def test_other_points_and_the_input_are_untouched(self):
+        out = turn_point(POINTS, 1, -0.1)
+        self.assertEqual(out["point"][0], POINTS["point"][0])
+        self.assertEqual(POINTS["point"][1], {"t": 0.5, "x": -0.1633, "z": -0.3194})
+        self.assertEqual(out["period"], 3.0)
+
+    def test_bad_index_names_it(self):
+        with self.assertRaisesRegex(ValueError, "index 2"):
+            turn_point(POINTS, 2, 0.1)
+
+
+def row(name, alpha, theta, sustained, apex, single_landed=10, first=6.0):
+    return {"name": name, "alpha": alpha, "theta": theta, "sustained": sustained, "apex": apex,
+            "single_landed": single_landed, "single_first_apex": first}
+
+
+class Rule(unittest.TestCase):
+    def test_sustained_needs_ten_of_ten_then_the_highest_apex(self):
+        rows = [row("a", 0.1, -0.08, 10, 6.03), row("b", 0.2, -0.1, 9, 6.5), row("c", 0.3, -0.12, 10, 6.1)]
+        self.assertEqual(pick(rows, "sustained")["name"], "c")
+
+    def test_ties_go_to_the_smaller_turn_then_the_smaller_blend(self):
+        rows = [row("a", 0.2, -0.1, 10, 6.0), row("b", 0.3, -0.04, 10, 6.0), row("c", 0.1, -0.04, 10, 6.0)]
+        self.assertEqual(pick(rows, "sustained")["name"], "c")
+
+    def test_single_push_rule_and_none_when_nothing_qualifies(self):
+        rows = [row("a", 0.1, 0.0, 0, 6.0, 10, 6.7), row("b", 0.2, 0.0, 10, 6.0, 9, 7.0)]
+        self.assertEqual(pick(rows, "single")["name"], "a")
+        self.assertIsNone(pick([row("a", 0.1, 0.0, 3, 6.0)], "sustained"))
+
+
+if __name__ == "__main__":
+    unittest.main()
