@@ -7,7 +7,10 @@ foot backwards, so the push points further forward), and test MPTG alone with
 `open_loop_frontier validate` (the recipes' reset noise, single push and 20 jumps, 10 episodes).
 
     python3 scripts/research/push_angle_sweep.py OUT [--alphas ...] [--thetas ...]
-        [--frontier target/release/examples/open_loop_frontier]
+        [--merge EARLIER_OUT ...] [--frontier target/release/examples/open_loop_frontier]
+
+--merge pools an earlier sweep's validated sets (its sweep.csv and sets/) with this one's before
+the picks, so that a grid extended after a first sweep is picked over the union by the same rule.
 
 Why (measured before this script, a hand probe on the headline's prior blend-0.1, unseen seeds
 1000-1009): turning its push end by -0.08 rad keeps the first apex (6.034 m against 6.052 m),
@@ -83,6 +86,23 @@ def pick(rows, protocol):
     return min(ok, key=key) if ok else None
 
 
+def read_sweep(directory):
+    """An earlier sweep's rows (sweep.csv), typed as this script writes them, with their `dir`."""
+    ints, floats = ("single_landed", "sustained"), ("alpha", "theta", "single_first_apex",
+                                                     "jumps_per_episode", "apex", "apex_std", "distance")
+    rows = []
+    with open(os.path.join(directory, "sweep.csv"), newline="") as f:
+        for r in csv.DictReader(f):
+            r["valid"] = r["valid"] == "True"
+            for k in ints:
+                r[k] = int(r[k]) if r.get(k) else None
+            for k in floats:
+                r[k] = float(r[k]) if r.get(k) else None
+            r["dir"] = directory
+            rows.append(r)
+    return rows
+
+
 def load(path):
     with open(path, "rb") as f:
         return tomllib.load(f)
@@ -93,6 +113,7 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--alphas", type=float, nargs="+", default=ALPHAS)
     ap.add_argument("--thetas", type=float, nargs="+", default=THETAS)
+    ap.add_argument("--merge", nargs="*", default=[], help="earlier sweep directories to pool")
     ap.add_argument("--frontier", default="target/release/examples/open_loop_frontier")
     a = ap.parse_args()
     sets = os.path.join(a.out, "sets")
@@ -109,7 +130,7 @@ def main():
             with open(tp, "w") as f:
                 f.write(to_toml(pts, header))
             v, line = validate(a.frontier, tp, os.path.join(sets, name + ".val.json"), VALIDATION_SEED)
-            row = {"name": name, "alpha": alpha, "theta": theta, "valid": v is not None}
+            row = {"name": name, "alpha": alpha, "theta": theta, "valid": v is not None, "dir": a.out}
             if v:
                 row.update(single_landed=v["single_landed"], single_first_apex=v["single_first_apex"]["mean"],
                            sustained=v["sustained"], jumps_per_episode=v["jumps_per_episode"],
@@ -119,17 +140,17 @@ def main():
     fields = ["name", "alpha", "theta", "valid", "single_landed", "single_first_apex", "sustained",
               "jumps_per_episode", "apex", "apex_std", "distance"]
     with open(os.path.join(a.out, "sweep.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
-    valid = [r for r in rows if r["valid"]]
+    valid = [r for r in rows if r["valid"]] + [r for d in a.merge for r in read_sweep(d) if r["valid"]]
     picks = {"rule": "module doc of scripts/research/push_angle_sweep.py", "validation_seed": VALIDATION_SEED}
     for protocol in ("sustained", "single"):
         r = pick(valid, protocol)
         if r is None:
             picks[protocol] = None
             continue
-        src = os.path.join(sets, r["name"] + ".toml")
+        src = os.path.join(r["dir"], "sets", r["name"] + ".toml")
         dst = os.path.join(a.out, protocol + ".toml")
         with open(src) as f, open(dst, "w") as g:
             g.write(f.read())
@@ -138,7 +159,8 @@ def main():
             v, line = validate(a.frontier, dst, os.path.join(a.out, f"{protocol}.test{seed}.json"), seed)
             tests[str(seed)] = v
             print(f"{protocol} pick {r['name']}, test seeds {seed}: {line}", flush=True)
-        picks[protocol] = {"set": r["name"], "validation": r, "tests": tests}
+        picks[protocol] = {"set": os.path.join(r["dir"], "sets", r["name"] + ".toml"), "validation": r,
+                           "tests": tests}
     with open(os.path.join(a.out, "picks.json"), "w") as f:
         json.dump(picks, f, indent=2)
 

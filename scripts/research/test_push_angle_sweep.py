@@ -5,7 +5,10 @@ import sys
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from push_angle_sweep import pick, turn_point  # noqa: E402
+import csv  # noqa: E402
+import tempfile  # noqa: E402
+
+from push_angle_sweep import pick, read_sweep, turn_point  # noqa: E402
 
 POINTS = {"period": 3.0, "interpolant": "pchip", "hip_splay": 0.1,
           "point": [{"t": 0.0, "x": 0.0, "z": -0.25}, {"t": 0.5, "x": -0.1633, "z": -0.3194}]}
@@ -52,6 +55,24 @@ class Rule(unittest.TestCase):
         rows = [row("a", 0.1, 0.0, 0, 6.0, 10, 6.7), row("b", 0.2, 0.0, 10, 6.0, 9, 7.0)]
         self.assertEqual(pick(rows, "single")["name"], "a")
         self.assertIsNone(pick([row("a", 0.1, 0.0, 3, 6.0)], "sustained"))
+
+
+class Merge(unittest.TestCase):
+    def test_an_earlier_sweep_reads_back_typed_and_pools_into_the_rule(self):
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["name", "alpha", "theta", "valid", "single_landed", "single_first_apex", "sustained",
+                            "jumps_per_episode", "apex", "apex_std", "distance"])
+                w.writerow(["a0.2_t-0.16", "0.2", "-0.16", "True", "10", "6.058", "10", "20.0", "6.063", "0.001", "5.387"])
+                w.writerow(["a0.3_t0", "0.3", "0.0", "False", "", "", "", "", "", "", ""])
+            rows = read_sweep(d)
+        self.assertEqual([r["valid"] for r in rows], [True, False])
+        self.assertEqual(rows[0]["sustained"], 10)
+        self.assertIsNone(rows[1]["apex"])
+        self.assertEqual(rows[0]["dir"], d)
+        pool = [row("x", 0.1, -0.08, 10, 6.034)] + [r for r in rows if r["valid"]]
+        self.assertEqual(pick(pool, "sustained")["name"], "a0.2_t-0.16")
 
 
 if __name__ == "__main__":
