@@ -9,6 +9,9 @@ foot backwards, so the push points further forward), and test MPTG alone with
     python3 scripts/research/push_angle_sweep.py OUT [--alphas ...] [--thetas ...]
         [--merge EARLIER_OUT ...] [--frontier target/release/examples/open_loop_frontier]
 
+    python3 scripts/research/push_angle_sweep.py --table SWEEP_DIR [SWEEP_DIR ...] > table.md
+
+--table prints the grid (blend x turn) of the sweeps' validation figures as markdown.
 --merge pools an earlier sweep's validated sets (its sweep.csv and sets/) with this one's before
 the picks, so that a grid extended after a first sweep is picked over the union by the same rule.
 
@@ -103,6 +106,30 @@ def read_sweep(directory):
     return rows
 
 
+def table(rows):
+    """Markdown grid: a row per ALPHA, a column per THETA; a cell is `S apex` (20 jumps in 10/10),
+    `n/10 apex` (fewer), `refused` (IK out of range); later sweeps' cells replace earlier ones."""
+    cells = {(r["alpha"], r["theta"]): r for r in rows}
+    alphas = sorted({a for a, _ in cells})
+    thetas = sorted({t for _, t in cells}, reverse=True)
+    out = ["| blend \\ turn (rad) | " + " | ".join(f"{t:g}" for t in thetas) + " |",
+           "|---|" + "---|" * len(thetas)]
+    for a in alphas:
+        line = []
+        for t in thetas:
+            r = cells.get((a, t))
+            if r is None:
+                line.append("")
+            elif not r["valid"]:
+                line.append("refused")
+            elif r["sustained"] == 10:
+                line.append(f"**S {r['apex']:.3f}**")
+            else:
+                line.append(f"{r['sustained']}/10, {r['jumps_per_episode']:.1f} j, {r['apex']:.2f}")
+        out.append(f"| {a:g} | " + " | ".join(line) + " |")
+    return "\n".join(out)
+
+
 def load(path):
     with open(path, "rb") as f:
         return tomllib.load(f)
@@ -110,12 +137,18 @@ def load(path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("out")
+    ap.add_argument("out", nargs="?")
+    ap.add_argument("--table", nargs="+", metavar="SWEEP_DIR", help="print the grid of these sweeps and exit")
     ap.add_argument("--alphas", type=float, nargs="+", default=ALPHAS)
     ap.add_argument("--thetas", type=float, nargs="+", default=THETAS)
     ap.add_argument("--merge", nargs="*", default=[], help="earlier sweep directories to pool")
     ap.add_argument("--frontier", default="target/release/examples/open_loop_frontier")
     a = ap.parse_args()
+    if a.table:
+        print(table([r for d in a.table for r in read_sweep(d)]))
+        return
+    if not a.out:
+        ap.error("OUT is needed unless --table")
     sets = os.path.join(a.out, "sets")
     os.makedirs(sets, exist_ok=True)
     base_a, base_b = load(f"{FRONTIER}/sustained-r3.toml"), load(f"{FRONTIER}/single-r2.toml")

@@ -8,7 +8,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import csv  # noqa: E402
 import tempfile  # noqa: E402
 
-from push_angle_sweep import pick, read_sweep, turn_point  # noqa: E402
+from push_angle_sweep import pick, read_sweep, table, turn_point  # noqa: E402
 
 POINTS = {"period": 3.0, "interpolant": "pchip", "hip_splay": 0.1,
           "point": [{"t": 0.0, "x": 0.0, "z": -0.25}, {"t": 0.5, "x": -0.1633, "z": -0.3194}]}
@@ -55,6 +55,17 @@ class Rule(unittest.TestCase):
         rows = [row("a", 0.1, 0.0, 0, 6.0, 10, 6.7), row("b", 0.2, 0.0, 10, 6.0, 9, 7.0)]
         self.assertEqual(pick(rows, "single")["name"], "a")
         self.assertIsNone(pick([row("a", 0.1, 0.0, 3, 6.0)], "sustained"))
+
+
+class Table(unittest.TestCase):
+    def test_cells_mark_sustained_partial_and_refused_sets(self):
+        rows = [dict(row("a", 0.1, 0.0, 10, 6.0312), valid=True, jumps_per_episode=20.0),
+                dict(row("b", 0.1, -0.1, 3, 5.5), valid=True, jumps_per_episode=7.25),
+                {"name": "c", "alpha": 0.2, "theta": 0.0, "valid": False}]
+        lines = table(rows).splitlines()
+        self.assertEqual(lines[0], "| blend \\ turn (rad) | 0 | -0.1 |")
+        self.assertEqual(lines[2], "| 0.1 | **S 6.031** | 3/10, 7.2 j, 5.50 |")
+        self.assertEqual(lines[3], "| 0.2 | refused |  |")
 
 
 class Merge(unittest.TestCase):
