@@ -109,7 +109,7 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
         "| **ours, selected** | mean over 3 seeds (every jump pooled) | 3/3 |",
         "| **ours, last** | mean over 3 seeds (every jump pooled) | 3/3 |",
         "| MPTG alone | the learners' prior (every seed) | 1/1 |",
-        "| MPTG alone, best sustained open loop | `blend-0.02.toml` | 1/1 |",
+        "| MPTG alone, best sustained open loop | `sustained.toml` | 1/1 |",
         "## Table 3 — platform",
         "| 3M-DRL (paper) | one run | 1 m (the paper's) | ✓ | ✓ | ✓ | – | – |",
         "| 3M-DRL (paper) | – | 1.5 m | not in the paper |",
