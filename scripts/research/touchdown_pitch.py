@@ -53,13 +53,14 @@ def main():
     w.writerow(["set", "apex", "distance", "touchdown_pitch"])
     with tempfile.TemporaryDirectory() as work:
         for p in a.sets:
+            name = os.path.basename(p).removesuffix(".toml")
             try:
                 r = first_jump(a.bin, p, a.seed, work)
-            except subprocess.CalledProcessError:
-                r = "refused"
-            name = os.path.basename(p)[:-5] if p.endswith(".toml") else p
-            if r is None or r == "refused":
-                w.writerow([name, r or "no jump", "", ""])
+            except subprocess.CalledProcessError:  # the set's IK leaves a joint's range
+                w.writerow([name, "refused", "", ""])
+                continue
+            if r is None:
+                w.writerow([name, "no jump", "", ""])
             else:
                 w.writerow([name, f"{r[0]:.4f}", f"{r[1]:.4f}", f"{r[2]:+.4f}"])
 
