@@ -514,14 +514,23 @@ fn load(args: &EvalArgs) -> Result<Policy> {
 }
 
 /// MPTG alone (zero residual) on the main points of `main_points` instead of the run's, on the
-/// run's task settings (with `--settings`) and the episodes of `args`: an open loop evaluated
-/// on the same episodes as a learner (`reproduce`'s best sustained open loop). The run must
-/// train one jump task. Writes nothing.
-pub fn prior_alone(args: &EvalArgs, main_points: &Path) -> Result<JumpSummary> {
+/// run's task settings (with `--settings`, then `settings` merged on top: e.g. the open loop's
+/// own PD gains and takeoff offset) and the episodes of `args`: an open loop evaluated on the
+/// same episodes as a learner (`reproduce`'s best sustained open loop). The run must train one
+/// jump task. Writes nothing.
+pub fn prior_alone(
+    args: &EvalArgs,
+    main_points: &Path,
+    settings: Option<&Path>,
+) -> Result<JumpSummary> {
     if args.episodes == 0 || args.jumps == 0 {
         bail!("--episodes and --jumps must be > 0");
     }
-    let policy = load(args)?;
+    let mut policy = load(args)?;
+    if let Some(path) = settings {
+        override_env(&mut policy, path)
+            .with_context(|| format!("the open loop's settings {}", path.display()))?;
+    }
     let &[task] = jump_tasks(&policy.config.task)? else {
         bail!(
             "{}: the open loop is run on a one-task jump run, not task `{}`",

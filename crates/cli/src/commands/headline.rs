@@ -22,7 +22,7 @@ pub const HEADLINE_FILE: &str = "headline.toml";
 #[derive(Debug, Clone)]
 pub enum Headline {
     /// Per seed, a plane run and a platform run.
-    Split(Split),
+    Split(Box<Split>),
     /// One run per seed on both tasks (the legacy form, `reproduce --runs`).
     Runs(Vec<PathBuf>),
 }
@@ -50,6 +50,10 @@ pub struct PlaneSpec {
     pub settings: PathBuf,
     /// Main points of the best sustained open loop, run by MPTG alone on the same episodes.
     pub open_loop: PathBuf,
+    /// Task settings of that open loop merged onto the plane runs' (e.g. its PD gains and
+    /// takeoff offset); none: the runs' own.
+    #[serde(default)]
+    pub open_loop_settings: Option<PathBuf>,
     /// The selection rule of `plane_selected`, in words, and where it was declared.
     pub selection: String,
 }
@@ -189,7 +193,7 @@ impl HeadlineFile {
                     .collect::<Result<_>>()?;
                 Ok(Headline::Runs(runs))
             }
-            (None, _) => Ok(Headline::Split(self.split(file, base)?)),
+            (None, _) => Ok(Headline::Split(Box::new(self.split(file, base)?))),
         }
     }
 
@@ -205,6 +209,9 @@ impl HeadlineFile {
         };
         plane.settings = existing(base, &plane.settings, "plane.settings", false)?;
         plane.open_loop = existing(base, &plane.open_loop, "plane.open_loop", false)?;
+        if let Some(p) = &plane.open_loop_settings {
+            plane.open_loop_settings = Some(existing(base, p, "plane.open_loop_settings", false)?);
+        }
         if platform.boxes.is_empty() {
             bail!("`platform.boxes` is empty");
         }
@@ -370,6 +377,13 @@ platform_policy = "platform/policy.safetensors"
             (
                 GOOD.replace("open_loop = \"mp.toml\"", "open_loop = \"no.toml\""),
                 "plane.open_loop",
+            ),
+            (
+                GOOD.replace(
+                    "open_loop = \"mp.toml\"",
+                    "open_loop = \"mp.toml\"\nopen_loop_settings = \"none.toml\"",
+                ),
+                "plane.open_loop_settings",
             ),
             (
                 GOOD.replace(

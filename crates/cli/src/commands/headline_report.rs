@@ -133,6 +133,7 @@ pub fn evaluate(
             prior_alone(
                 &eval_args(&jobs[0], ep, true, overwrite),
                 &h.plane.open_loop,
+                h.plane.open_loop_settings.as_deref(),
             )
             .with_context(|| format!("the open loop {}", h.plane.open_loop.display()))
         },
@@ -397,15 +398,18 @@ fn plane_table(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Ep
             &format!("{ret:.0}"),
         );
     }
-    let file = h
-        .plane
-        .open_loop
-        .file_name()
-        .map_or_else(String::new, |n| n.to_string_lossy().into());
+    let name = |p: &Path| {
+        p.file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into())
+    };
+    let mut file = format!("`{}`", name(&h.plane.open_loop));
+    if let Some(st) = &h.plane.open_loop_settings {
+        file += &format!(" with `{}`", name(st));
+    }
     plane_row(
         &mut s,
         "MPTG alone, best sustained open loop",
-        &format!("`{file}`"),
+        &file,
         open_loop,
         "",
     );
