@@ -3,8 +3,11 @@
 (hip, thigh, knee), trunk-FRAME origin, not an inertial frame).
 
 MuJoCo contact settings (`CONTACTS`): `default` (pyramidal cone, solref 0.02), `elliptic`
-(elliptic cone), `stiff` (pyramidal, solref 0.005). MuJoCo combines friction by the maximum,
-so every geom gets μ; PyBullet multiplies, so the plane gets μ and every link 1.0.
+(elliptic cone), `stiff` (pyramidal, solref 0.005), and two probes of the pyramidal cone that
+the default grid (`ENGINES`) leaves out: `noslip` (pyramidal with MuJoCo's no-slip
+post-solver, 10 iterations) and `mu1.41` (pyramidal with μ × √2, the circumscribed pyramid's
+friction on the diagonals). MuJoCo combines friction by the maximum, so every geom gets μ;
+PyBullet multiplies, so the plane gets μ and every link 1.0.
 """
 import math
 
@@ -16,6 +19,8 @@ CONTACTS = {
     "default": dict(cone="pyramidal", solref=None),
     "elliptic": dict(cone="elliptic", solref=None),
     "stiff": dict(cone="pyramidal", solref=0.005),
+    "noslip": dict(cone="pyramidal", solref=None, noslip_iterations=10),
+    "mu1.41": dict(cone="pyramidal", solref=None, friction_scale=math.sqrt(2.0)),
 }
 
 
@@ -148,13 +153,15 @@ def mujoco_model(s, contact="default", urdf=URDF):
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
     spec.option.cone = (mujoco.mjtCone.mjCONE_ELLIPTIC if cfg["cone"] == "elliptic"
                         else mujoco.mjtCone.mjCONE_PYRAMIDAL)
+    spec.option.noslip_iterations = cfg.get("noslip_iterations", 0)
+    mu = s["friction"] * cfg.get("friction_scale", 1.0)
     for g in spec.geoms:
-        g.friction = [s["friction"], g.friction[1], g.friction[2]]
+        g.friction = [mu, g.friction[1], g.friction[2]]
         g.contype, g.conaffinity = 1, 2  # robot–robot pairs never collide (as ours)
         if cfg["solref"] is not None:
             g.solref = [cfg["solref"], 1.0]
     floor = spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 1], name="floor")
-    floor.friction = [s["friction"], 0.005, 0.0001]
+    floor.friction = [mu, 0.005, 0.0001]
     floor.contype, floor.conaffinity = 2, 1
     if cfg["solref"] is not None:
         floor.solref = [cfg["solref"], 1.0]
@@ -265,4 +272,5 @@ def make_engine(name, s):
     raise ValueError(f"unknown engine {name!r}: pybullet or mujoco-{{{', '.join(CONTACTS)}}}")
 
 
-ENGINES = ["pybullet"] + [f"mujoco-{c}" for c in CONTACTS]
+# the default grid: PyBullet and MuJoCo's three settings (the probes are run by name)
+ENGINES = ["pybullet", "mujoco-default", "mujoco-elliptic", "mujoco-stiff"]

@@ -487,6 +487,30 @@ class Regressions(unittest.TestCase):
 
 
 @unittest.skipUnless(os.path.exists(LUNAR_LEAP) or os.environ.get("CI"), "needs target/release/lunar-leap")
+class ContactProbes(unittest.TestCase):
+    """The pyramidal-cone probes set what they name, and the default grid leaves them out."""
+
+    def test_the_default_grid_is_the_four_engines(self):
+        self.assertEqual(E.ENGINES, ["pybullet", "mujoco-default", "mujoco-elliptic", "mujoco-stiff"])
+
+    def test_noslip_and_friction_scale(self):
+        mu = J.SETTINGS["friction"]
+        base, _ = E.mujoco_model(J.SETTINGS, "default")
+        noslip, _ = E.mujoco_model(J.SETTINGS, "noslip")
+        wide, _ = E.mujoco_model(J.SETTINGS, "mu1.41")
+        self.assertEqual(base.opt.noslip_iterations, 0)
+        self.assertEqual(noslip.opt.noslip_iterations, 10)
+        self.assertEqual(wide.opt.cone, base.opt.cone)
+        np.testing.assert_allclose(base.geom_friction[:, 0], mu)
+        np.testing.assert_allclose(noslip.geom_friction[:, 0], mu)
+        np.testing.assert_allclose(wide.geom_friction[:, 0], mu * math.sqrt(2.0))
+
+    def test_probes_are_engines_by_name(self):
+        self.assertIsInstance(E.make_engine("mujoco-noslip", J.SETTINGS), E.MuJoCoA1)
+        with self.assertRaisesRegex(ValueError, "mujoco-nope"):
+            E.make_engine("mujoco-nope", J.SETTINGS)
+
+
 class MuJoCoJumps(unittest.TestCase):
     """MPTG alone's first jump in MuJoCo (elliptic cone) against the PyBullet fixture."""
 
