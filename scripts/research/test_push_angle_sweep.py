@@ -8,7 +8,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import csv  # noqa: E402
 import tempfile  # noqa: E402
 
-from push_angle_sweep import pick, read_sweep, table, turn_point  # noqa: E402
+import subprocess  # noqa: E402
+
+from push_angle_sweep import pick, read_sweep, table, turn_point, validate  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+FRONTIER = os.path.join(ROOT, "target", "release", "examples", "open_loop_frontier")
+SPLAY = os.path.join(ROOT, "assets", "mptg", "splay.toml")
 
 POINTS = {"period": 3.0, "interpolant": "pchip", "hip_splay": 0.1,
           "point": [{"t": 0.0, "x": 0.0, "z": -0.25}, {"t": 0.5, "x": -0.1633, "z": -0.3194}]}
@@ -84,6 +90,29 @@ class Merge(unittest.TestCase):
         self.assertEqual(rows[0]["dir"], d)
         pool = [row("x", 0.1, -0.08, 10, 6.034)] + [r for r in rows if r["valid"]]
         self.assertEqual(pick(pool, "sustained")["name"], "a0.2_t-0.16")
+
+
+
+@unittest.skipUnless(os.path.exists(FRONTIER) or os.environ.get("CI"),
+                     "needs target/release/examples/open_loop_frontier (cargo test --release builds it)")
+class FrontierTestSeed(unittest.TestCase):
+    """`open_loop_frontier validate` reads FRONTIER_TEST_SEED: the validation seeds move, and a
+    bad value is an error naming it, with nothing written."""
+
+    def test_the_seeds_move(self):
+        with tempfile.TemporaryDirectory() as d:
+            v, _ = validate(FRONTIER, SPLAY, os.path.join(d, "v.json"), 3000)
+        self.assertEqual(v["seeds"], [3000, 3009])
+        self.assertEqual(v["sustained"], 10)
+
+    def test_a_bad_seed_names_the_variable(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "v.json")
+            r = subprocess.run([FRONTIER, "validate", SPLAY, out], capture_output=True, text=True,
+                               env=dict(os.environ, FRONTIER_TEST_SEED="3e3"))
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("FRONTIER_TEST_SEED `3e3` is not a seed", r.stderr)
+            self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":

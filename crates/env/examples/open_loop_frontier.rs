@@ -308,6 +308,12 @@ fn test_seed() -> Result<u64, String> {
     }
 }
 
+/// Prints `msg` and exits with status 2 (a failed mode is an error to the calling script).
+fn fail(msg: &str) -> ! {
+    eprintln!("{msg}");
+    std::process::exit(2)
+}
+
 fn load(path: &str) -> MainPoints {
     match path {
         "-" => MainPoints::from_toml_file("assets/mptg/splay.toml"),
@@ -375,15 +381,17 @@ fn main() {
                         std::fs::write(out, json).expect("write the validation");
                     }
                 }
-                Err(e) => eprintln!("validation failed: {e}"),
+                Err(e) => fail(&format!("validation failed: {e}")),
             }
         }
         "bound" => match bound() {
             Ok((work, weight, apex)) => println!(
                 "knee work bound: {work:.0} J over a weight of {weight:.2} N: apex ≤ {apex:.2} m"
             ),
-            Err(e) => eprintln!("bound: {e}"),
+            Err(e) => fail(&format!("bound: {e}")),
         },
-        other => eprintln!("unknown mode {other}: sustained | single | validate | bound"),
+        other => fail(&format!(
+            "unknown mode {other}: sustained | single | validate | bound"
+        )),
     }
 }
