@@ -367,6 +367,35 @@ class TakeoffOffset(unittest.TestCase):
             transfer.run_offset(dict(takeoff_offset=[0.0] * 4))
 
 
+class PdGains(unittest.TestCase):
+    """A run's `[env.sim.actuation]` kp/kd (assets/train/damped-0.8.toml) reach the episode's
+    PD; what the harness cannot apply is refused by name."""
+
+    def test_default_and_the_runs_gains(self):
+        self.assertEqual(transfer.run_gains({}), (J.SETTINGS["kp"], J.SETTINGS["kd"]))
+        env = dict(sim=dict(actuation=dict(kp=105.0, kd=10.0,
+                                           gains=[dict(joint="*_hip_joint", kp=105.0, kd=10.0)])))
+        self.assertEqual(transfer.run_gains(env), (105.0, 10.0))
+        s = transfer.episode_settings(env)
+        self.assertEqual((s["kp"], s["kd"]), (105.0, 10.0))
+        transfer.check_env(env)
+
+    def test_the_committed_damped_run_is_read(self):
+        env, _ = transfer.run_settings(os.path.join(J.ROOT, "results", "learned-damped", "seed2"))
+        self.assertEqual(transfer.episode_settings(env)["kd"], 10.0)
+        self.assertEqual(transfer.run_offset(env)[1], -0.095)
+
+    def test_what_cannot_be_applied_is_named(self):
+        cases = [(dict(sim=dict(dt=0.002)), r"\[env.sim\] dt"),
+                 (dict(sim=dict(actuation=dict(clip_to_effort=False))), "clip_to_effort"),
+                 (dict(sim=dict(actuation=dict(kd=-1.0))), "kd = -1.0"),
+                 (dict(sim=dict(actuation=dict(kd=10.0, gains=[dict(joint="*_hip_joint", kp=105.0, kd=1.0)]))),
+                  r"gains\[0\]")]
+        for env, msg in cases:
+            with self.assertRaisesRegex(ValueError, msg):
+                transfer.check_env(env)
+
+
 class Tracker(unittest.TestCase):
     def test_touchdown_attitude_is_recorded(self):
         t = J.Tracker(0.5, 0.1, 0.02, [0.0, 0.0])

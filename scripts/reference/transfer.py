@@ -59,9 +59,11 @@ IGNORED = ("randomisation", "reward")
 def check_env(env):
     """ValueError naming the first `[env]` key of a run that the harness would not apply as
     our JumpEnv does (another value of an `UNAPPLIED` key, or a key it does not know)."""
-    known = set(DEFAULT_ENV) | set(UNAPPLIED) | set(IGNORED) | {"reset", "stages"}
+    known = set(DEFAULT_ENV) | set(UNAPPLIED) | set(IGNORED) | {"reset", "stages", "sim"}
     for key, value in env.items():
-        if key not in known:
+        if key == "sim":
+            run_gains(env)
+        elif key not in known:
             raise ValueError(f"[env] {key}: not applied by the transfer harness")
         if key in UNAPPLIED and value != UNAPPLIED[key]:
             raise ValueError(f"[env] {key} = {value!r}: the harness runs only {UNAPPLIED[key]!r}")
@@ -118,12 +120,38 @@ def run_offset(env):
     return [float(v) for v in off]
 
 
+def run_gains(env):
+    """A run's PD gains (kp, kd): `J.SETTINGS`' unless `[env.sim.actuation]` sets them. The
+    harness applies one kp and one kd on every joint, so the table may hold only `kp`, `kd`
+    and `gains` entries repeating them; anything else under `[env.sim]` is a ValueError naming
+    it."""
+    sim = env.get("sim", {})
+    for key in sim:
+        if key != "actuation":
+            raise ValueError(f"[env.sim] {key}: not applied by the transfer harness")
+    act = sim.get("actuation", {})
+    for key in act:
+        if key not in ("kp", "kd", "gains"):
+            raise ValueError(f"[env.sim.actuation] {key}: not applied by the transfer harness")
+    gains = {k: act.get(k, J.SETTINGS[k]) for k in ("kp", "kd")}
+    for k, v in gains.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v >= 0.0):
+            raise ValueError(f"[env.sim.actuation] {k} = {v!r}: must be finite and >= 0")
+    for i, g in enumerate(act.get("gains", [])):
+        if {k: g.get(k) for k in ("kp", "kd")} != gains:
+            raise ValueError(f"[env.sim.actuation] gains[{i}] = {g!r}: the harness applies one kp and kd "
+                             f"on every joint ({gains})")
+    return float(gains["kp"]), float(gains["kd"])
+
+
 def episode_settings(env):
-    """`J.SETTINGS` with a run's fall rule (`fall_ignores_feet_interior`, checked boolean)."""
+    """`J.SETTINGS` with a run's fall rule (`fall_ignores_feet_interior`, checked boolean) and
+    PD gains (`run_gains`)."""
     flag = env.get("fall_ignores_feet_interior", False)
     if not isinstance(flag, bool):
         raise ValueError(f"[env] fall_ignores_feet_interior = {flag!r}: must be true or false")
-    return dict(J.SETTINGS, fall_ignores_feet_interior=flag)
+    kp, kd = run_gains(env)
+    return dict(J.SETTINGS, fall_ignores_feet_interior=flag, kp=kp, kd=kd)
 
 
 def run_keys(env):
