@@ -103,6 +103,18 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
         self.assertEqual({r["stage"] for r in tr["steps"]}, {0, 1})
         self.assertTrue(any(acting) and not all(acting))
 
+    def test_damped_trace(self):
+        """A run with its own PD (results/learned-damped/seed2: kd 10 from [env.sim.actuation])
+        matches with that kd, and would not with the harness's default kd 6."""
+        self.check("trace_damped_seed2.json", "results/learned-damped/seed2",
+                   "results/learned-damped/seed2/selected.safetensors")
+        tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_damped_seed2.json"))
+        eff = np.asarray(tr["effort"])
+        worst = max(float(np.max(np.abs(J.pd_torque(J.SETTINGS["kp"], J.SETTINGS["kd"], r["targets"],
+                                                        r["state"]["q"], r["state"]["qd"], eff)
+                                       - np.asarray(r["pd_tau"])))) for r in tr["steps"])
+        self.assertGreater(worst, 1e-3)
+
     def test_trace_covers_stance_and_flight(self):
         tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json"))
         contacts = [any(r["state"]["foot_contact"]) for r in tr["steps"]]

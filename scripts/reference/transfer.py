@@ -361,7 +361,7 @@ def check_trace(trace_path, run, policy_path):
     env, mp_file = run_settings(run)
     policy = J.Policy(policy_path)
     eff = np.asarray(tr["effort"])
-    s = J.SETTINGS
+    s = episode_settings(env)
     worst = dict(obs=0.0, action=0.0, residual=0.0, pd=0.0)
     prev_state, prev_tau, prev_stage = None, None, 0
     stage_scale = tr.get("stage_bound_scale", [1.0] * 4)
