@@ -109,9 +109,12 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
         "| **ours, selected** | mean over 3 seeds (every jump pooled) | 3/3 |",
         "| **ours, last** | mean over 3 seeds (every jump pooled) | 3/3 |",
         "| MPTG alone | the learners' prior (every seed) | 1/1 |",
-        // the open loop's own settings (kd 10, a takeoff offset) applied: without them its
-        // first push reaches 6.669 m
-        "| MPTG alone, best sustained open loop | `pick.toml` with `pick.settings.toml` | 1/1 | 1.0 | 6.646 ± 0.000",
+        "| MPTG alone, best sustained open loop | `sustained.toml` | 1/1 |",
+        // a further open loop with its own settings (kd 10, a takeoff offset) applied: without
+        // them its first push reaches 6.669 m
+        "| MPTG alone, best sustained backflip gait | `pick.toml` with `pick.settings.toml` | 1/1 | 1.0 | 6.646 ± 0.000",
+        "against the best sustained open loop: apex ",
+        "against the best sustained backflip gait: apex ",
         "## Table 3 — platform",
         "| 3M-DRL (paper) | one run | 1 m (the paper's) | ✓ | ✓ | ✓ | – | – |",
         "| 3M-DRL (paper) | – | 1.5 m | not in the paper |",

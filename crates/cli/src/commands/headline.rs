@@ -50,12 +50,26 @@ pub struct PlaneSpec {
     pub settings: PathBuf,
     /// Main points of the best sustained open loop, run by MPTG alone on the same episodes.
     pub open_loop: PathBuf,
-    /// Task settings of that open loop merged onto the plane runs' (e.g. its PD gains and
-    /// takeoff offset); none: the runs' own.
+    /// More open loops run the same way, each a row of Table 2 with its own comparison (e.g.
+    /// the best of another kind of gait); default none.
     #[serde(default)]
-    pub open_loop_settings: Option<PathBuf>,
+    pub more_open_loops: Vec<OpenLoopSpec>,
     /// The selection rule of `plane_selected`, in words, and where it was declared.
     pub selection: String,
+}
+
+/// `[[plane.more_open_loops]]`: one more open loop of Table 2.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OpenLoopSpec {
+    /// Its row's name ("MPTG alone, NAME").
+    pub name: String,
+    /// Its main points.
+    pub main_points: PathBuf,
+    /// Task settings merged onto the plane runs' (e.g. its PD gains and takeoff offset); none:
+    /// the runs' own.
+    #[serde(default)]
+    pub settings: Option<PathBuf>,
 }
 
 /// `[platform]`: the boxes the platform policies are tested on.
@@ -209,8 +223,12 @@ impl HeadlineFile {
         };
         plane.settings = existing(base, &plane.settings, "plane.settings", false)?;
         plane.open_loop = existing(base, &plane.open_loop, "plane.open_loop", false)?;
-        if let Some(p) = &plane.open_loop_settings {
-            plane.open_loop_settings = Some(existing(base, p, "plane.open_loop_settings", false)?);
+        for (k, o) in plane.more_open_loops.iter_mut().enumerate() {
+            let key = |f: &str| format!("plane.more_open_loops[{k}].{f}");
+            o.main_points = existing(base, &o.main_points, &key("main_points"), false)?;
+            if let Some(st) = &o.settings {
+                o.settings = Some(existing(base, st, &key("settings"), false)?);
+            }
         }
         if platform.boxes.is_empty() {
             bail!("`platform.boxes` is empty");
@@ -381,9 +399,10 @@ platform_policy = "platform/policy.safetensors"
             (
                 GOOD.replace(
                     "open_loop = \"mp.toml\"",
-                    "open_loop = \"mp.toml\"\nopen_loop_settings = \"none.toml\"",
+                    "open_loop = \"mp.toml\"\nmore_open_loops = [{ name = \"x\", main_points \
+                     = \"mp.toml\", settings = \"none.toml\" }]",
                 ),
-                "plane.open_loop_settings",
+                "plane.more_open_loops[0].settings",
             ),
             (
                 GOOD.replace(

@@ -127,22 +127,32 @@ pub fn evaluate(
 ) -> Result<String> {
     let jobs = jobs(h, out);
     // the policies' evaluations and the open loop, all in parallel
-    let (done, open_loop) = rayon::join(
+    // the best sustained open loop, then `more_open_loops`
+    let loops: Vec<(&Path, Option<&Path>)> = std::iter::once((h.plane.open_loop.as_path(), None))
+        .chain(
+            h.plane
+                .more_open_loops
+                .iter()
+                .map(|o| (o.main_points.as_path(), o.settings.as_deref())),
+        )
+        .collect();
+    let (done, open_loops) = rayon::join(
         || run_jobs(&jobs, ep, no_plots, overwrite),
         || {
-            prior_alone(
-                &eval_args(&jobs[0], ep, true, overwrite),
-                &h.plane.open_loop,
-                h.plane.open_loop_settings.as_deref(),
-            )
-            .with_context(|| format!("the open loop {}", h.plane.open_loop.display()))
+            loops
+                .par_iter()
+                .map(|&(points, settings)| {
+                    prior_alone(&eval_args(&jobs[0], ep, true, overwrite), points, settings)
+                        .with_context(|| format!("the open loop {}", points.display()))
+                })
+                .collect::<Result<Vec<_>>>()
         },
     );
     let seeds = by_seed(h, &done?)?;
     if !no_plots {
         curves(h, out)?;
     }
-    Ok(tables(h, &seeds, &open_loop?, ep))
+    Ok(tables(h, &seeds, &open_loops?, ep))
 }
 
 /// Every job's evaluation (each writes its own directory), with its seed and kind.
@@ -321,7 +331,7 @@ fn mptg_rows(ts: &[&TaskReport]) -> Vec<(Option<usize>, JumpSummary, f64)> {
     }
 }
 
-fn tables(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Episodes) -> String {
+fn tables(h: &Split, seeds: &[SeedReports], open_loops: &[JumpSummary], ep: Episodes) -> String {
     let mut s = String::new();
     let range = format!(
         "{} episodes per policy on seeds {}–{} (never seen in training or selection), up to {} \
@@ -339,7 +349,7 @@ fn tables(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Episode
         h.file.display(),
         h.plane.selection
     );
-    s += &plane_table(h, seeds, open_loop, ep);
+    s += &plane_table(h, seeds, open_loops, ep);
     s += &platform_table(h, seeds);
     s += &residuals(h, seeds);
     s
@@ -365,7 +375,12 @@ fn seed_rows(s: &mut String, spec: &SeedSpec, r: &SeedReports) {
     }
 }
 
-fn plane_table(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Episodes) -> String {
+fn plane_table(
+    h: &Split,
+    seeds: &[SeedReports],
+    open_loops: &[JumpSummary],
+    ep: Episodes,
+) -> String {
     let mut s = format!(
         "## Table 2 — plane ({} jumps per episode)\n\n| policy | seed, policy file | {} jumps \
          without a fall | jumps per episode | jump height (m) | jump distance (m) | return per \
@@ -402,23 +417,33 @@ fn plane_table(h: &Split, seeds: &[SeedReports], open_loop: &JumpSummary, ep: Ep
         p.file_name()
             .map_or_else(String::new, |n| n.to_string_lossy().into())
     };
-    let mut file = format!("`{}`", name(&h.plane.open_loop));
-    if let Some(st) = &h.plane.open_loop_settings {
-        file += &format!(" with `{}`", name(st));
+    // (row name, file cell, comparison name) of the best sustained open loop, then the others
+    let labels = std::iter::once((
+        "best sustained open loop".to_string(),
+        format!("`{}`", name(&h.plane.open_loop)),
+    ))
+    .chain(h.plane.more_open_loops.iter().map(|o| {
+        let mut file = format!("`{}`", name(&o.main_points));
+        if let Some(st) = &o.settings {
+            file += &format!(" with `{}`", name(st));
+        }
+        (o.name.clone(), file)
+    }));
+    let mut against = Vec::new();
+    for ((what, file), j) in labels.zip(open_loops) {
+        plane_row(&mut s, &format!("MPTG alone, {what}"), &file, j, "");
+        if let (Some(ours), Some(ol)) = (ours, j.mean_jump_height) {
+            against.push(format!(
+                "against the {what}: apex {:+.1} %",
+                100.0 * (ours / ol - 1.0)
+            ));
+        }
     }
-    plane_row(
-        &mut s,
-        "MPTG alone, best sustained open loop",
-        &file,
-        open_loop,
-        "",
-    );
-    if let (Some(ours), Some(ol)) = (ours, open_loop.mean_jump_height) {
+    if let Some(ours) = ours {
         let _ = writeln!(
             s,
-            "\nOurs (selected, every jump) against the best sustained open loop: apex {:+.1} %; \
-             against the paper: {:.2}× its jump height.",
-            100.0 * (ours / ol - 1.0),
+            "\nOurs (selected, every jump) {}; against the paper: {:.2}× its jump height.",
+            against.join("; "),
             ours / ph
         );
     }
