@@ -35,10 +35,10 @@ import os
 import shutil
 import subprocess
 import sys
-import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from blend_main_points import blend, to_toml  # noqa: E402
+from push_angle_sweep import load  # noqa: E402
 
 FRONTIER = "results/open-loop-frontier"
 RECIPE_KD = 6.0
@@ -160,11 +160,6 @@ def table(rows):
             out.append(f"| {kd:g} | " + " | ".join(line) + " |")
         out.append("")
     return "\n".join(out)
-
-
-def load(path):
-    with open(path, "rb") as f:
-        return tomllib.load(f)
 
 
 def main():
