@@ -103,9 +103,8 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
     for want in [
         "## Table 2 — plane (1 jumps per episode)",
         "| 3M-DRL (paper) | one run | – | 20 | 2.0012 ± 0.0575 | 2.7421 ± 0.0705 | – |",
-        "| ours, selected | seed1, `policy-0001250304.safetensors` (1250304 steps) | 1/1 |",
-        "| ours, last | seed1, `policy.safetensors` (2000896 steps) | 1/1 |",
-        "| ours, last | seed0, `policy.safetensors` (2000896 steps) = the selected | 1/1 |",
+        "| ours, selected | seed1, `policy.safetensors` (1000448 steps) | 1/1 |",
+        "| ours, last | seed0, `policy.safetensors` (1000448 steps) = the selected | 1/1 |",
         "| **ours, selected** | mean over 3 seeds (every jump pooled) | 3/3 |",
         "| **ours, last** | mean over 3 seeds (every jump pooled) | 3/3 |",
         "| MPTG alone | the learners' prior (every seed) | 1/1 |",
@@ -115,6 +114,7 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
         "| MPTG alone, best sustained backflip gait | `pick.toml` with `pick.settings.toml` | 1/1 | 1.0 | 6.646 ± 0.000",
         "against the best sustained open loop: apex ",
         "against the best sustained backflip gait: apex ",
+        "## Table 2, under a ±0.05 rad/s pitch kick at every lift-off — plane (1 jumps per episode)",
         "## Table 3 — platform",
         "| 3M-DRL (paper) | one run | 1 m (the paper's) | ✓ | ✓ | ✓ | – | – |",
         "| 3M-DRL (paper) | – | 1.5 m | not in the paper |",
@@ -124,12 +124,63 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
     ] {
         assert!(text.contains(want), "missing `{want}` in\n{text}");
     }
-    // one evaluation per policy file: seed 1's last policy is its own, seed 2's is the selected
+    // the block under the kick is its own evaluation: the same policy and episodes, another
+    // return (the kick turns the trunk in the first flight)
+    let (plain, kicked) = text.split_at(text.find("## Table 2, under").unwrap());
+    let seed0 = |block: &str| -> String {
+        let row = block
+            .lines()
+            .find(|l| l.starts_with("| ours, selected | seed0,"))
+            .unwrap_or_else(|| panic!("no seed0 row in\n{block}"));
+        row.trim_end_matches(" |")
+            .rsplit("| ")
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_ne!(
+        seed0(plain),
+        seed0(kicked),
+        "the kick changed nothing:\n{text}"
+    );
+    // one evaluation per policy file: every seed's last policy is its selected one
     let dir = cwd.join("runs/reproduce");
     assert!(dir.join("seed2/plane-selected/metrics.json").exists());
-    assert!(dir.join("seed1/plane-last/metrics.json").exists());
-    assert!(!dir.join("seed2/plane-last").exists());
+    assert!(
+        dir.join("seed2/plane-selected-stress/metrics.json")
+            .exists()
+    );
+    assert!(!dir.join("seed1/plane-last").exists());
     assert!(dir.join("seed0/platform-1/metrics.json").exists());
+    // the former headline (the lander, moved to results/history): its own spec still gives its
+    // rows, seed 1's last policy evaluated apart from its selected one
+    let o = run_in(
+        &cwd,
+        &[
+            "reproduce",
+            "--headline",
+            "results/history/3m-drl-lander",
+            "--no-plots",
+            "--episodes",
+            "1",
+            "--jumps",
+            "1",
+            "--out",
+            "runs/lander",
+        ],
+    );
+    ok(&o);
+    let lander = std::fs::read_to_string(cwd.join("runs/lander/table.md")).unwrap();
+    for want in [
+        "| ours, selected | seed1, `policy-0001250304.safetensors` (1250304 steps) | 1/1 |",
+        "| ours, last | seed1, `policy.safetensors` (2000896 steps) | 1/1 |",
+    ] {
+        assert!(lander.contains(want), "missing `{want}` in\n{lander}");
+    }
+    assert!(
+        cwd.join("runs/lander/seed1/plane-last/metrics.json")
+            .exists()
+    );
     // the SAC headline, moved: its spec and its runs give the same rows
     let sac = |given: &[&str], out: &str| -> String {
         let short = [

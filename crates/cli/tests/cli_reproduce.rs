@@ -116,8 +116,8 @@ fn reproduce_names_a_bad_headline_spec_and_writes_nothing() {
         .unwrap()
         .replace("\"../", &format!("\"{root}/results/"))
         .replace(
-            "b0.1S-seed2/policy.safetensors\"   #",
-            "b0.1S-seed2/policy-0000000001.safetensors\"   #",
+            "land0.25-seed2/policy.safetensors\"   #",
+            "land0.25-seed2/policy-0000000001.safetensors\"   #",
         );
     std::fs::write(&spec, text).unwrap();
     let out = dir.join("out");

@@ -514,10 +514,11 @@ fn load(args: &EvalArgs) -> Result<Policy> {
 }
 
 /// MPTG alone (zero residual) on the main points of `main_points` instead of the run's, on the
-/// run's task settings (with `--settings`, then `settings` merged on top: e.g. the open loop's
-/// own PD gains and takeoff offset) and the episodes of `args`: an open loop evaluated on the
-/// same episodes as a learner (`reproduce`'s best sustained open loop). The run must train one
-/// jump task. Writes nothing.
+/// run's task settings with `settings` merged on top (the open loop's own, e.g. its PD gains
+/// and takeoff offset), then `--settings` (the test's: where both set a key, such as the pitch
+/// kick, the test wins), and the episodes of `args`: an open loop evaluated on the same
+/// episodes as a learner (`reproduce`'s best sustained open loop). The run must train one jump
+/// task. Writes nothing.
 pub fn prior_alone(
     args: &EvalArgs,
     main_points: &Path,
@@ -530,6 +531,9 @@ pub fn prior_alone(
     if let Some(path) = settings {
         override_env(&mut policy, path)
             .with_context(|| format!("the open loop's settings {}", path.display()))?;
+        if let Some(test) = &args.settings {
+            override_env(&mut policy, test)?;
+        }
     }
     let &[task] = jump_tasks(&policy.config.task)? else {
         bail!(

@@ -54,6 +54,11 @@ pub struct PlaneSpec {
     /// the best of another kind of gait); default none.
     #[serde(default)]
     pub more_open_loops: Vec<OpenLoopSpec>,
+    /// Table 2 again under a perturbation (e.g. a pitch kick at every lift-off), for every
+    /// policy and open loop: what the learned part adds where an open loop is fragile; default
+    /// none.
+    #[serde(default)]
+    pub stress: Option<StressSpec>,
     /// The selection rule of `plane_selected`, in words, and where it was declared.
     pub selection: String,
 }
@@ -66,10 +71,21 @@ pub struct OpenLoopSpec {
     pub name: String,
     /// Its main points.
     pub main_points: PathBuf,
-    /// Task settings merged onto the plane runs' (e.g. its PD gains and takeoff offset); none:
+    /// Task settings merged onto the plane runs' (e.g. its PD gains and takeoff offset), under
+    /// the test's (`settings` or the stress's, which win where both set a key); none:
     /// the runs' own.
     #[serde(default)]
     pub settings: Option<PathBuf>,
+}
+
+/// `[plane.stress]`: the perturbation of Table 2's second block.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StressSpec {
+    /// What it is, for the block's title (e.g. `a ±0.05 rad/s pitch kick at every lift-off`).
+    pub name: String,
+    /// `eval --settings` of its evaluations (in place of `plane.settings`).
+    pub settings: PathBuf,
 }
 
 /// `[platform]`: the boxes the platform policies are tested on.
@@ -230,6 +246,9 @@ impl HeadlineFile {
                 o.settings = Some(existing(base, st, &key("settings"), false)?);
             }
         }
+        if let Some(st) = &mut plane.stress {
+            st.settings = existing(base, &st.settings, "plane.stress.settings", false)?;
+        }
         if platform.boxes.is_empty() {
             bail!("`platform.boxes` is empty");
         }
@@ -343,8 +362,10 @@ platform_policy = "platform/policy.safetensors"
         assert!(
             h.seeds[1]
                 .plane_selected
-                .ends_with("policy-0001250304.safetensors")
+                .ends_with("learned-sustain/land0.25-seed1/policy.safetensors")
         );
+        let stress = h.plane.stress.as_ref().unwrap();
+        assert!(stress.settings.ends_with("kick-0.05.toml"));
         assert_eq!(h.platform.boxes.len(), 2);
         let t = h.train.unwrap();
         let from: Vec<StageStart> = t.plane.iter().map(|s| s.from).collect();
@@ -353,10 +374,22 @@ platform_policy = "platform/policy.safetensors"
             [
                 StageStart::Scratch,
                 StageStart::Resume,
+                StageStart::InitFrom,
                 StageStart::InitFrom
             ]
         );
         assert_eq!((t.validation_seed, t.validation_episodes), (3000, 10));
+        // the lander's headline, moved, in the per-seed form
+        let lander = Path::new(ROOT).join("results/history/3m-drl-lander");
+        let Headline::Split(l) = Headline::read(&lander).unwrap() else {
+            panic!("the lander's headline is per seed");
+        };
+        assert!(
+            l.seeds[1]
+                .plane_selected
+                .ends_with("policy-0001250304.safetensors")
+        );
+        assert_eq!(l.train.unwrap().plane.len(), 3);
         // the SAC headline, moved, in the `runs` form
         let sac = Path::new(ROOT).join("results/history/3m-drl-sac");
         let Headline::Runs(runs) = Headline::read(&sac).unwrap() else {
@@ -403,6 +436,13 @@ platform_policy = "platform/policy.safetensors"
                      = \"mp.toml\", settings = \"none.toml\" }]",
                 ),
                 "plane.more_open_loops[0].settings",
+            ),
+            (
+                GOOD.replace(
+                    "open_loop = \"mp.toml\"",
+                    "open_loop = \"mp.toml\"\nstress = { name = \"kick\", settings = \"gone.toml\" }",
+                ),
+                "plane.stress.settings",
             ),
             (
                 GOOD.replace(

@@ -1,13 +1,13 @@
 //! `reproduce` on a per-seed headline spec ([`Split`]): evaluates every seed's plane policies
-//! (selected and last) and platform policy (on each box) next to MPTG alone on the same
-//! episodes, the best sustained open loop once, and writes the paper's Tables 2 and 3 with
-//! the paper's own figures. The evaluations run in parallel (rayon) and each writes only under
+//! (selected and last; again under the spec's `stress` when it has one) and platform policy
+//! (on each box) next to MPTG alone on the same episodes, the open loops once per setting, and
+//! writes the paper's Tables 2 and 3 with the paper's own figures. The evaluations run in parallel (rayon) and each writes only under
 //! `out`.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use lunar_env::{JumpSummary, Stats};
 use rayon::prelude::*;
 
@@ -43,15 +43,26 @@ struct Job {
 enum What {
     PlaneSelected,
     PlaneLast,
+    StressSelected,
+    StressLast,
     Platform(usize),
 }
 
-/// One seed's reports (`last` is `None` when the last policy is the selected one).
-struct SeedReports {
+/// One seed's plane reports (`last` is `None` when the last policy is the selected one).
+struct PlaneReports {
     selected: TaskReport,
     last: Option<TaskReport>,
+}
+
+/// One seed's reports: the plane, the plane under the stress (if the spec has one), each box.
+struct SeedReports {
+    plane: PlaneReports,
+    stress: Option<PlaneReports>,
     platform: Vec<TaskReport>,
 }
+
+/// Table 2's open loops: each one's main points and its own settings (merged onto the runs').
+type OpenLoops<'a> = Vec<(&'a Path, Option<&'a Path>)>;
 
 fn same_file(a: &Path, b: &Path) -> bool {
     match (a.canonicalize(), b.canonicalize()) {
@@ -64,21 +75,35 @@ fn jobs(h: &Split, out: &Path) -> Vec<Job> {
     let mut jobs = Vec::new();
     for (k, s) in h.seeds.iter().enumerate() {
         let dir = out.join(&s.name);
-        let plane = |what, policy: &Path, name: &str| Job {
+        let plane = |what, policy: &Path, settings: &Path, name: &str| Job {
             seed: k,
             what,
             run: s.plane_run.clone(),
             policy: policy.to_path_buf(),
-            settings: h.plane.settings.clone(),
+            settings: settings.to_path_buf(),
             out: dir.join(name),
         };
-        jobs.push(plane(
-            What::PlaneSelected,
-            &s.plane_selected,
-            "plane-selected",
-        ));
-        if !same_file(&s.plane_selected, &s.plane_last) {
-            jobs.push(plane(What::PlaneLast, &s.plane_last, "plane-last"));
+        let distinct = !same_file(&s.plane_selected, &s.plane_last);
+        let mut blocks = vec![(&h.plane.settings, What::PlaneSelected, What::PlaneLast, "")];
+        if let Some(st) = &h.plane.stress {
+            blocks.push((
+                &st.settings,
+                What::StressSelected,
+                What::StressLast,
+                "-stress",
+            ));
+        }
+        for (settings, selected, last, tag) in blocks {
+            let name = |w: &str| format!("plane-{w}{tag}");
+            jobs.push(plane(
+                selected,
+                &s.plane_selected,
+                settings,
+                &name("selected"),
+            ));
+            if distinct {
+                jobs.push(plane(last, &s.plane_last, settings, &name("last")));
+            }
         }
         for (b, bx) in h.platform.boxes.iter().enumerate() {
             jobs.push(Job {
@@ -126,9 +151,9 @@ pub fn evaluate(
     overwrite: bool,
 ) -> Result<String> {
     let jobs = jobs(h, out);
-    // the policies' evaluations and the open loop, all in parallel
-    // the best sustained open loop, then `more_open_loops`
-    let loops: Vec<(&Path, Option<&Path>)> = std::iter::once((h.plane.open_loop.as_path(), None))
+    // the best sustained open loop, then `more_open_loops`, each on the episodes of a plane
+    // job of seed 0: its plain settings, then the stress's
+    let loops: OpenLoops = std::iter::once((h.plane.open_loop.as_path(), None))
         .chain(
             h.plane
                 .more_open_loops
@@ -136,13 +161,21 @@ pub fn evaluate(
                 .map(|o| (o.main_points.as_path(), o.settings.as_deref())),
         )
         .collect();
+    let bases: Vec<&Job> = [What::PlaneSelected, What::StressSelected]
+        .iter()
+        .filter_map(|w| jobs.iter().find(|j| j.what == *w))
+        .collect();
+    let runs: Vec<(&Job, &Path, Option<&Path>)> = bases
+        .iter()
+        .flat_map(|j| loops.iter().map(move |&(p, st)| (*j, p, st)))
+        .collect();
+    // the policies' evaluations and the open loops, all in parallel
     let (done, open_loops) = rayon::join(
         || run_jobs(&jobs, ep, no_plots, overwrite),
         || {
-            loops
-                .par_iter()
-                .map(|&(points, settings)| {
-                    prior_alone(&eval_args(&jobs[0], ep, true, overwrite), points, settings)
+            runs.par_iter()
+                .map(|&(job, points, settings)| {
+                    prior_alone(&eval_args(job, ep, true, overwrite), points, settings)
                         .with_context(|| format!("the open loop {}", points.display()))
                 })
                 .collect::<Result<Vec<_>>>()
@@ -152,7 +185,9 @@ pub fn evaluate(
     if !no_plots {
         curves(h, out)?;
     }
-    Ok(tables(h, &seeds, &open_loops?, ep))
+    let open_loops = open_loops?;
+    let (plain, stressed) = open_loops.split_at(loops.len());
+    Ok(tables(h, &seeds, plain, stressed, ep))
 }
 
 /// Every job's evaluation (each writes its own directory), with its seed and kind.
@@ -186,12 +221,23 @@ fn by_seed(h: &Split, done: &[(usize, What, TaskReport)]) -> Result<Vec<SeedRepo
                 .map(|(_, _, t)| t.clone())
         };
         let selected = pick(What::PlaneSelected).context("a plane evaluation is missing")?;
+        let stress = match (&h.plane.stress, pick(What::StressSelected)) {
+            (None, _) => None,
+            (Some(_), None) => bail!("a plane evaluation under the stress is missing"),
+            (Some(_), Some(selected)) => Some(PlaneReports {
+                selected,
+                last: pick(What::StressLast),
+            }),
+        };
         let platform = (0..h.platform.boxes.len())
             .map(|b| pick(What::Platform(b)).context("a platform evaluation is missing"))
             .collect::<Result<_>>()?;
         seeds.push(SeedReports {
-            selected,
-            last: pick(What::PlaneLast),
+            plane: PlaneReports {
+                selected,
+                last: pick(What::PlaneLast),
+            },
+            stress,
             platform,
         });
     }
@@ -331,7 +377,13 @@ fn mptg_rows(ts: &[&TaskReport]) -> Vec<(Option<usize>, JumpSummary, f64)> {
     }
 }
 
-fn tables(h: &Split, seeds: &[SeedReports], open_loops: &[JumpSummary], ep: Episodes) -> String {
+fn tables(
+    h: &Split,
+    seeds: &[SeedReports],
+    open_loops: &[JumpSummary],
+    stressed: &[JumpSummary],
+    ep: Episodes,
+) -> String {
     let mut s = String::new();
     let range = format!(
         "{} episodes per policy on seeds {}–{} (never seen in training or selection), up to {} \
@@ -349,7 +401,12 @@ fn tables(h: &Split, seeds: &[SeedReports], open_loops: &[JumpSummary], ep: Epis
         h.file.display(),
         h.plane.selection
     );
-    s += &plane_table(h, seeds, open_loops, ep);
+    let plane: Vec<&PlaneReports> = seeds.iter().map(|r| &r.plane).collect();
+    s += &plane_table(h, &plane, open_loops, ep, None);
+    if let Some(st) = &h.plane.stress {
+        let under: Vec<&PlaneReports> = seeds.iter().filter_map(|r| r.stress.as_ref()).collect();
+        s += &plane_table(h, &under, stressed, ep, Some(&st.name));
+    }
     s += &platform_table(h, seeds);
     s += &residuals(h, seeds);
     s
@@ -357,7 +414,7 @@ fn tables(h: &Split, seeds: &[SeedReports], open_loops: &[JumpSummary], ep: Epis
 
 /// One seed's Table 2 rows: its selected and its last policy (the same row twice when the
 /// last is the selected file).
-fn seed_rows(s: &mut String, spec: &SeedSpec, r: &SeedReports) {
+fn seed_rows(s: &mut String, spec: &SeedSpec, r: &PlaneReports) {
     let name = &spec.name;
     let (last, same) = match &r.last {
         Some(t) => (t, ""),
@@ -375,23 +432,32 @@ fn seed_rows(s: &mut String, spec: &SeedSpec, r: &SeedReports) {
     }
 }
 
+/// Table 2 (`stress` none: with the paper's row and the ratio to it) or its block under the
+/// stress named `stress` (the paper has no such test).
 fn plane_table(
     h: &Split,
-    seeds: &[SeedReports],
+    seeds: &[&PlaneReports],
     open_loops: &[JumpSummary],
     ep: Episodes,
+    stress: Option<&str>,
 ) -> String {
+    let title = match stress {
+        None => "## Table 2 — plane".to_string(),
+        Some(name) => format!("\n## Table 2, under {name} — plane"),
+    };
     let mut s = format!(
-        "## Table 2 — plane ({} jumps per episode)\n\n| policy | seed, policy file | {} jumps \
-         without a fall | jumps per episode | jump height (m) | jump distance (m) | return per \
-         episode |\n|---|---|---|---|---|---|---|\n",
+        "{title} ({} jumps per episode)\n\n| policy | seed, policy file | {} jumps without a \
+         fall | jumps per episode | jump height (m) | jump distance (m) | return per episode \
+         |\n|---|---|---|---|---|---|---|\n",
         ep.jumps, ep.jumps
     );
     let (ph, phs, pd, pds) = PAPER_PLANE;
-    let _ = writeln!(
-        s,
-        "| 3M-DRL (paper) | one run | – | 20 | {ph:.4} ± {phs:.4} | {pd:.4} ± {pds:.4} | – |"
-    );
+    if stress.is_none() {
+        let _ = writeln!(
+            s,
+            "| 3M-DRL (paper) | one run | – | 20 | {ph:.4} ± {phs:.4} | {pd:.4} ± {pds:.4} | – |"
+        );
+    }
     for (spec, r) in h.seeds.iter().zip(seeds) {
         seed_rows(&mut s, spec, r);
     }
@@ -440,11 +506,14 @@ fn plane_table(
         }
     }
     if let Some(ours) = ours {
+        let paper = match stress {
+            None => format!("; against the paper: {:.2}× its jump height", ours / ph),
+            Some(_) => String::new(),
+        };
         let _ = writeln!(
             s,
-            "\nOurs (selected, every jump) {}; against the paper: {:.2}× its jump height.",
+            "\nOurs (selected, every jump) {}{paper}.",
             against.join("; "),
-            ours / ph
         );
     }
     s
@@ -509,8 +578,8 @@ fn residuals(h: &Split, seeds: &[SeedReports]) -> String {
          takeoff | flight | landing | recovery |\n|---|---|---|---|---|---|\n",
     );
     for (spec, r) in h.seeds.iter().zip(seeds) {
-        let mut rows = vec![("plane, selected".to_string(), &r.selected)];
-        if let Some(t) = &r.last {
+        let mut rows = vec![("plane, selected".to_string(), &r.plane.selected)];
+        if let Some(t) = &r.plane.last {
             rows.push(("plane, last".to_string(), t));
         }
         for (b, bx) in h.platform.boxes.iter().enumerate() {
