@@ -719,3 +719,46 @@ fn write_plots(
     )?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+
+    fn repo(p: &str) -> PathBuf {
+        Path::new(ROOT).join(p)
+    }
+
+    /// The headline's Table 2 under a kick ran the backflip gait without one: its own settings
+    /// (`pitch_kick = 0`) were merged over the test's. The test's settings win now.
+    #[test]
+    fn an_open_loops_settings_yield_to_the_tests_kick() {
+        let alone = |test: &str| {
+            let args = EvalArgs {
+                run: repo("results/learned-sustain/land0.25-seed0"),
+                episodes: 2,
+                seed: 1000,
+                jumps: 4,
+                no_plots: true,
+                best: false,
+                policy: None,
+                out: None,
+                overwrite: false,
+                settings: Some(repo(test)),
+            };
+            let points = repo("results/open-loop-frontier/damped/pick.toml");
+            let own = repo("results/open-loop-frontier/damped/pick.settings.toml");
+            prior_alone(&args, &points, Some(&own)).unwrap()
+        };
+        let calm = alone("results/learned-height/eval-b0.1S-seed0/kick-0.toml");
+        let kicked = alone("results/learned-height/eval-b0.1S-seed0/kick-0.05.toml");
+        assert_eq!(
+            calm.completed,
+            Some(2),
+            "the gait lands 4 jumps without a kick"
+        );
+        let key = |j: &JumpSummary| (j.completed, j.jumps, j.mean_jump_height.map(f64::to_bits));
+        assert_ne!(key(&calm), key(&kicked), "the test's kick was not applied");
+    }
+}
