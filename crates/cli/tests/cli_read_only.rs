@@ -152,37 +152,8 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
     );
     assert!(!dir.join("seed1/plane-last").exists());
     assert!(dir.join("seed0/platform-1/metrics.json").exists());
-    // the former headline (the lander, moved to results/history): its own spec still gives its
-    // rows, seed 1's last policy evaluated apart from its selected one
-    let o = run_in(
-        &cwd,
-        &[
-            "reproduce",
-            "--headline",
-            "results/history/3m-drl-lander",
-            "--no-plots",
-            "--episodes",
-            "1",
-            "--jumps",
-            "1",
-            "--out",
-            "runs/lander",
-        ],
-    );
-    ok(&o);
-    let lander = std::fs::read_to_string(cwd.join("runs/lander/table.md")).unwrap();
-    for want in [
-        "| ours, selected | seed1, `policy-0001250304.safetensors` (1250304 steps) | 1/1 |",
-        "| ours, last | seed1, `policy.safetensors` (2000896 steps) | 1/1 |",
-    ] {
-        assert!(lander.contains(want), "missing `{want}` in\n{lander}");
-    }
-    assert!(
-        cwd.join("runs/lander/seed1/plane-last/metrics.json")
-            .exists()
-    );
-    // the SAC headline, moved: its spec and its runs give the same rows
-    let sac = |given: &[&str], out: &str| -> String {
+    // the former headlines, each from its own spec (1 episode of 1 jump)
+    let short_table = |given: &[&str], out: &str| -> String {
         let short = [
             "--no-plots",
             "--episodes",
@@ -195,14 +166,31 @@ fn eval_render_reproduce_leave_committed_results_untouched() {
         ok(&run_in(&cwd, &[&["reproduce"], given, &short[..]].concat()));
         std::fs::read_to_string(cwd.join(out).join("table.md")).unwrap()
     };
-    let by_spec = sac(&["--headline", "results/history/3m-drl-sac"], "runs/sac");
+    // the lander (results/history/3m-drl-lander): seed 1's last policy evaluated apart from
+    // its selected one
+    let lander = short_table(
+        &["--headline", "results/history/3m-drl-lander"],
+        "runs/lander",
+    );
+    for want in [
+        "| ours, selected | seed1, `policy-0001250304.safetensors` (1250304 steps) | 1/1 |",
+        "| ours, last | seed1, `policy.safetensors` (2000896 steps) | 1/1 |",
+    ] {
+        assert!(lander.contains(want), "missing `{want}` in\n{lander}");
+    }
+    assert!(
+        cwd.join("runs/lander/seed1/plane-last/metrics.json")
+            .exists()
+    );
+    // the SAC headline, moved: its spec and its runs give the same rows
+    let by_spec = short_table(&["--headline", "results/history/3m-drl-sac"], "runs/sac");
     assert!(by_spec.contains("| 3M-DRL (ours) | seed2 ("), "{by_spec}");
     let seeds = ["seed0", "seed1", "seed2"].map(|s| format!("results/history/3m-drl-sac/{s}"));
     let runs: Vec<&str> = ["--runs"]
         .into_iter()
         .chain(seeds.iter().map(String::as_str))
         .collect();
-    assert_eq!(sac(&runs, "runs/sac-runs"), by_spec);
+    assert_eq!(short_table(&runs, "runs/sac-runs"), by_spec);
     // into committed results: refused, naming the path, before any evaluation
     let o = run_in(&root, &["reproduce", "--out", "results/3m-drl"]);
     assert_fails_naming(&o, "results/3m-drl");
