@@ -1,8 +1,8 @@
 //! `reproduce` on a per-seed headline spec ([`Split`]): evaluates every seed's plane policies
 //! (selected and last; again under the spec's `stress` when it has one) and platform policy
 //! (on each box) next to MPTG alone on the same episodes, the open loops once per setting, and
-//! writes the paper's Tables 2 and 3 with the paper's own figures. The evaluations run in parallel (rayon) and each writes only under
-//! `out`.
+//! writes the paper's Tables 2 and 3 with the paper's own figures. The evaluations run in
+//! parallel (rayon) and each writes only under `out`.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
