@@ -397,6 +397,18 @@ def residual(action, bounds):
     return bounds * np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0).astype(np.float64)
 
 
+def joint_ranges(urdf=URDF):
+    """(lower, upper) of the 12 actuated joints (rad), leg order FR, FL, RR, RL × (hip, thigh,
+    knee), from the URDF's `<limit>` of each `<leg>_<part>_joint` (parts `PARTS`)."""
+    import xml.etree.ElementTree as ET
+    limits = {j.get("name"): j.find("limit") for j in ET.parse(urdf).getroot().iter("joint")}
+    names = [f"{leg}_{part}_joint" for leg in ("FR", "FL", "RR", "RL")
+             for part in PARTS]
+    lo = np.array([float(limits[n].get("lower")) for n in names])
+    hi = np.array([float(limits[n].get("upper")) for n in names])
+    return lo, hi
+
+
 def pd_torque(kp, kd, targets, q, qd, effort):
     """Explicit PD clipped to the effort (lunar-sim `Actuation::compute` inside the limits)."""
     t = kp * (np.asarray(targets) - np.asarray(q)) - kd * np.asarray(qd)

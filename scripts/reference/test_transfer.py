@@ -86,6 +86,7 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
         self.assertLessEqual(worst["action"], 1e-5)
         self.assertLessEqual(worst["residual"], 1e-12)
         self.assertLessEqual(worst["pd"], 1e-9)
+        return worst
 
     def test_sac_trace(self):
         self.check("trace_sac_seed0.json", "results/history/3m-drl-sac/seed0", "results/history/3m-drl-sac/seed0/policy_best.safetensors")
@@ -114,6 +115,33 @@ class HarnessMatchesOurJumpEnv(unittest.TestCase):
                                                         r["state"]["q"], r["state"]["qd"], eff)
                                        - np.asarray(r["pd_tau"])))) for r in tr["steps"])
         self.assertGreater(worst, 1e-3)
+
+    def test_headline_trace(self):
+        """The headline's plane learner (results/learned-sustain/land0.25-seed0:
+        stage_bound_scale [0, 1, 0.25, 0], stance 0): its landing-stage residual is bounded at a
+        quarter of flight's, and the harness's bounds give that quarter."""
+        name = "trace_land0.25_seed0.json.gz"
+        worst = self.check(name, "results/learned-sustain/land0.25-seed0",
+                           "results/learned-sustain/land0.25-seed0/policy.safetensors")
+        # in flight its residual extends the rear knees past their URDF range (upper -0.916
+        # rad), where our soft limit spring balances the PD: those steps are not compared
+        self.assertGreater(worst["beyond_limits"], 50)
+        tr = transfer.load_trace(os.path.join(FIXTURES, "transfer", name))
+        self.assertEqual(tr["stage_bound_scale"], [0.0, 1.0, 0.25, 0.0])
+        stages = [0] + [r["stage"] for r in tr["steps"]][:-1]   # the stage each step starts in
+        landing = [max(map(abs, r["residual"])) for s, r in zip(stages, tr["steps"]) if s == 2]
+        flight = [max(map(abs, r["residual"])) for s, r in zip(stages, tr["steps"]) if s == 1]
+        self.assertGreater(len(landing), 10)
+        self.assertAlmostEqual(max(landing), 0.125, places=12)
+        self.assertGreater(max(flight), 0.125)
+
+    def test_the_pd_check_skips_only_steps_beyond_the_joint_ranges(self):
+        """The earlier traces stay inside every range: all their PD steps are compared."""
+        for name, run, policy in [("trace_ppo_seed0.json", "results/ppo-plane/seed0",
+                                   "results/ppo-plane/seed0/policy.safetensors"),
+                                  ("trace_damped_seed2.json", "results/learned-damped/seed2",
+                                   "results/learned-damped/seed2/selected.safetensors")]:
+            self.assertEqual(self.check(name, run, policy)["beyond_limits"], 0, name)
 
     def test_trace_covers_stance_and_flight(self):
         tr = J.load_json(os.path.join(FIXTURES, "transfer", "trace_sac_seed0.json"))

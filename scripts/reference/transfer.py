@@ -356,13 +356,17 @@ def table(data, ours=()):
 
 def check_trace(trace_path, run, policy_path):
     """Max differences of the harness's observation, actor, bounds and PD against a trace of our
-    JumpEnv (dict)."""
-    tr = J.load_json(trace_path)
+    JumpEnv (dict), and the number of control steps whose PD was not compared (`beyond_limits`):
+    those ending with a joint outside its URDF range, where our actuation adds its soft limit
+    spring to the PD (and the other engines their own limit constraint). The trace may be
+    gzip'ed (`.gz`)."""
+    tr = load_trace(trace_path)
+    lo, hi = J.joint_ranges()
     env, mp_file = run_settings(run)
     policy = J.Policy(policy_path)
     eff = np.asarray(tr["effort"])
     s = episode_settings(env)
-    worst = dict(obs=0.0, action=0.0, residual=0.0, pd=0.0)
+    worst = dict(obs=0.0, action=0.0, residual=0.0, pd=0.0, beyond_limits=0)
     prev_state, prev_tau, prev_stage = None, None, 0
     stage_scale = tr.get("stage_bound_scale", [1.0] * 4)
     for row in tr["steps"]:
@@ -379,8 +383,12 @@ def check_trace(trace_path, run, policy_path):
         act = policy.act(np.asarray(row["obs"], dtype=np.float32))
         worst["action"] = max(worst["action"], float(np.max(np.abs(act.astype(np.float64) -
                                                                    np.asarray(row["action"])))))
-        pd = J.pd_torque(s["kp"], s["kd"], row["targets"], st["q"], st["qd"], eff)
-        worst["pd"] = max(worst["pd"], float(np.max(np.abs(pd - np.asarray(row["pd_tau"])))))
+        q = np.asarray(st["q"])
+        if np.any(q < lo) or np.any(q > hi):
+            worst["beyond_limits"] += 1
+        else:
+            pd = J.pd_torque(s["kp"], s["kd"], row["targets"], st["q"], st["qd"], eff)
+            worst["pd"] = max(worst["pd"], float(np.max(np.abs(pd - np.asarray(row["pd_tau"])))))
         prev_state, prev_tau, prev_stage = st, row["tau"], row.get("stage", 0)
     return worst, len(tr["steps"])
 
