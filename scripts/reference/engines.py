@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from jumping import LEGS, PARTS, TOE_RADIUS, URDF, quat_from_roll_pitch, quat_matrix, quat_to_rpy, strip_visuals
+from jumping import LEGS, PARTS, TOE_RADIUS, URDF, joint_limits, quat_from_roll_pitch, quat_matrix, quat_to_rpy, strip_visuals
 
 CONTACTS = {
     "default": dict(cone="pyramidal", solref=None),
@@ -180,7 +180,7 @@ class MuJoCoA1:
         m = self.m
         self.qadr = np.array([m.joint(f"{leg}_{part}_joint").qposadr[0] for leg in LEGS for part in PARTS])
         self.vadr = np.array([m.joint(f"{leg}_{part}_joint").dofadr[0] for leg in LEGS for part in PARTS])
-        self.effort = self._efforts(urdf)
+        self.effort = joint_limits(urdf)["effort"]
         self.trunk = m.body("trunk").id
         calves = [m.body(f"{leg}_lower").id for leg in LEGS]
         self.floor = m.geom("floor").id
@@ -196,14 +196,6 @@ class MuJoCoA1:
         self.tau = np.zeros(12)
         self.forces = [0.0] * 4
         self._f6 = np.zeros(6)
-
-    @staticmethod
-    def _efforts(urdf):
-        import xml.etree.ElementTree as ET
-        root = ET.parse(urdf).getroot()
-        eff = {j.get("name"): float(j.find("limit").get("effort")) for j in root.iter("joint")
-               if j.find("limit") is not None}
-        return np.array([eff[f"{leg}_{part}_joint"] for leg in LEGS for part in PARTS])
 
     def close(self):
         pass

@@ -397,16 +397,14 @@ def residual(action, bounds):
     return bounds * np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0).astype(np.float64)
 
 
-def joint_ranges(urdf=URDF):
-    """(lower, upper) of the 12 actuated joints (rad), leg order FR, FL, RR, RL × (hip, thigh,
-    knee), from the URDF's `<limit>` of each `<leg>_<part>_joint` (parts `PARTS`)."""
+def joint_limits(urdf=URDF):
+    """The URDF `<limit>` of the 12 actuated joints as arrays `lower`, `upper` (rad) and `effort`
+    (N·m), leg order `LEGS` × `PARTS` (each `<leg>_<part>_joint`)."""
     import xml.etree.ElementTree as ET
     limits = {j.get("name"): j.find("limit") for j in ET.parse(urdf).getroot().iter("joint")}
-    names = [f"{leg}_{part}_joint" for leg in ("FR", "FL", "RR", "RL")
-             for part in PARTS]
-    lo = np.array([float(limits[n].get("lower")) for n in names])
-    hi = np.array([float(limits[n].get("upper")) for n in names])
-    return lo, hi
+    names = [f"{leg}_{part}_joint" for leg in LEGS for part in PARTS]
+    return {k: np.array([float(limits[n].get(k)) for n in names])
+            for k in ("lower", "upper", "effort")}
 
 
 def pd_torque(kp, kd, targets, q, qd, effort):

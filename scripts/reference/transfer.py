@@ -361,7 +361,8 @@ def check_trace(trace_path, run, policy_path):
     spring to the PD (and the other engines their own limit constraint). The trace may be
     gzip'ed (`.gz`)."""
     tr = load_trace(trace_path)
-    lo, hi = J.joint_ranges()
+    limits = J.joint_limits()
+    lo, hi = limits["lower"], limits["upper"]
     env, mp_file = run_settings(run)
     policy = J.Policy(policy_path)
     eff = np.asarray(tr["effort"])
